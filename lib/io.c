@@ -9,16 +9,18 @@
 #include <unistd.h>
 #include "io.h"
 
-/* The read buffer: 64 KiB, four times zlib's own buffer, so gzread()
- * reads or inflates straight into it (zlib copies through its buffer only
- * requests smaller than twice its size).  Small buffers matter: most
- * inputs are a few hundred KiB read by a fresh process, where the first
- * touch of every buffer page is a page fault that costs more than parsing
- * the page's bytes. */
-#define INPUT_CHUNK (1u << 16)
-#define GZ_BUFFER (1u << 14)
+/* The line buffer: 16 KiB.  Small buffers matter: most inputs are a few
+ * hundred KiB read by a fresh process, and the first touch of each buffer
+ * page is a page fault, which on a virtual machine costs more (about 15
+ * microseconds measured here) than a read() system call per 16 KiB does;
+ * bulk reads (input_read) bypass the buffer anyway.  The compressed bytes
+ * of gzip input go through a buffer of the same size. */
+#define INPUT_CHUNK (1u << 14)
+#define ZBUF_SIZE (1u << 14)
 
-/* Open a file or standard input; gzip data is inflated on the fly. */
+enum { MODE_UNKNOWN, MODE_PLAIN, MODE_GZIP, MODE_MEMORY };
+
+/* Open a file or standard input; whether it is gzip is seen on first read. */
 int input_open(struct input *in, const char *path, struct diag *d)
 {
     memset(in, 0, sizeof *in);
@@ -39,13 +41,9 @@ int input_open(struct input *in, const char *path, struct diag *d)
             return diag_set(d, 0, "Cannot read the file: it is a directory.");
         }
     }
-    in->gz = gzdopen(fd, "rb");
-    if (!in->gz) {
-        close(fd);
-        return diag_set(d, 0, "Cannot open the input: out of memory.");
-    }
-    gzbuffer(in->gz, GZ_BUFFER);
+    in->fd = fd;
     in->fd_owned = 1;
+    in->mode = MODE_UNKNOWN;
     return 0;
 }
 
@@ -54,17 +52,168 @@ void input_open_memory(struct input *in, const void *data, size_t len, const cha
 {
     memset(in, 0, sizeof *in);
     in->name = name;
+    in->fd = -1;
+    in->mode = MODE_MEMORY;
     in->mem = data;
     in->mem_len = len;
 }
 
+/* read() retried after a signal; bytes read, 0 at end, -1 with errno. */
+static ssize_t read_fd(int fd, void *dst, size_t n)
+{
+    if (n > (1u << 30))
+        n = 1u << 30;
+    for (;;) {
+        ssize_t r = read(fd, dst, n);
+        if (r >= 0 || errno != EINTR)
+            return r;
+    }
+}
+
+/* Report a failed read() (errno still set) and remember it. */
+static int read_error(struct input *in, struct diag *d)
+{
+    int e = errno;
+    in->error = 1;
+    return diag_set(d, 0, "Read error: %s.", strerror(e));
+}
+
+/* The first read of a descriptor: its first two bytes say gzip (1f 8b, as
+ * zlib's gzread decides) or plain.  Plain bytes wait in in->peek for the
+ * caller; gzip bytes start the inflater's input. */
+static int detect(struct input *in, struct diag *d)
+{
+    while (in->npeek < 2 && !in->fd_eof) {
+        ssize_t r = read_fd(in->fd, in->peek + in->npeek, 2 - in->npeek);
+        if (r < 0)
+            return read_error(in, d);
+        if (r == 0)
+            in->fd_eof = 1;
+        in->npeek += (size_t)r;
+    }
+    if (in->npeek < 2 || in->peek[0] != 0x1f || in->peek[1] != 0x8b) {
+        in->mode = MODE_PLAIN;
+        return 0;
+    }
+    in->z = calloc(1, sizeof *in->z);
+    in->zbuf = malloc(ZBUF_SIZE);
+    if (!in->z || !in->zbuf || inflateInit2(in->z, 15 + 16) != Z_OK) {
+        free(in->z);
+        in->z = NULL;
+        in->error = 1;
+        return diag_set(d, 0, "Out of memory for the gzip inflater.");
+    }
+    memcpy(in->zbuf, in->peek, 2);
+    in->z->next_in = in->zbuf;
+    in->z->avail_in = 2;
+    in->npeek = 0;
+    in->mode = MODE_GZIP;
+    return 0;
+}
+
+/* Plain input: the peeked bytes, then read() straight into dst until n
+ * bytes or the end. */
+static ssize_t plain_read(struct input *in, unsigned char *dst, size_t n, struct diag *d)
+{
+    size_t total = 0;
+    if (in->npeek) {
+        total = in->npeek < n ? in->npeek : n;
+        memcpy(dst, in->peek, total);
+        memmove(in->peek, in->peek + total, in->npeek - total);
+        in->npeek -= total;
+    }
+    while (total < n && !in->fd_eof) {
+        ssize_t r = read_fd(in->fd, dst + total, n - total);
+        if (r < 0)
+            return read_error(in, d);
+        if (r == 0)
+            in->fd_eof = 1;
+        total += (size_t)r;
+    }
+    if (in->fd_eof && in->npeek == 0)
+        in->eof = 1;
+    return (ssize_t)total;
+}
+
+/* Read more compressed bytes after the unread ones; 0 at end, -1 on error. */
+static ssize_t refill_compressed(struct input *in, struct diag *d)
+{
+    z_stream *z = in->z;
+    if (z->avail_in && z->next_in != in->zbuf)
+        memmove(in->zbuf, z->next_in, z->avail_in);
+    z->next_in = in->zbuf;
+    ssize_t r = read_fd(in->fd, in->zbuf + z->avail_in, ZBUF_SIZE - z->avail_in);
+    if (r < 0)
+        return read_error(in, d);
+    if (r == 0)
+        in->fd_eof = 1;
+    z->avail_in += (uInt)r;
+    return r;
+}
+
+/* Gzip input: inflate into dst until n bytes or the end of the data.
+ * Members follow one another as in gzip -dc; anything else after a member
+ * is an error (gzread would ignore it, a silent guess).  A stream that
+ * stops before its trailer is "truncated"; a bad one, "corrupt", with
+ * zlib's reason. */
+static ssize_t gzip_read(struct input *in, unsigned char *dst, size_t n, struct diag *d)
+{
+    z_stream *z = in->z;
+    size_t total = 0;
+    while (total < n && !in->eof) {
+        if (z->avail_in == 0 && !in->fd_eof && refill_compressed(in, d) < 0)
+            return -1;
+        if (in->member_done) {
+            /* What follows a member: the end, or the magic of another. */
+            if (z->avail_in < 2 && !in->fd_eof) {
+                if (refill_compressed(in, d) < 0)
+                    return -1;
+                continue;
+            }
+            if (z->avail_in == 0) {
+                in->eof = 1;
+                break;
+            }
+            if (z->avail_in < 2 || z->next_in[0] != 0x1f || z->next_in[1] != 0x8b) {
+                in->error = 1;
+                return diag_set(d, 0, "The gzip data is followed by bytes that are not gzip data.");
+            }
+            inflateReset(z);
+            in->member_done = 0;
+        }
+        size_t want = n - total > (1u << 30) ? (1u << 30) : n - total;
+        z->next_out = dst + total;
+        z->avail_out = (uInt)want;
+        int ret = inflate(z, Z_NO_FLUSH);
+        total += want - z->avail_out;
+        if (ret == Z_STREAM_END) {
+            in->member_done = 1;
+            continue;
+        }
+        if (ret == Z_OK || ret == Z_BUF_ERROR) {
+            if (z->avail_in == 0 && in->fd_eof && z->avail_out > 0) {
+                in->error = 1;
+                return diag_set(d, 0, "The gzip data is truncated (unexpected end of file).");
+            }
+            continue;
+        }
+        in->error = 1;
+        if (ret == Z_MEM_ERROR)
+            return diag_set(d, 0, "Out of memory for the gzip inflater.");
+        return diag_set(d, 0, "The gzip data is corrupt: %s.",
+                        ret == Z_NEED_DICT ? "it needs a preset dictionary"
+                        : z->msg ? z->msg : "invalid data");
+    }
+    return (ssize_t)total;
+}
+
 /* Read up to n bytes from the underlying source (not the buffer).  Returns
- * the count, 0 at end, -1 on error (a truncated gzip stream included). */
+ * the count, less than n only at the end, or -1 on error. */
 static ssize_t source_read(struct input *in, unsigned char *dst, size_t n, struct diag *d)
 {
     if (in->eof || n == 0)
         return 0;
-    if (!in->gz) {
+    if (in->mode == MODE_MEMORY) {
         size_t k = in->mem_len < n ? in->mem_len : n;
         memcpy(dst, in->mem, k);
         in->mem += k;
@@ -73,27 +222,9 @@ static ssize_t source_read(struct input *in, unsigned char *dst, size_t n, struc
             in->eof = 1;
         return (ssize_t)k;
     }
-    size_t total = 0;
-    while (total < n) {
-        unsigned want = n - total > (1u << 30) ? (1u << 30) : (unsigned)(n - total);
-        int got = gzread(in->gz, dst + total, want);
-        int errnum;
-        const char *msg = gzerror(in->gz, &errnum);
-        if (got < 0 || (errnum != Z_OK && errnum != Z_STREAM_END)) {
-            in->error = 1;
-            if (errnum == Z_ERRNO)
-                return diag_set(d, 0, "Read error: %s.", strerror(errno));
-            if (errnum == Z_BUF_ERROR)
-                return diag_set(d, 0, "The gzip data is truncated (unexpected end of file).");
-            return diag_set(d, 0, "The gzip data is corrupt: %s.", msg);
-        }
-        total += (size_t)got;
-        if ((unsigned)got < want) {
-            in->eof = 1;
-            break;
-        }
-    }
-    return (ssize_t)total;
+    if (in->mode == MODE_UNKNOWN && detect(in, d) < 0)
+        return -1;
+    return in->mode == MODE_GZIP ? gzip_read(in, dst, n, d) : plain_read(in, dst, n, d);
 }
 
 /* Top up the buffer after compacting it; returns bytes added, -1 on error. */
@@ -229,8 +360,13 @@ int input_getline(struct input *in, char **line, size_t *len, size_t max_len,
 /* Release the input; standard input's own descriptor stays open. */
 void input_close(struct input *in)
 {
-    if (in->gz)
-        gzclose(in->gz);
+    if (in->z) {
+        inflateEnd(in->z);
+        free(in->z);
+    }
+    free(in->zbuf);
+    if (in->fd_owned)
+        close(in->fd);
     free(in->buf);
     memset(in, 0, sizeof *in);
 }

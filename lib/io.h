@@ -1,7 +1,9 @@
 /* io.h - input that may be gzip-compressed, and output that is atomic.
  *
  * struct input reads a file, standard input or a memory buffer; gzip data
- * is inflated transparently (zlib's gzdopen passes plain files through).
+ * (seen by its first two bytes, 1f 8b) is inflated with zlib, one member
+ * after another, and plain data is read with read() straight into the
+ * caller's memory.
  * It offers block reads (for .npy) and line reads (for BVH and text).
  *
  * struct output writes standard output or, for -o FILE, a temporary file
@@ -19,8 +21,15 @@
 
 struct input {
     const char *name;           /* for messages */
-    gzFile gz;                  /* NULL for memory input */
-    int fd_owned;               /* 1 when we opened the descriptor */
+    int fd;                     /* -1 for memory input */
+    int fd_owned;               /* 1 when we opened (or dup'ed) fd */
+    int mode;                   /* plain, gzip, memory or not yet seen */
+    int fd_eof;                 /* read() returned 0 */
+    unsigned char peek[2];      /* plain bytes read to tell gzip from plain */
+    size_t npeek;
+    z_stream *z;                /* gzip: the inflater, else NULL */
+    unsigned char *zbuf;        /* gzip: compressed bytes read ahead */
+    int member_done;            /* gzip: a member ended; another may follow */
     const unsigned char *mem;   /* memory input */
     size_t mem_len;
     unsigned char *buf;         /* read buffer */

@@ -156,6 +156,30 @@ B.Yrotation" ]
     cmp "$BATS_TEST_TMPDIR/ref.npy" "$BATS_TEST_TMPDIR/gzpipe.npy"
 }
 
+@test "bvh2ang: gzip seen from a first read of one byte, members back to back, bytes after them" {
+    local T=$BATS_TEST_TMPDIR
+    bvh2ang -o "$T/ref.npy" "$B/small.bvh"
+    gzip -c "$B/small.bvh" > "$T/small.bvh.gz"
+    # the pipe delivers the magic's first byte alone
+    { head -c 1 "$T/small.bvh.gz"; sleep 0.2; tail -c +2 "$T/small.bvh.gz"; } | bvh2ang > "$T/slow.npy"
+    cmp "$T/ref.npy" "$T/slow.npy"
+    # the file cut in two, each half its own gzip member
+    local half=$(( $(wc -c < "$B/small.bvh") / 2 ))
+    { head -c "$half" "$B/small.bvh" | gzip -c; tail -c +$((half + 1)) "$B/small.bvh" | gzip -c; } > "$T/two.bvh.gz"
+    bvh2ang "$T/two.bvh.gz" > "$T/two.npy"
+    cmp "$T/ref.npy" "$T/two.npy"
+    # a plain file that starts with 0x1f is plain
+    { printf '\037'; cat "$B/small.bvh"; } > "$T/odd.bvh"
+    run bvh2ang "$T/odd.bvh"
+    expect_error 1 "bvh2ang: $T/odd.bvh:1:"
+    [[ "$output" != *gzip* ]]
+    { cat "$T/small.bvh.gz"; printf 'garbage'; } > "$T/junk.bvh.gz"
+    run bvh2ang -o "$T/junk.npy" "$T/junk.bvh.gz"
+    expect_status 1
+    [[ "$output" == "bvh2ang: $T/junk.bvh.gz:"*": The gzip data is followed by bytes that are not gzip data." ]]
+    [ ! -e "$T/junk.npy" ]
+}
+
 @test "bvh2ang: errors on standard input are reported as (standard input)" {
     run sh -c "bvh2ang < '$B/err-few.bvh' > /dev/null"
     expect_error 1 "bvh2ang: (standard input):29: Frame 2 has 14 numbers, expected 15."

@@ -103,6 +103,62 @@ rejects() {
   rejects truncated.npy.gz "The gzip data is truncated"
 }
 
+@test "npy: gzip members back to back are one stream, as gzip -dc reads them" {
+  local T=$BATS_TEST_TMPDIR
+  head -c 100 "$N/stream3.npy" | gzip -c > "$T/two.gz"
+  tail -c +101 "$N/stream3.npy" | gzip -c >> "$T/two.gz"
+  run "$UNIT/test_npy" read "$T/two.gz"
+  expect_status 0
+  [ "$output" = $'1 x 2: 1 2\n2 x 2: 3 4 5 6\n3 x 1: 7 8 9\nend' ]
+  # an empty member between two others changes nothing
+  { head -c 100 "$N/stream3.npy" | gzip -c; printf '' | gzip -c; tail -c +101 "$N/stream3.npy" | gzip -c; } > "$T/three.gz"
+  run sh -c "'$UNIT/test_npy' read - < '$T/three.gz'"
+  [ "$output" = $'1 x 2: 1 2\n2 x 2: 3 4 5 6\n3 x 1: 7 8 9\nend' ]
+}
+
+@test "npy: bytes after the last gzip member are an error, not ignored" {
+  local T=$BATS_TEST_TMPDIR
+  { cat "$N/f8-2x3.npy.gz"; printf 'junk'; } > "$T/junk.gz"
+  run mat2txt "$T/junk.gz"
+  expect_status 1
+  [[ "$output" == *"mat2txt: $T/junk.gz: Array 2 of the stream: The gzip data is followed by bytes that are not gzip data."* ]]
+  # a lone 0x1f after a member is not the start of one either
+  { cat "$N/f8-2x3.npy.gz"; printf '\037'; } > "$T/one.gz"
+  run mat2txt "$T/one.gz"
+  expect_status 1
+  [[ "$output" == *"mat2txt: $T/one.gz: Array 2 of the stream: The gzip data is followed by bytes that are not gzip data."* ]]
+}
+
+@test "npy: a gzip stream whose CRC or length disagrees is corrupt, with zlib's reason" {
+  local T=$BATS_TEST_TMPDIR size
+  cp "$N/f8-2x3.npy.gz" "$T/crc.gz"
+  size=$(wc -c < "$T/crc.gz")
+  # flip the first byte of the CRC-32 in the 8-byte trailer
+  printf '\377' | dd of="$T/crc.gz" bs=1 seek=$((size - 8)) conv=notrunc status=none
+  cmp -s "$T/crc.gz" "$N/f8-2x3.npy.gz" && skip "the CRC byte was already 0xff"
+  run mat2txt "$T/crc.gz"
+  expect_error 1 "mat2txt: $T/crc.gz: The gzip data is corrupt: incorrect data check."
+  # a header that is gzip's magic and then nonsense
+  printf '\037\213\377\377\377\377\377\377\377\377' > "$T/hdr.gz"
+  run mat2txt "$T/hdr.gz"
+  expect_error 1 "mat2txt: $T/hdr.gz: The gzip data is corrupt: unknown compression method."
+}
+
+@test "npy: files of zero, one and two bytes are read as plain data, whatever they hold" {
+  local T=$BATS_TEST_TMPDIR
+  : > "$T/empty.npy"
+  run mat2txt "$T/empty.npy"
+  expect_error 1 "mat2txt: $T/empty.npy: The input is empty; a .npy matrix was expected."
+  printf '\037' > "$T/one.npy"
+  run mat2txt "$T/one.npy"
+  expect_status 1
+  [[ "$output" == "mat2txt: $T/one.npy: "* ]]
+  [[ "$output" != *gzip* ]]
+  printf '\037\213' > "$T/magic.npy"
+  run mat2txt "$T/magic.npy"
+  expect_error 1 "mat2txt: $T/magic.npy: The gzip data is truncated (unexpected end of file)."
+}
+
 @test "npy: key order, quotes, spacing and Python 2 'L' suffixes are accepted" {
   for f in keys-shape-first keys-nospace keys-dquote keys-py2-long keys-trailing-comma-shape; do
     run mat2txt "$N/$f.npy"
