@@ -94,8 +94,15 @@ EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
 
 # ---------------------------------------------------------------- bench
 # Benchmarks, not tests: they print figures and never fail on a time.
-bench: all
-	$(AM_TESTS_ENVIRONMENT) $(SHELL) '$(srcdir)/tests/bench/run'
+# zlib_inflate times zlib alone on the CMU files, the floor under bvh2ang's
+# gzip figure; built only for the benchmark.
+EXTRA_PROGRAMS = tests/bench/zlib_inflate
+tests_bench_zlib_inflate_SOURCES = tests/bench/zlib_inflate.c
+CLEANFILES += tests/bench/zlib_inflate$(EXEEXT)
+
+bench: all tests/bench/zlib_inflate$(EXEEXT)
+	$(AM_TESTS_ENVIRONMENT) MOCAPIDX_ZLIB_INFLATE='$(abs_builddir)/tests/bench/zlib_inflate$(EXEEXT)' \
+	  $(SHELL) '$(srcdir)/tests/bench/run'
 
 .PHONY: bench
 
