@@ -46,8 +46,8 @@ static void usage(int status)
     exit(0);
 }
 
-/* Output rows buffered before each fwrite: 16 KiB (few pages to fault in). */
-#define SINK_BYTES ((size_t)1 << 14)
+/* Output rows buffered before each fwrite: 32 KiB (few pages to fault in). */
+#define SINK_BYTES ((size_t)1 << 15)
 
 /* The streaming writer: converts each row bvh_read_frames hands over and
  * writes it through a fixed buffer, so memory stays O(row + buffer). */

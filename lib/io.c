@@ -9,13 +9,14 @@
 #include <unistd.h>
 #include "io.h"
 
-/* The line buffer: 16 KiB.  Small buffers matter: most inputs are a few
- * hundred KiB read by a fresh process, and the first touch of each buffer
- * page is a page fault, which on a virtual machine costs more (about 15
- * microseconds measured here) than a read() system call per 16 KiB does;
- * bulk reads (input_read) bypass the buffer anyway.  The compressed bytes
- * of gzip input go through a buffer of the same size. */
-#define INPUT_CHUNK (1u << 14)
+/* The line buffer: 64 KiB.  Buffer size trades page faults against
+ * system calls: the first touch of each page costs a fault (about 15
+ * microseconds on the development VM), each read() about 1.  Measured on
+ * the CMU files, 16 KiB saved 12 faults per file but lost more in read()
+ * calls on large files than it gained on small ones; bulk reads
+ * (input_read) bypass the buffer anyway.  The compressed bytes of gzip
+ * input go through 16 KiB, which inflate to about three times that. */
+#define INPUT_CHUNK (1u << 16)
 #define ZBUF_SIZE (1u << 14)
 
 enum { MODE_UNKNOWN, MODE_PLAIN, MODE_GZIP, MODE_MEMORY };
