@@ -180,6 +180,79 @@ B.Yrotation" ]
     [ ! -e "$T/junk.npy" ]
 }
 
+# A BVH file of 40000 frames of small.bvh's skeleton (15 channels), with
+# pseudo-random numbers (awk's srand(1): the same file every run), and
+# its gzip form: many times the read buffers (64 KiB of text, 16 KiB of
+# compressed bytes), so lines and members are cut at every place.
+make_big() {
+    local T=$BATS_TEST_TMPDIR
+    {
+        sed -n '1,/^MOTION/p' "$B/small.bvh"
+        echo "Frames: 40000"
+        echo "Frame Time: 0.008333"
+        awk 'BEGIN { srand(1); for (i = 0; i < 40000; i++) { s = "";
+                 for (j = 0; j < 15; j++) s = s sprintf(" %.4f", (rand() - 0.5) * 360); print substr(s, 2) } }'
+    } > "$T/big.bvh"
+    gzip -1 -c "$T/big.bvh" > "$T/big.bvh.gz"
+    [ "$(wc -c < "$T/big.bvh.gz")" -gt 65536 ]
+}
+
+@test "bvh2ang: large gzip input gives the bytes of the plain file, from a file and a pipe" {
+    local T=$BATS_TEST_TMPDIR
+    make_big
+    bvh2ang -o "$T/plain.npy" "$T/big.bvh"
+    bvh2ang -o "$T/gz.npy" "$T/big.bvh.gz"
+    cmp "$T/plain.npy" "$T/gz.npy"
+    bvh2ang < "$T/big.bvh.gz" > "$T/pipe.npy"
+    cmp "$T/plain.npy" "$T/pipe.npy"
+    # the values are the file's: its last frame, through awk
+    [ "$(mat2txt -p 10 "$T/gz.npy" | tail -n 1)" = "$(awk_rotations "$T/big.bvh" | tail -n 1)" ]
+    # members back to back, the second starting inside a frame line
+    local half=$(( $(wc -c < "$T/big.bvh") / 2 ))
+    { head -c "$half" "$T/big.bvh" | gzip -1 -c; tail -c +$((half + 1)) "$T/big.bvh" | gzip -1 -c; } > "$T/two.bvh.gz"
+    bvh2ang "$T/two.bvh.gz" | cmp - "$T/plain.npy"
+}
+
+@test "bvh2ang: large gzip input cut short, corrupt, or followed by junk is an error at its line" {
+    local T=$BATS_TEST_TMPDIR size
+    make_big
+    size=$(wc -c < "$T/big.bvh.gz")
+    head -c $((size / 2)) "$T/big.bvh.gz" > "$T/cut.bvh.gz"
+    run bvh2ang -o "$T/cut.npy" "$T/cut.bvh.gz"
+    expect_status 1
+    [[ "$output" =~ ^"bvh2ang: $T/cut.bvh.gz:"[0-9]+": The gzip data is truncated (unexpected end of file)."$ ]]
+    [ ! -e "$T/cut.npy" ]
+    # a CRC-32 in the trailer that disagrees: found after the last frame
+    cp "$T/big.bvh.gz" "$T/bad.bvh.gz"
+    printf '\377\377\377\377' | dd of="$T/bad.bvh.gz" bs=1 seek=$((size - 8)) conv=notrunc status=none
+    run bvh2ang_err "$T/bad.bvh.gz"
+    expect_status 1
+    [[ "$output" =~ ^"bvh2ang: $T/bad.bvh.gz:"[0-9]+": The gzip data is corrupt: incorrect data check."$ ]]
+    { cat "$T/big.bvh.gz"; printf 'junk'; } > "$T/junk.bvh.gz"
+    run bvh2ang_err "$T/junk.bvh.gz"
+    expect_status 1
+    [[ "$output" =~ ^"bvh2ang: $T/junk.bvh.gz:"[0-9]+": The gzip data is followed by bytes that are not gzip data."$ ]]
+    # the same messages through a pipe
+    run sh -c "bvh2ang < '$T/cut.bvh.gz' > /dev/null"
+    expect_status 1
+    [[ "$output" == *": The gzip data is truncated (unexpected end of file)." ]]
+}
+
+@test "bvh2ang: reading only the header of large gzip input does not wait for the rest of a slow pipe" {
+    local T=$BATS_TEST_TMPDIR
+    make_big
+    mkfifo "$T/fifo"
+    # the writer sends the file, then holds the pipe open for 60 s
+    { cat "$T/big.bvh.gz"; sleep 60; } > "$T/fifo" 2>/dev/null &
+    local writer=$!
+    run timeout 30 bvh2ang --channels "$T/fifo"
+    pkill -P "$writer" 2>/dev/null || true
+    kill "$writer" 2>/dev/null || true
+    expect_status 0
+    [ "${lines[0]}" = "$(bvh2ang --channels "$B/small.bvh" | head -n 1)" ]
+    [ "${#lines[@]}" -eq 9 ]
+}
+
 @test "bvh2ang: errors on standard input are reported as (standard input)" {
     run sh -c "bvh2ang < '$B/err-few.bvh' > /dev/null"
     expect_error 1 "bvh2ang: (standard input):29: Frame 2 has 14 numbers, expected 15."

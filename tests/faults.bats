@@ -38,6 +38,21 @@ with_read_error() {
     expect_error 1 "Read error: Input/output error."
 }
 
+@test "faults: a read error in the middle of large gzip input is an error at its line" {
+    local i
+    {
+        sed -n '1,/^MOTION/p' "$DATA/bvh/small.bvh"
+        echo "Frames: 40000"
+        echo "Frame Time: 0.008333"
+        awk 'BEGIN { srand(2); for (i = 0; i < 40000; i++) { s = "";
+                 for (j = 0; j < 15; j++) s = s sprintf(" %.4f", (rand() - 0.5) * 360); print substr(s, 2) } }'
+    } | gzip -1 > "$T/big.bvh.gz"
+    with_read_error 200000 bvh2ang -o "$T/big.npy" "$T/big.bvh.gz"
+    expect_status 1
+    [[ "$output" =~ ^"bvh2ang: $T/big.bvh.gz:"[0-9]+": Read error: Input/output error."$ ]]
+    [ ! -e "$T/big.npy" ]
+}
+
 @test "faults: a read error in the middle of a BVH file names the line" {
     make_inputs
     local size
