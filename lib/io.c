@@ -71,12 +71,10 @@ static ssize_t read_fd(int fd, void *dst, size_t n)
     }
 }
 
-/* Report a failed read() (errno still set) and remember it. */
-static int read_error(struct input *in, struct diag *d)
+/* Report a failed read() (errno still set). */
+static int read_error(struct diag *d)
 {
-    int e = errno;
-    in->error = 1;
-    return diag_set(d, 0, "Read error: %s.", strerror(e));
+    return diag_set(d, 0, "Read error: %s.", strerror(errno));
 }
 
 /* The first read of a descriptor: its first two bytes say gzip (1f 8b, as
@@ -87,7 +85,7 @@ static int detect(struct input *in, struct diag *d)
     while (in->npeek < 2 && !in->fd_eof) {
         ssize_t r = read_fd(in->fd, in->peek + in->npeek, 2 - in->npeek);
         if (r < 0)
-            return read_error(in, d);
+            return read_error(d);
         if (r == 0)
             in->fd_eof = 1;
         in->npeek += (size_t)r;
@@ -101,7 +99,6 @@ static int detect(struct input *in, struct diag *d)
     if (!in->z || !in->zbuf || inflateInit2(in->z, 15 + 16) != Z_OK) {
         free(in->z);
         in->z = NULL;
-        in->error = 1;
         return diag_set(d, 0, "Out of memory for the gzip inflater.");
     }
     memcpy(in->zbuf, in->peek, 2);
@@ -126,7 +123,7 @@ static ssize_t plain_read(struct input *in, unsigned char *dst, size_t n, struct
     while (total < n && !in->fd_eof) {
         ssize_t r = read_fd(in->fd, dst + total, n - total);
         if (r < 0)
-            return read_error(in, d);
+            return read_error(d);
         if (r == 0)
             in->fd_eof = 1;
         total += (size_t)r;
@@ -145,7 +142,7 @@ static ssize_t refill_compressed(struct input *in, struct diag *d)
     z->next_in = in->zbuf;
     ssize_t r = read_fd(in->fd, in->zbuf + z->avail_in, ZBUF_SIZE - z->avail_in);
     if (r < 0)
-        return read_error(in, d);
+        return read_error(d);
     if (r == 0)
         in->fd_eof = 1;
     z->avail_in += (uInt)r;
@@ -175,10 +172,8 @@ static ssize_t gzip_read(struct input *in, unsigned char *dst, size_t n, struct 
                 in->eof = 1;
                 break;
             }
-            if (z->avail_in < 2 || z->next_in[0] != 0x1f || z->next_in[1] != 0x8b) {
-                in->error = 1;
+            if (z->avail_in < 2 || z->next_in[0] != 0x1f || z->next_in[1] != 0x8b)
                 return diag_set(d, 0, "The gzip data is followed by bytes that are not gzip data.");
-            }
             inflateReset(z);
             in->member_done = 0;
         }
@@ -192,13 +187,10 @@ static ssize_t gzip_read(struct input *in, unsigned char *dst, size_t n, struct 
             continue;
         }
         if (ret == Z_OK || ret == Z_BUF_ERROR) {
-            if (z->avail_in == 0 && in->fd_eof && z->avail_out > 0) {
-                in->error = 1;
+            if (z->avail_in == 0 && in->fd_eof && z->avail_out > 0)
                 return diag_set(d, 0, "The gzip data is truncated (unexpected end of file).");
-            }
             continue;
         }
-        in->error = 1;
         if (ret == Z_MEM_ERROR)
             return diag_set(d, 0, "Out of memory for the gzip inflater.");
         return diag_set(d, 0, "The gzip data is corrupt: %s.",

@@ -36,7 +36,6 @@ struct input {
     size_t buf_start, buf_end, buf_cap;
     int eof;                    /* no more bytes after the buffer */
     long line;                  /* lines returned so far by input_getline */
-    int error;                  /* a read error was reported */
 };
 
 /* Open path for reading ("-" or NULL: standard input).  A file that does
