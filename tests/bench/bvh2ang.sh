@@ -90,30 +90,36 @@ bigm_bytes=$(wc -c < "$tmp/big.txt")
 
 now() { date +%s.%N; }
 
-# One run of "$1 FILE" for each of the files $2 (a pattern): prints the
-# wall seconds and the CPU seconds (user + system) of the processes.  The
-# output goes to /dev/null or, with $3 set, to a new file per input in the
-# empty directory $3 (made afresh before the clock starts).
-run_once() {
-    if [ -n "${3:-}" ]; then rm -rf "$3"; mkdir "$3"; fi
+# Run "$@": prints its wall seconds and the CPU seconds (user + system)
+# of the processes it started.  Its own output must be redirected.
+timed() {
     t0=$(now)
-    cpu=$( (for f in $2; do
-                if [ -n "${3:-}" ]; then $1 "$f" > "$3/${f##*/}.npy"; else $1 "$f" > /dev/null; fi
-            done; times) | awk '
+    cpu=$( ("$@"; times) | awk '
         END { split($1, u, /[ms]/); split($2, s, /[ms]/); print u[1] * 60 + u[2] + s[1] * 60 + s[2] }')
     t1=$(now)
     awk -v a="$t0" -v b="$t1" -v c="$cpu" 'BEGIN { print b - a, c }'
+}
+
+# "$1 FILE" for each of the files $2 (a pattern), the output to /dev/null
+# or, with $3 set, to a new file per input in the directory $3.
+each_file() {
+    for f in $2; do
+        if [ -n "${3:-}" ]; then $1 "$f" > "$3/${f##*/}.npy"; else $1 "$f" > /dev/null; fi
+    done
+}
+
+# One timed run of each_file; the directory $3, if any, is made afresh
+# (empty) before the clock starts.
+run_once() {
+    if [ -n "${3:-}" ]; then rm -rf "$3"; mkdir "$3"; fi
+    timed each_file "$@"
 }
 
 # zlib alone inflating every .bvh.gz file in one process (built by make
 # bench; "-1 -1" without it): wall and CPU seconds.
 zlib_once() {
     if [ ! -x "${MOCAPIDX_ZLIB_INFLATE:-}" ]; then echo "-1 -1"; return; fi
-    t0=$(now)
-    cpu=$( ("$MOCAPIDX_ZLIB_INFLATE" "$cmu"/*.bvh.gz > /dev/null; times) | awk '
-        END { split($1, u, /[ms]/); split($2, s, /[ms]/); print u[1] * 60 + u[2] + s[1] * 60 + s[2] }')
-    t1=$(now)
-    awk -v a="$t0" -v b="$t1" -v c="$cpu" 'BEGIN { print b - a, c }'
+    timed sh -c '"$0" "$@" > /dev/null' "$MOCAPIDX_ZLIB_INFLATE" "$cmu"/*.bvh.gz
 }
 
 # numpy.loadtxt once over each file set (the MOTION sections plain and
