@@ -73,15 +73,18 @@ npy_header() {
                  print "End Site"; print "{"; print "OFFSET 0 1 0"; print "}";
                  for (i = 0; i < n; i++) print "}";
                  print "MOTION"; print "Frames: 1"; print "Frame Time: 0.01";
-                 line = ""; for (i = 0; i < 3 * n; i++) line = line " 1"; print line }' > "$T/deep.bvh"
-    run bash -c 'ulimit -v "$0" && exec timeout 60 bvh2ang --channels "$1"' "$MEM_KB" "$T/deep.bvh"
+                 for (i = 0; i < 3 * n; i++) printf " 1"; print "" }' > "$T/deep.bvh"
+    # The 300,000 channel names go to a file: bats' run would split them
+    # into an array, which takes seconds.
+    run bash -c 'ulimit -v "$0" && exec timeout 60 bvh2ang --channels "$1" > "$2"' "$MEM_KB" "$T/deep.bvh" "$T/deep.txt"
     expect_status 0
-    [ "$(printf '%s\n' "$output" | wc -l)" -eq 300000 ]
-    [ "${lines[299999]}" = "j99999.Xrotation" ]
+    [ "$(wc -l < "$T/deep.txt")" -eq 300000 ]
+    [ "$(tail -n 1 "$T/deep.txt")" = "j99999.Xrotation" ]
 }
 
 @test "limits: unbalanced nesting 100,000 deep is an error with its line, not a crash" {
-    { echo HIERARCHY; echo "ROOT a"; for ((i = 0; i < 100000; i++)); do echo "{"; done; } > "$T/open.bvh"
+    # yes | head, not a shell loop: under bats' traps 100,000 echos take a minute.
+    { echo HIERARCHY; echo "ROOT a"; yes '{' | head -n 100000; } > "$T/open.bvh"
     bounded bvh2ang "$T/open.bvh"
     expect_error 1 "bvh2ang: $T/open.bvh:"
 }
