@@ -1,27 +1,44 @@
 # examples/Makefile - build a motion index from BVH files, query it, evaluate it.
 #
-# The whole mocapidx method as make rules: every motion goes through
-# bvh2ang | somtrain | pcavec to one index vector (a pattern rule, so
-# `make -j` converts motions in parallel and only changed motions are
-# redone), idxbuild collects the vectors with their labels into one index,
-# idxquery ranks the index against motions that are not in it, and idxeval
-# measures precision and recall by leave-one-out.
+# The whole mocapidx method as make rules: every motion goes through a
+# pipeline to one index vector (a pattern rule, so `make -j` converts
+# motions in parallel and only changed motions are redone), idxbuild
+# collects the vectors with their labels into one index, idxquery ranks the
+# index against motions that are not in it, and idxeval measures precision
+# and recall by leave-one-out.
 #
 #   make -f examples/Makefile                    # the index of examples/motions
 #   make -f examples/Makefile query eval         # ranked matches, precision/recall
+#   make -f examples/Makefile PIPELINE=paper     # the same with the paper's method
 #   make -f examples/Makefile MOTIONS=~/mocap OUT=/tmp/idx   # your own BVH files
+#
+# PIPELINE chooses how a motion becomes a vector:
+#   recommended (the default)  examples/pipeline (6d rotations, no root, the
+#                              map's column means and deviations); the index
+#                              is built with the idxbuild options the script
+#                              prints with -I (the similarity it records)
+#   paper                      bvh2ang | somtrain | pcavec with the programs'
+#                              defaults: the paper's method (weaker, see
+#                              README.md); BVH2ANG_FLAGS, SOMTRAIN_FLAGS and
+#                              PCAVEC_FLAGS pass options to its stages, e.g.
+#                              SOMTRAIN_FLAGS='-x 12 -y 12' (examples/evaluate.sh
+#                              explores configurations this way)
+# Changing PIPELINE or those flags remakes the vectors of OUT.
+# IDXBUILD_FLAGS, IDXQUERY_FLAGS and IDXEVAL_FLAGS pass options to the index
+# stages with either pipeline.
 #
 # MOTIONS holds NAME.bvh.gz (or NAME.bvh) files and a labels.tsv of
 # "FILE<TAB>LABEL" lines ('#' starts a comment); QUERIES likewise.  BIN is a
 # prefix for the programs (empty: found on PATH; the top-level `make demo`
-# points it at the build directory).  The *_FLAGS variables pass options to
-# each stage, e.g. SOMTRAIN_FLAGS='-x 12 -y 12'.
+# points it at the build directory).
 
 EXAMPLES := $(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
 MOTIONS ?= $(EXAMPLES)/motions
 QUERIES ?= $(EXAMPLES)/queries
 OUT ?= out
 BIN ?=
+
+PIPELINE ?= recommended
 
 BVH2ANG_FLAGS ?=
 SOMTRAIN_FLAGS ?=
@@ -42,18 +59,40 @@ VECS := $(NAMES:%=$(OUT)/vec/%.vec)
 QVECS := $(QNAMES:%=$(OUT)/query/%.vec)
 INDEX := $(OUT)/motions.idx
 
+# One motion ($1) -> one index vector ($2), written through a temporary
+# file and renamed, so an interrupted build leaves no half-written vector.
+ifeq ($(PIPELINE),recommended)
+PIPELINE_SCRIPT = $(EXAMPLES)/pipeline
+to_vector = $(PIPELINE_SCRIPT) $(if $(BIN),-B '$(BIN)') $(1) > $(2).tmp && mv $(2).tmp $(2) || { rm -f $(2).tmp; exit 1; }
+PIPELINE_IDXBUILD_FLAGS = $(shell $(PIPELINE_SCRIPT) -I)
+PIPELINE_ID = recommended
+else ifeq ($(PIPELINE),paper)
+to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2)
+PIPELINE_IDXBUILD_FLAGS =
+PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | somtrain $(SOMTRAIN_FLAGS) | pcavec $(PCAVEC_FLAGS)
+else
+$(error examples/Makefile: PIPELINE is 'recommended' (the default) or 'paper', not '$(PIPELINE)')
+endif
+
+# $(OUT)/pipeline.id names the pipeline that made the vectors of OUT; it is
+# rewritten (and so the vectors remade) only when that changes.
+PIPELINE_STAMP := $(OUT)/pipeline.id
+ifneq ($(filter-out clean,$(or $(MAKECMDGOALS),all)),)
+ifneq ($(file < $(PIPELINE_STAMP)),$(PIPELINE_ID))
+$(shell mkdir -p '$(OUT)' && printf '%s\n' '$(PIPELINE_ID)' > '$(PIPELINE_STAMP)')
+endif
+endif
+
 all: $(INDEX)
 
-# One motion -> one index vector.  pcavec writes through a temporary file
-# and renames, so an interrupted build leaves no half-written vector.
-$(OUT)/vec/%.vec: $(MOTIONS)/%.bvh.gz | $(OUT)/vec
-	$(BIN)bvh2ang $(BVH2ANG_FLAGS) $< | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $@
-$(OUT)/vec/%.vec: $(MOTIONS)/%.bvh | $(OUT)/vec
-	$(BIN)bvh2ang $(BVH2ANG_FLAGS) $< | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $@
-$(OUT)/query/%.vec: $(QUERIES)/%.bvh.gz | $(OUT)/query
-	$(BIN)bvh2ang $(BVH2ANG_FLAGS) $< | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $@
-$(OUT)/query/%.vec: $(QUERIES)/%.bvh | $(OUT)/query
-	$(BIN)bvh2ang $(BVH2ANG_FLAGS) $< | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $@
+$(OUT)/vec/%.vec: $(MOTIONS)/%.bvh.gz $(PIPELINE_STAMP) | $(OUT)/vec
+	$(call to_vector,$<,$@)
+$(OUT)/vec/%.vec: $(MOTIONS)/%.bvh $(PIPELINE_STAMP) | $(OUT)/vec
+	$(call to_vector,$<,$@)
+$(OUT)/query/%.vec: $(QUERIES)/%.bvh.gz $(PIPELINE_STAMP) | $(OUT)/query
+	$(call to_vector,$<,$@)
+$(OUT)/query/%.vec: $(QUERIES)/%.bvh $(PIPELINE_STAMP) | $(OUT)/query
+	$(call to_vector,$<,$@)
 
 # The labelled list idxbuild reads: "VECFILE<TAB>LABEL" for every motion of
 # labels.tsv (a motion without a label line is an error, not a guess).
@@ -69,7 +108,7 @@ $(OUT)/list.tsv: $(MOTIONS)/labels.tsv | $(OUT)
 	        exit bad }' $< > $@
 
 $(INDEX): $(VECS) $(OUT)/list.tsv
-	$(BIN)idxbuild $(IDXBUILD_FLAGS) -o $@ -f $(OUT)/list.tsv
+	$(BIN)idxbuild $(PIPELINE_IDXBUILD_FLAGS) $(IDXBUILD_FLAGS) -o $@ -f $(OUT)/list.tsv
 
 # Rank the index against each query motion (not in the index).
 query: $(INDEX) $(QVECS)
@@ -101,7 +140,7 @@ clean:
 # What `make demo` at the top shows a newcomer: retrieval by example, then
 # how well the index separates its classes.
 demo: $(INDEX)
-	@echo "Indexed $(words $(NAMES)) motions into $(INDEX)."
+	@echo "Indexed $(words $(NAMES)) motions into $(INDEX) with the $(PIPELINE) pipeline (PIPELINE=paper: the paper's method)."
 	@$(MAKE) --no-print-directory -f $(lastword $(MAKEFILE_LIST)) query
 	@echo "== leave-one-out evaluation (idxeval): best-F1 epsilon per label, then mean average precision"
 	@$(BIN)idxeval $(IDXEVAL_FLAGS) $(INDEX) | \

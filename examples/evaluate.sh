@@ -6,7 +6,8 @@
 # For every configuration line of CONFIGS (default: eval-configs.tsv beside
 # this script) it builds the index of the labelled BVH directory MOTIONS
 # (default ../shared/data/cmu; it needs NAME.bvh.gz files and labels.tsv)
-# with examples/Makefile and evaluates it with idxeval (leave-one-out over
+# with examples/Makefile (PIPELINE=paper, the stages' flags from CONFIGS)
+# and evaluates it with idxeval (leave-one-out over
 # the labels with at least MINCLASS motions, default 3; the other motions
 # stay in the index as distractors).  It prints one markdown table row per
 # configuration: macro-F1 at the best epsilon, mAP, and precision/recall of
@@ -43,7 +44,7 @@ while IFS=$'\t' read -r name b2a som pca ib ie; do
     case $name in ''|'#'*) continue ;; esac
     out=$work/$name
     start=$(date +%s.%N)
-    make -s -j"$jobs" -f "$here/Makefile" MOTIONS="$motions" OUT="$out" BIN="$bin" \
+    make -s -j"$jobs" -f "$here/Makefile" PIPELINE=paper MOTIONS="$motions" OUT="$out" BIN="$bin" \
         BVH2ANG_FLAGS="$(dash "$b2a")" SOMTRAIN_FLAGS="$(dash "$som")" \
         PCAVEC_FLAGS="$(dash "$pca")" IDXBUILD_FLAGS="$(dash "$ib")" >&2
     end=$(date +%s.%N)

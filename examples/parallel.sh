@@ -7,23 +7,35 @@
 # are dealt round-robin into SHARDS shard lists (default 4); GNU parallel
 # runs one job per shard on the hosts of -S (its own syntax: ':' is this
 # machine, 'user@host' a remote one, '4/host' four jobs there; default ':').
-# Each job turns its motions into index vectors (bvh2ang | somtrain |
-# pcavec, the defaults of examples/Makefile) and builds a shard index with
-# idxbuild; the shards are then merged into INDEX with idxbuild, in shard
-# order, atomically.  Remote hosts must have mocapidx installed and see the
-# same paths (a shared file system): nothing is copied.  Any failing motion
-# fails the whole build and INDEX is left as it was.
+# Each job turns its motions into index vectors and builds a shard index
+# with idxbuild; the shards are then merged into INDEX with idxbuild, in
+# shard order, atomically.  Remote hosts must have mocapidx installed and
+# see the same paths (a shared file system): nothing is copied.  Any
+# failing motion fails the whole build and INDEX is left as it was.
 #
-# Options passed to each stage: the environment variables BVH2ANG_FLAGS,
-# SOMTRAIN_FLAGS and PCAVEC_FLAGS, as for examples/Makefile.
+# The pipeline, as for examples/Makefile: the environment variable PIPELINE
+# is "recommended" (the default: the pipeline script beside this one, its
+# shards built with the idxbuild options of `pipeline -I`) or "paper"
+# (bvh2ang | somtrain | pcavec, with the options of the environment
+# variables BVH2ANG_FLAGS, SOMTRAIN_FLAGS and PCAVEC_FLAGS).  `make install`
+# installs this script as mocapidx-parallel, beside mocapidx-pipeline.
 set -euo pipefail
+# Where the programs are: empty here (found on PATH); `make install` writes
+# the installed bindir on this line.  -B overrides it.
+bindir=
+bin=${bindir:+${bindir%/}/}
+if [ -n "$bindir" ]; then
+    pipeline=${bindir%/}/mocapidx-pipeline
+else
+    pipeline=$(cd "$(dirname "$0")" && pwd)/pipeline
+fi
 
 usage() {
     echo "Usage: $0 [-S HOSTS] [-j SHARDS] [-B BINDIR] -o INDEX LIST" >&2
     exit 2
 }
 
-hosts=: shards=4 out= bin=
+hosts=: shards=4 out=
 while getopts 'S:j:o:B:h' opt; do
     case $opt in
     S) hosts=$OPTARG ;;
@@ -37,6 +49,13 @@ shift $((OPTIND - 1))
 [ $# -eq 1 ] && [ -n "$out" ] || usage
 list=$1
 [[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "$0: -j takes a positive whole number, not '$shards'." >&2; exit 2; }
+case ${PIPELINE:=recommended} in
+recommended) vector="$(printf '%q ' "$pipeline" ${bin:+-B "$bin"})\"\$file\" > \"\$dir/\$name.vec\""
+             shard_opts=$("$pipeline" -I) ;;
+paper) vector="${bin}bvh2ang ${BVH2ANG_FLAGS:-} \"\$file\" | ${bin}somtrain ${SOMTRAIN_FLAGS:-} | ${bin}pcavec ${PCAVEC_FLAGS:-} -o \"\$dir/\$name.vec\""
+       shard_opts= ;;
+*) echo "$0: PIPELINE is 'recommended' (the default) or 'paper', not '$PIPELINE'." >&2; exit 2 ;;
+esac
 [ -r "$list" ] || { echo "$0: $list: cannot read the list." >&2; exit 1; }
 command -v parallel >/dev/null || { echo "$0: GNU parallel is not installed (Debian package parallel)." >&2; exit 1; }
 
@@ -60,10 +79,10 @@ dir=\${shard%.list}.vec
 mkdir -p "\$dir"
 while IFS=\$'\\t' read -r file label; do
     name=\$(basename "\$file"); name=\${name%.gz}; name=\${name%.bvh}
-    ${bin}bvh2ang ${BVH2ANG_FLAGS:-} "\$file" | ${bin}somtrain ${SOMTRAIN_FLAGS:-} | ${bin}pcavec ${PCAVEC_FLAGS:-} -o "\$dir/\$name.vec"
+    $vector
     printf '%s\\t%s\\n' "\$dir/\$name.vec" "\$label"
 done < "\$shard" > "\${shard%.list}.vecs"
-${bin}idxbuild -o "\${shard%.list}.idx" -f "\${shard%.list}.vecs"
+${bin}idxbuild $shard_opts -o "\${shard%.list}.idx" -f "\${shard%.list}.vecs"
 EOF
 
 ls "$work"/shard*.list | parallel --will-cite --halt now,fail=1 -S "$hosts" bash "$work/job.sh" {}

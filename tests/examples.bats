@@ -1,7 +1,8 @@
 #!/usr/bin/env bats
 # examples.bats - the Makefile-driven index build of examples/ (what
-# `make demo` runs), its determinism under make -j, the GNU parallel
-# scale-out script, the evaluation script and the gnuplot figure.
+# `make demo` runs) with the recommended pipeline (examples/pipeline) and
+# the paper's (PIPELINE=paper), its determinism under make -j, the GNU
+# parallel scale-out script, the evaluation script and the gnuplot figure.
 load common
 
 setup() {
@@ -24,6 +25,84 @@ build_examples() {
     [ "$(printf '%s\n' "$output" | wc -l)" -eq 18 ]
     [ "$(printf '%s\n' "$output" | cut -f2 | sort | uniq -c | awk '{print $1 $2}' | tr '\n' ' ')" = "6dance 6run 6walk " ]
     [[ "$output" == *$'09_01\trun'* ]]
+}
+
+# Four of the bundled motions (two runs, two walks) with their labels, in $T/m.
+few_motions() {
+    mkdir -p "$T/m"
+    cp "$EX"/motions/09_0[12].bvh.gz "$EX"/motions/07_0[12].bvh.gz "$T/m/"
+    awk -F'\t' '/^#/ || $1 ~ /^(09_0[12]|07_0[12])/' "$EX/motions/labels.tsv" > "$T/m/labels.tsv"
+}
+
+@test "examples: pipeline -I prints the idxbuild options on one line; misuse exits 2" {
+    run "$EX/pipeline" -I
+    expect_status 0
+    [ "${#lines[@]}" -eq 1 ]
+    [[ "$output" == -* ]]
+    # idxbuild accepts them.
+    printf '1 0 0\n' | txt2mat -o "$T/a.npy"
+    printf '0 1 0\n' | txt2mat -o "$T/b.npy"
+    # shellcheck disable=SC2086
+    idxbuild $output -o "$T/db.idx" -l x "$T/a.npy" -l y "$T/b.npy"
+    run "$EX/pipeline" -I "$EX/motions/09_01.bvh.gz"
+    expect_status 2 "Usage:"
+    run "$EX/pipeline"
+    expect_status 2 "Usage:"
+    run "$EX/pipeline" -h
+    expect_status 0 "pipeline - the recommended"
+    [[ "$output" == *"-I prints"* ]]
+}
+
+@test "examples: the default pipeline is examples/pipeline, indexed with the options of pipeline -I" {
+    not_under_valgrind
+    few_motions
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" all
+    expect_status 0
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/09_01.vec"
+    cmp "$T/09_01.vec" "$T/out/vec/09_01.vec"
+    # The similarity of -I's "-s SIM" is the one the index records.
+    sim=$("$EX/pipeline" -I | sed -n 's/.*-s \([a-z0-9]*\).*/\1/p')
+    [ -n "$sim" ]
+    run idxbuild --info "$T/out/motions.idx"
+    [[ "$output" == *$'sim\t'"$sim"* ]]
+    [ -z "$(find "$T/out" -name '*.tmp')" ]
+}
+
+@test "examples: PIPELINE=paper is bvh2ang | somtrain | pcavec; switching PIPELINE remakes the vectors" {
+    not_under_valgrind
+    few_motions
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper all
+    expect_status 0
+    bvh2ang "$T/m/09_01.bvh.gz" | somtrain | pcavec > "$T/paper.vec"
+    cmp "$T/paper.vec" "$T/out/vec/09_01.vec"
+    run idxbuild --info "$T/out/motions.idx"
+    [[ "$output" != *$'sim\tzcos'* ]]
+    # The stage flags apply to the paper pipeline, and changing them remakes.
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' all
+    expect_status 0
+    bvh2ang "$T/m/09_01.bvh.gz" | somtrain -x 4 -y 4 | pcavec > "$T/paper4.vec"
+    cmp "$T/paper4.vec" "$T/out/vec/09_01.vec"
+    # Back to the default in the same OUT: the recommended vectors, not stale ones.
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" all
+    expect_status 0
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/rec.vec"
+    cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
+}
+
+@test "examples: an unknown PIPELINE is an error naming the choices" {
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" PIPELINE=fast all
+    [ "$status" -ne 0 ]
+    [[ "$output" == *"PIPELINE is 'recommended' (the default) or 'paper', not 'fast'"* ]]
+    [ ! -e "$T/out" ]
+}
+
+@test "examples: the demo uses the recommended pipeline; its dance query finds dances" {
+    not_under_valgrind
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" demo
+    expect_status 0 "Indexed 18 motions into $T/out/motions.idx with the recommended pipeline"
+    # The five best matches of the held-out dance (05_10) are dances.
+    dance=$(printf '%s\n' "$output" | sed -n '/^== query 05_10 (dance)/,/^==/p' | awk -F'\t' '$2 ~ /^[1-5]$/ { print $4 }' | sort | uniq -c | awk '{ print $1 $2 }')
+    [ "$dance" = 5dance ] || { echo "top 5 of the dance query: $dance"; return 1; }
 }
 
 @test "examples: make -j2 and make -j1 build byte-identical indexes" {
@@ -62,6 +141,11 @@ build_examples() {
     [ "$status" -ne 0 ]
     [[ "$output" == *"bvh2ang: $T/m/broken.bvh.gz:"* ]]
     [ ! -e "$T/out/vec/broken.vec" ]
+    [ ! -e "$T/out/vec/broken.vec.tmp" ]
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/paper" MOTIONS="$T/m" PIPELINE=paper all
+    [ "$status" -ne 0 ]
+    [[ "$output" == *"bvh2ang: $T/m/broken.bvh.gz:"* ]]
+    [ ! -e "$T/paper/vec/broken.vec" ]
 }
 
 @test "examples: parallel.sh over local job slots gives the same entries as the Makefile" {
@@ -83,6 +167,20 @@ build_examples() {
     [ -z "$(find "$T" -maxdepth 1 -name '.par.idx.shards.*')" ]
 }
 
+@test "examples: parallel.sh with PIPELINE=paper gives the paper pipeline's vectors" {
+    not_under_valgrind
+    command -v parallel >/dev/null || skip "GNU parallel not installed"
+    few_motions
+    make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' all
+    awk -F'\t' -v d="$T/m" '!/^#/ && NF { print d "/" $1 "\t" $2 }' "$T/m/labels.tsv" > "$T/list.tsv"
+    PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' run "$EX/parallel.sh" -S : -j 2 -B "$MOCAPIDX_BUILDDIR" -o "$T/par.idx" "$T/list.tsv"
+    expect_status 0
+    diff <(idxbuild --list "$T/par.idx" | sort) <(idxbuild --list "$T/out/motions.idx" | sort)
+    diff <(idxbuild --info "$T/par.idx") <(idxbuild --info "$T/out/motions.idx")
+    run idxquery -k 1 "$T/par.idx" "$T/out/vec/09_02.vec"
+    [[ "$output" == *$'\t1\t09_02\t'* ]]
+}
+
 @test "examples: parallel.sh fails as a whole when one motion fails, index untouched" {
     not_under_valgrind
     command -v parallel >/dev/null || skip "GNU parallel not installed"
@@ -99,6 +197,8 @@ build_examples() {
     expect_status 2 "Usage:"
     run "$EX/parallel.sh" -j 0 -o x list
     expect_status 2 "-j takes a positive whole number"
+    PIPELINE=fast run "$EX/parallel.sh" -o x list
+    expect_status 2 "PIPELINE is 'recommended' (the default) or 'paper', not 'fast'"
 }
 
 @test "examples: the precision/recall figure is a PNG (gnuplot)" {
