@@ -153,6 +153,26 @@ eval: all
 
 .PHONY: demo eval
 
+# ---------------------------------------------------------------- scripts
+# make install also installs the example scripts meant to be run, as
+# mocapidx-NAME in bindir (examples/pipeline -> mocapidx-pipeline,
+# examples/parallel.sh -> mocapidx-parallel), with their "bindir=" line set
+# to the installed bindir so that they run the installed programs whatever
+# PATH holds.  Another script: one more word here (with a "bindir=" line).
+EXAMPLE_COMMANDS = examples/pipeline examples/parallel.sh
+install-exec-local:
+	$(MKDIR_P) '$(DESTDIR)$(bindir)'
+	@for f in $(EXAMPLE_COMMANDS); do \
+	  n=mocapidx-$$(basename "$$f" .sh); t='$(DESTDIR)$(bindir)/'".$$n.tmp"; \
+	  grep -q '^bindir=$$' '$(srcdir)/'"$$f" || { echo "$$f: no 'bindir=' line to set" >&2; exit 1; }; \
+	  echo " $$f -> $(DESTDIR)$(bindir)/$$n (bindir=$(bindir))"; \
+	  sed "s|^bindir=\$$|bindir='$(bindir)'|" '$(srcdir)/'"$$f" > "$$t" && \
+	  $(INSTALL_SCRIPT) "$$t" '$(DESTDIR)$(bindir)/'"$$n" && rm -f "$$t" || { rm -f "$$t"; exit 1; }; \
+	done
+uninstall-local:
+	@for f in $(EXAMPLE_COMMANDS); do \
+	  rm -f '$(DESTDIR)$(bindir)/'"mocapidx-$$(basename "$$f" .sh)"; done
+
 # ---------------------------------------------------------------- fuzzing
 # make fuzz [FUZZ_SECONDS=N]: build the libFuzzer harnesses with clang,
 # ASan and UBSan, and run each for N seconds, seeded from the test

@@ -219,3 +219,64 @@ few_motions() {
     expect_status 0 "| configuration | macro-F1 | mAP |"
     [ "$(printf '%s\n' "$output" | grep -c '^| [ab] | 0\.[0-9]')" -eq 2 ] || [ "$(printf '%s\n' "$output" | grep -c '^| [ab] | 1\.000')" -ge 1 ]
 }
+
+# make in the build directory, without the variables of the make check
+# that runs this file.
+build_make() {
+    env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s -C "$MOCAPIDX_BUILDDIR" "$@"
+}
+
+@test "install: make install puts mocapidx-pipeline and mocapidx-parallel in bindir, running the installed programs" {
+    not_under_valgrind
+    build_make install prefix="$T/inst" > "$T/install.log"
+    [ -x "$T/inst/bin/mocapidx-pipeline" ] && [ -x "$T/inst/bin/mocapidx-parallel" ]
+    few_motions
+    # With no mocapidx directory on PATH it runs the installed programs.
+    PATH=/usr/bin:/bin "$T/inst/bin/mocapidx-pipeline" "$T/m/09_01.bvh.gz" > "$T/09_01.vec"
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" | cmp - "$T/09_01.vec"
+    # The README's recommended pipeline, from the prefix alone.
+    run env PATH="$T/inst/bin:/usr/bin:/bin" bash -c '
+        set -e
+        cd "$1"
+        for f in *.bvh.gz; do mocapidx-pipeline "$f" > "${f%.bvh.gz}.vec"; done
+        idxbuild $(mocapidx-pipeline -I) -o db.idx -l run 09_0[12].vec -l walk 07_0[12].vec
+        mocapidx-pipeline 09_02.bvh.gz | idxquery -k 1 db.idx
+        idxbuild --info db.idx' _ "$T/m"
+    expect_status 0
+    [[ "$output" == *$'\t1\t09_02\trun\t'* ]]
+    [[ "$output" == *$'sim\t'"$("$EX/pipeline" -I | sed -n 's/.*-s \([a-z0-9]*\).*/\1/p')"* ]]
+    if command -v parallel >/dev/null; then
+        awk -F'\t' -v d="$T/m" '!/^#/ && NF { print d "/" $1 "\t" $2 }' "$T/m/labels.tsv" > "$T/list.tsv"
+        PATH="$T/inst/bin:/usr/bin:/bin" mocapidx-parallel -S : -j 2 -o "$T/par.idx" "$T/list.tsv"
+        run idxquery -k 1 "$T/par.idx" "$T/m/09_01.vec"
+        [[ "$output" == *$'\t1\t09_01\t'* ]]
+    fi
+    # make uninstall takes the scripts away with the programs.
+    build_make uninstall prefix="$T/inst" > "$T/uninstall.log"
+    [ -z "$(find "$T/inst" ! -type d)" ]
+}
+
+@test "install: make install DESTDIR=... stages the scripts, set to run from the final bindir" {
+    not_under_valgrind
+    build_make install DESTDIR="$T/stage" > "$T/install.log"
+    script=$(find "$T/stage" -name mocapidx-pipeline)
+    [ -n "$script" ] && [ -x "$script" ]
+    dir=$(dirname "$script")
+    [ -x "$dir/bvh2ang" ] && [ -x "$dir/mocapidx-parallel" ]
+    grep -qx "bindir='${dir#"$T/stage"}'" "$script"
+    grep -qx "bindir='${dir#"$T/stage"}'" "$dir/mocapidx-parallel"
+    build_make uninstall DESTDIR="$T/stage" > "$T/uninstall.log"
+    [ -z "$(find "$T/stage" ! -type d)" ]
+}
+
+# CI builds and tests in the source tree of a fresh clone (the README's
+# quick start); whatever that leaves must be ignored by git.
+@test "clean tree: an in-tree build and test run leave no untracked file" {
+    [ "$MOCAPIDX_SRCDIR" -ef "$MOCAPIDX_BUILDDIR" ] || skip "not built in the source tree"
+    command -v git >/dev/null || skip "git not installed"
+    git -C "$MOCAPIDX_SRCDIR" rev-parse --is-inside-work-tree >/dev/null 2>&1 || skip "not a git checkout"
+    run git -C "$MOCAPIDX_SRCDIR" status --porcelain --untracked-files=all
+    expect_status 0
+    untracked=$(printf '%s\n' "$output" | grep '^??' || true)
+    [ -z "$untracked" ] || { echo "untracked after the build (add them to .gitignore):"; echo "$untracked"; return 1; }
+}
