@@ -66,9 +66,11 @@ PIPELINE_SCRIPT = $(EXAMPLES)/pipeline
 to_vector = $(PIPELINE_SCRIPT) $(if $(BIN),-B '$(BIN)') $(1) > $(2).tmp && mv $(2).tmp $(2) || { rm -f $(2).tmp; exit 1; }
 PIPELINE_IDXBUILD_FLAGS = $(shell $(PIPELINE_SCRIPT) -I)
 PIPELINE_ID = recommended
+PIPELINE_NOTE = the recommended pipeline (make demo PIPELINE=paper: the paper's method)
 else ifeq ($(PIPELINE),paper)
 to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2)
 PIPELINE_IDXBUILD_FLAGS =
+PIPELINE_NOTE = the paper's method (PIPELINE=paper)
 PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | somtrain $(SOMTRAIN_FLAGS) | pcavec $(PCAVEC_FLAGS)
 else
 $(error examples/Makefile: PIPELINE is 'recommended' (the default) or 'paper', not '$(PIPELINE)')
@@ -140,7 +142,7 @@ clean:
 # What `make demo` at the top shows a newcomer: retrieval by example, then
 # how well the index separates its classes.
 demo: $(INDEX)
-	@echo "Indexed $(words $(NAMES)) motions into $(INDEX) with the $(PIPELINE) pipeline (PIPELINE=paper: the paper's method)."
+	@echo "Indexed $(words $(NAMES)) motions into $(INDEX) with $(PIPELINE_NOTE)."
 	@$(MAKE) --no-print-directory -f $(lastword $(MAKEFILE_LIST)) query
 	@echo "== leave-one-out evaluation (idxeval): best-F1 epsilon per label, then mean average precision"
 	@$(BIN)idxeval $(IDXEVAL_FLAGS) $(INDEX) | \

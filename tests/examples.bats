@@ -269,6 +269,18 @@ build_make() {
     [ -z "$(find "$T/stage" ! -type d)" ]
 }
 
+@test "demo: make demo PIPELINE=paper shows the paper's method, make demo the recommended one" {
+    not_under_valgrind
+    run build_make demo PIPELINE=paper
+    expect_status 0
+    [[ "$output" == *"motions.idx with the paper's method (PIPELINE=paper)."* ]]
+    [ "$(head -n 1 "$MOCAPIDX_BUILDDIR/examples-out/pipeline.id")" = "paper bvh2ang  | somtrain  | pcavec " ]
+    run build_make demo
+    expect_status 0
+    [[ "$output" == *"motions.idx with the recommended pipeline"* ]]
+    [ "$(cat "$MOCAPIDX_BUILDDIR/examples-out/pipeline.id")" = recommended ]
+}
+
 # CI builds and tests in the source tree of a fresh clone (the README's
 # quick start); whatever that leaves must be ignored by git.
 @test "clean tree: an in-tree build and test run leave no untracked file" {
