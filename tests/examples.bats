@@ -1,7 +1,8 @@
 #!/usr/bin/env bats
 # examples.bats - the Makefile-driven index build of examples/ (what
-# `make demo` runs), its determinism under make -j, the GNU parallel
-# scale-out script, the evaluation script and the gnuplot figure.
+# `make demo` runs) with the recommended pipeline (examples/pipeline) and
+# the paper's (PIPELINE=paper), its determinism under make -j, the GNU
+# parallel scale-out script, the evaluation script and the gnuplot figure.
 load common
 
 setup() {
@@ -24,6 +25,84 @@ build_examples() {
     [ "$(printf '%s\n' "$output" | wc -l)" -eq 18 ]
     [ "$(printf '%s\n' "$output" | cut -f2 | sort | uniq -c | awk '{print $1 $2}' | tr '\n' ' ')" = "6dance 6run 6walk " ]
     [[ "$output" == *$'09_01\trun'* ]]
+}
+
+# Four of the bundled motions (two runs, two walks) with their labels, in $T/m.
+few_motions() {
+    mkdir -p "$T/m"
+    cp "$EX"/motions/09_0[12].bvh.gz "$EX"/motions/07_0[12].bvh.gz "$T/m/"
+    awk -F'\t' '/^#/ || $1 ~ /^(09_0[12]|07_0[12])/' "$EX/motions/labels.tsv" > "$T/m/labels.tsv"
+}
+
+@test "examples: pipeline -I prints the idxbuild options on one line; misuse exits 2" {
+    run "$EX/pipeline" -I
+    expect_status 0
+    [ "${#lines[@]}" -eq 1 ]
+    [[ "$output" == -* ]]
+    # idxbuild accepts them.
+    printf '1 0 0\n' | txt2mat -o "$T/a.npy"
+    printf '0 1 0\n' | txt2mat -o "$T/b.npy"
+    # shellcheck disable=SC2086
+    idxbuild $output -o "$T/db.idx" -l x "$T/a.npy" -l y "$T/b.npy"
+    run "$EX/pipeline" -I "$EX/motions/09_01.bvh.gz"
+    expect_status 2 "Usage:"
+    run "$EX/pipeline"
+    expect_status 2 "Usage:"
+    run "$EX/pipeline" -h
+    expect_status 0 "pipeline - the recommended"
+    [[ "$output" == *"-I prints"* ]]
+}
+
+@test "examples: the default pipeline is examples/pipeline, indexed with the options of pipeline -I" {
+    not_under_valgrind
+    few_motions
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" all
+    expect_status 0
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/09_01.vec"
+    cmp "$T/09_01.vec" "$T/out/vec/09_01.vec"
+    # The similarity of -I's "-s SIM" is the one the index records.
+    sim=$("$EX/pipeline" -I | sed -n 's/.*-s \([a-z0-9]*\).*/\1/p')
+    [ -n "$sim" ]
+    run idxbuild --info "$T/out/motions.idx"
+    [[ "$output" == *$'sim\t'"$sim"* ]]
+    [ -z "$(find "$T/out" -name '*.tmp')" ]
+}
+
+@test "examples: PIPELINE=paper is bvh2ang | somtrain | pcavec; switching PIPELINE remakes the vectors" {
+    not_under_valgrind
+    few_motions
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper all
+    expect_status 0
+    bvh2ang "$T/m/09_01.bvh.gz" | somtrain | pcavec > "$T/paper.vec"
+    cmp "$T/paper.vec" "$T/out/vec/09_01.vec"
+    run idxbuild --info "$T/out/motions.idx"
+    [[ "$output" != *$'sim\tzcos'* ]]
+    # The stage flags apply to the paper pipeline, and changing them remakes.
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' all
+    expect_status 0
+    bvh2ang "$T/m/09_01.bvh.gz" | somtrain -x 4 -y 4 | pcavec > "$T/paper4.vec"
+    cmp "$T/paper4.vec" "$T/out/vec/09_01.vec"
+    # Back to the default in the same OUT: the recommended vectors, not stale ones.
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" all
+    expect_status 0
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/rec.vec"
+    cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
+}
+
+@test "examples: an unknown PIPELINE is an error naming the choices" {
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" PIPELINE=fast all
+    [ "$status" -ne 0 ]
+    [[ "$output" == *"PIPELINE is 'recommended' (the default) or 'paper', not 'fast'"* ]]
+    [ ! -e "$T/out" ]
+}
+
+@test "examples: the demo uses the recommended pipeline; its dance query finds dances" {
+    not_under_valgrind
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" demo
+    expect_status 0 "Indexed 18 motions into $T/out/motions.idx with the recommended pipeline"
+    # The five best matches of the held-out dance (05_10) are dances.
+    dance=$(printf '%s\n' "$output" | sed -n '/^== query 05_10 (dance)/,/^==/p' | awk -F'\t' '$2 ~ /^[1-5]$/ { print $4 }' | sort | uniq -c | awk '{ print $1 $2 }')
+    [ "$dance" = 5dance ] || { echo "top 5 of the dance query: $dance"; return 1; }
 }
 
 @test "examples: make -j2 and make -j1 build byte-identical indexes" {
@@ -62,6 +141,11 @@ build_examples() {
     [ "$status" -ne 0 ]
     [[ "$output" == *"bvh2ang: $T/m/broken.bvh.gz:"* ]]
     [ ! -e "$T/out/vec/broken.vec" ]
+    [ ! -e "$T/out/vec/broken.vec.tmp" ]
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/paper" MOTIONS="$T/m" PIPELINE=paper all
+    [ "$status" -ne 0 ]
+    [[ "$output" == *"bvh2ang: $T/m/broken.bvh.gz:"* ]]
+    [ ! -e "$T/paper/vec/broken.vec" ]
 }
 
 @test "examples: parallel.sh over local job slots gives the same entries as the Makefile" {
@@ -83,6 +167,20 @@ build_examples() {
     [ -z "$(find "$T" -maxdepth 1 -name '.par.idx.shards.*')" ]
 }
 
+@test "examples: parallel.sh with PIPELINE=paper gives the paper pipeline's vectors" {
+    not_under_valgrind
+    command -v parallel >/dev/null || skip "GNU parallel not installed"
+    few_motions
+    make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' all
+    awk -F'\t' -v d="$T/m" '!/^#/ && NF { print d "/" $1 "\t" $2 }' "$T/m/labels.tsv" > "$T/list.tsv"
+    PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' run "$EX/parallel.sh" -S : -j 2 -B "$MOCAPIDX_BUILDDIR" -o "$T/par.idx" "$T/list.tsv"
+    expect_status 0
+    diff <(idxbuild --list "$T/par.idx" | sort) <(idxbuild --list "$T/out/motions.idx" | sort)
+    diff <(idxbuild --info "$T/par.idx") <(idxbuild --info "$T/out/motions.idx")
+    run idxquery -k 1 "$T/par.idx" "$T/out/vec/09_02.vec"
+    [[ "$output" == *$'\t1\t09_02\t'* ]]
+}
+
 @test "examples: parallel.sh fails as a whole when one motion fails, index untouched" {
     not_under_valgrind
     command -v parallel >/dev/null || skip "GNU parallel not installed"
@@ -99,6 +197,8 @@ build_examples() {
     expect_status 2 "Usage:"
     run "$EX/parallel.sh" -j 0 -o x list
     expect_status 2 "-j takes a positive whole number"
+    PIPELINE=fast run "$EX/parallel.sh" -o x list
+    expect_status 2 "PIPELINE is 'recommended' (the default) or 'paper', not 'fast'"
 }
 
 @test "examples: the precision/recall figure is a PNG (gnuplot)" {
@@ -118,4 +218,77 @@ build_examples() {
     run "$EX/evaluate.sh" -d "$T/m" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/configs.tsv"
     expect_status 0 "| configuration | macro-F1 | mAP |"
     [ "$(printf '%s\n' "$output" | grep -c '^| [ab] | 0\.[0-9]')" -eq 2 ] || [ "$(printf '%s\n' "$output" | grep -c '^| [ab] | 1\.000')" -ge 1 ]
+}
+
+# make in the build directory, without the variables of the make check
+# that runs this file.
+build_make() {
+    env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s -C "$MOCAPIDX_BUILDDIR" "$@"
+}
+
+@test "install: make install puts mocapidx-pipeline and mocapidx-parallel in bindir, running the installed programs" {
+    not_under_valgrind
+    build_make install prefix="$T/inst" > "$T/install.log"
+    [ -x "$T/inst/bin/mocapidx-pipeline" ] && [ -x "$T/inst/bin/mocapidx-parallel" ]
+    few_motions
+    # With no mocapidx directory on PATH it runs the installed programs.
+    PATH=/usr/bin:/bin "$T/inst/bin/mocapidx-pipeline" "$T/m/09_01.bvh.gz" > "$T/09_01.vec"
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" | cmp - "$T/09_01.vec"
+    # The README's recommended pipeline, from the prefix alone.
+    run env PATH="$T/inst/bin:/usr/bin:/bin" bash -c '
+        set -e
+        cd "$1"
+        for f in *.bvh.gz; do mocapidx-pipeline "$f" > "${f%.bvh.gz}.vec"; done
+        idxbuild $(mocapidx-pipeline -I) -o db.idx -l run 09_0[12].vec -l walk 07_0[12].vec
+        mocapidx-pipeline 09_02.bvh.gz | idxquery -k 1 db.idx
+        idxbuild --info db.idx' _ "$T/m"
+    expect_status 0
+    [[ "$output" == *$'\t1\t09_02\trun\t'* ]]
+    [[ "$output" == *$'sim\t'"$("$EX/pipeline" -I | sed -n 's/.*-s \([a-z0-9]*\).*/\1/p')"* ]]
+    if command -v parallel >/dev/null; then
+        awk -F'\t' -v d="$T/m" '!/^#/ && NF { print d "/" $1 "\t" $2 }' "$T/m/labels.tsv" > "$T/list.tsv"
+        PATH="$T/inst/bin:/usr/bin:/bin" mocapidx-parallel -S : -j 2 -o "$T/par.idx" "$T/list.tsv"
+        run idxquery -k 1 "$T/par.idx" "$T/m/09_01.vec"
+        [[ "$output" == *$'\t1\t09_01\t'* ]]
+    fi
+    # make uninstall takes the scripts away with the programs.
+    build_make uninstall prefix="$T/inst" > "$T/uninstall.log"
+    [ -z "$(find "$T/inst" ! -type d)" ]
+}
+
+@test "install: make install DESTDIR=... stages the scripts, set to run from the final bindir" {
+    not_under_valgrind
+    build_make install DESTDIR="$T/stage" > "$T/install.log"
+    script=$(find "$T/stage" -name mocapidx-pipeline)
+    [ -n "$script" ] && [ -x "$script" ]
+    dir=$(dirname "$script")
+    [ -x "$dir/bvh2ang" ] && [ -x "$dir/mocapidx-parallel" ]
+    grep -qx "bindir='${dir#"$T/stage"}'" "$script"
+    grep -qx "bindir='${dir#"$T/stage"}'" "$dir/mocapidx-parallel"
+    build_make uninstall DESTDIR="$T/stage" > "$T/uninstall.log"
+    [ -z "$(find "$T/stage" ! -type d)" ]
+}
+
+@test "demo: make demo PIPELINE=paper shows the paper's method, make demo the recommended one" {
+    not_under_valgrind
+    run build_make demo PIPELINE=paper
+    expect_status 0
+    [[ "$output" == *"motions.idx with the paper's method (PIPELINE=paper)."* ]]
+    [ "$(head -n 1 "$MOCAPIDX_BUILDDIR/examples-out/pipeline.id")" = "paper bvh2ang  | somtrain  | pcavec " ]
+    run build_make demo
+    expect_status 0
+    [[ "$output" == *"motions.idx with the recommended pipeline"* ]]
+    [ "$(cat "$MOCAPIDX_BUILDDIR/examples-out/pipeline.id")" = recommended ]
+}
+
+# CI builds and tests in the source tree of a fresh clone (the README's
+# quick start); whatever that leaves must be ignored by git.
+@test "clean tree: an in-tree build and test run leave no untracked file" {
+    [ "$MOCAPIDX_SRCDIR" -ef "$MOCAPIDX_BUILDDIR" ] || skip "not built in the source tree"
+    command -v git >/dev/null || skip "git not installed"
+    git -C "$MOCAPIDX_SRCDIR" rev-parse --is-inside-work-tree >/dev/null 2>&1 || skip "not a git checkout"
+    run git -C "$MOCAPIDX_SRCDIR" status --porcelain --untracked-files=all
+    expect_status 0
+    untracked=$(printf '%s\n' "$output" | grep '^??' || true)
+    [ -z "$untracked" ] || { echo "untracked after the build (add them to .gitignore):"; echo "$untracked"; return 1; }
 }
