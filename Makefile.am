@@ -16,8 +16,10 @@ lib_libmocapidx_a_SOURCES = \
 	lib/matrix.c lib/matrix.h \
 	lib/npy.c lib/npy.h \
 	lib/text.c lib/text.h \
-	lib/bvh.c lib/bvh.h \
-	lib/som.c lib/som.h \
+	lib/bvh.c lib/bvh.h lib/bvh_lex.c lib/bvh_lex.h lib/bvh_frames.c \
+	lib/bvh_names.c lib/rot.c \
+	lib/stats.c lib/stats.h \
+	lib/som.c lib/som.h lib/som_init.c lib/som_kernels.h \
 	lib/pca.c lib/pca.h \
 	lib/crc32.c lib/crc32.h \
 	lib/index.c lib/index.h \
@@ -160,7 +162,7 @@ eval: all
 # (tests/fuzz/regress/HARNESS).  The corpus and any crash land in fuzz-out/.
 FUZZ_SECONDS = 60
 FUZZ_HARNESSES = npy index bvh
-FUZZ_LIB = lib/diag.c lib/cli.c lib/io.c lib/matrix.c lib/npy.c lib/bvh.c lib/crc32.c lib/index.c
+FUZZ_LIB = lib/diag.c lib/cli.c lib/io.c lib/matrix.c lib/npy.c lib/bvh.c lib/bvh_lex.c lib/bvh_frames.c lib/bvh_names.c lib/rot.c lib/crc32.c lib/index.c
 FUZZ_CFLAGS = -g -O1 -std=c11 -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined -I$(srcdir)/lib -I$(top_builddir) \
 	-D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION

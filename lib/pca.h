@@ -27,10 +27,19 @@
 int pca_axes(const struct matrix *x, size_t k, struct matrix *axes, double *share,
              size_t *rank, struct diag *d);
 
+/* The first k principal axes of the rows of x into axes (k x n, allocated
+ * here; free with matrix_free) as pca_axes orders and signs them, and the
+ * population standard deviation of the rows along each (the singular
+ * value over sqrt(r)) into sd[k].  Unlike pca_axes, too few rows or too
+ * little variance is no error: the axes beyond the rank are zero rows with
+ * sd 0.  For the linear SOM initialisation (som_init). */
+int pca_axes_sd(const struct matrix *x, size_t k, struct matrix *axes, double *sd,
+                struct diag *d);
+
 /* Column means and population standard deviations (divisor r, as numpy's
  * mean and std) of the r x n matrix x, r >= 1, into mean[n] and sd[n]:
- * the summary rows pcavec --summary writes.  Two passes (the mean, then
- * the squared deviations), so a constant column has sd exactly 0. */
+ * the summary rows pcavec --summary writes.  The same as stats_columns
+ * (stats.h): a constant column has sd exactly 0. */
 void pca_column_stats(const struct matrix *x, double *mean, double *sd);
 
 /* Flip v (n components) so that its largest-magnitude component is
