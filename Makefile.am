@@ -2,7 +2,7 @@
 
 ACLOCAL_AMFLAGS = -I m4
 
-AM_CPPFLAGS = -I$(srcdir)/lib -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE
+AM_CPPFLAGS = -I$(srcdir)/lib -I$(srcdir)/prog -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE
 AM_CFLAGS = -std=c11 -Wall -Wextra
 
 # ---------------------------------------------------------------- library
@@ -11,10 +11,9 @@ ARFLAGS = cr
 noinst_LIBRARIES = lib/libmocapidx.a
 lib_libmocapidx_a_SOURCES = \
 	lib/diag.c lib/diag.h \
-	lib/cli.c lib/cli.h \
 	lib/io.c lib/io.h \
 	lib/matrix.c lib/matrix.h \
-	lib/npy.c lib/npy.h \
+	lib/npy.c lib/npy.h lib/npy_write.c \
 	lib/text.c lib/text.h \
 	lib/bvh.c lib/bvh.h lib/bvh_lex.c lib/bvh_lex.h lib/bvh_frames.c \
 	lib/bvh_names.c lib/rot.c \
@@ -26,7 +25,12 @@ lib_libmocapidx_a_SOURCES = \
 	lib/query.c lib/query.h \
 	lib/eval.c lib/eval.h
 
-LDADD = lib/libmocapidx.a
+# ---------------------------------------------------------------- program support
+# What only programs need (they print and exit): see HACKING.md.
+noinst_LIBRARIES += prog/libprog.a
+prog_libprog_a_SOURCES = prog/cli.c prog/cli.h prog/cli_io.c
+
+LDADD = prog/libprog.a lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
 bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
@@ -162,7 +166,7 @@ eval: all
 # (tests/fuzz/regress/HARNESS).  The corpus and any crash land in fuzz-out/.
 FUZZ_SECONDS = 60
 FUZZ_HARNESSES = npy index bvh
-FUZZ_LIB = lib/diag.c lib/cli.c lib/io.c lib/matrix.c lib/npy.c lib/bvh.c lib/bvh_lex.c lib/bvh_frames.c lib/bvh_names.c lib/rot.c lib/crc32.c lib/index.c
+FUZZ_LIB = lib/diag.c lib/io.c lib/matrix.c lib/npy.c lib/npy_write.c lib/bvh.c lib/bvh_lex.c lib/bvh_frames.c lib/bvh_names.c lib/rot.c lib/crc32.c lib/index.c
 FUZZ_CFLAGS = -g -O1 -std=c11 -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined -I$(srcdir)/lib -I$(top_builddir) \
 	-D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION

@@ -2,7 +2,6 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
-#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -369,35 +368,15 @@ void input_close(struct input *in)
 #define MAX_OPEN_OUTPUTS 8
 static char *pending_tmp[MAX_OPEN_OUTPUTS];
 
-/* Remove temporary files left by outputs still open, then re-raise. */
-static void on_fatal_signal(int sig)
-{
-    output_abort_all();
-    signal(sig, SIG_DFL);
-    raise(sig);
-}
-
-/* Remember a temporary path so a failure or a signal can remove it. */
+/* Remember a temporary path so a failure or a signal can remove it (the
+ * programs' signal handlers, installed by cli_init, call output_abort_all). */
 static void track(char *tmp)
 {
-    static int handlers;
     for (int i = 0; i < MAX_OPEN_OUTPUTS; i++)
         if (!pending_tmp[i]) {
             pending_tmp[i] = tmp;
             break;
         }
-    if (!handlers) {
-        int sigs[] = {SIGINT, SIGTERM, SIGHUP};
-        for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
-            struct sigaction sa;
-            if (sigaction(sigs[i], NULL, &sa) == 0 && sa.sa_handler == SIG_IGN)
-                continue;   /* keep an inherited "ignore" */
-            memset(&sa, 0, sizeof sa);
-            sa.sa_handler = on_fatal_signal;
-            sigaction(sigs[i], &sa, NULL);
-        }
-        handlers = 1;
-    }
 }
 
 static void untrack(const char *tmp)

@@ -8,8 +8,9 @@
  *
  * struct output writes standard output or, for -o FILE, a temporary file
  * beside FILE that output_commit() flushes, fsyncs and renames over FILE:
- * a failed or interrupted program never leaves a partial FILE.  cli_fail()
- * removes every temporary file still open.
+ * a failed or interrupted program never leaves a partial FILE.  The
+ * programs' cli_fail() and signal handlers (prog/cli.c) remove every
+ * temporary file still open through output_abort_all().
  */
 #ifndef MOCAPIDX_IO_H
 #define MOCAPIDX_IO_H
@@ -93,7 +94,8 @@ int output_commit(struct output *out, struct diag *d);
 void output_abort(struct output *out);
 
 /* Remove every temporary file of outputs not yet committed or aborted;
- * async-signal-safe enough for cli_fail (uses unlink only). */
+ * async-signal-safe (uses unlink only), for cli_fail and the programs'
+ * signal handlers. */
 void output_abort_all(void);
 
 #endif

@@ -1,21 +1,14 @@
-/* npy.c - NumPy .npy v1.0 arrays: the matrix format on every pipe. */
+/* npy.c - reading NumPy .npy arrays, the matrix format on every pipe
+ * (writing: npy_write.c). */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cli.h"
 #include "npy.h"
 
-#define NPY_MAGIC "\x93NUMPY"
 #define NPY_MAX_HEADER (1u << 20)
-
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-#define HOST_BIG_ENDIAN 1
-#else
-#define HOST_BIG_ENDIAN 0
-#endif
 
 /* Skip spaces in the header text. */
 static const char *skip_ws(const char *p, const char *end)
@@ -175,13 +168,13 @@ static void decode(double *dst, const unsigned char *src, size_t count, int is_f
         for (size_t i = 0; i < count; i++) {
             uint32_t u;
             memcpy(&u, src + 4 * i, 4);
-            if (HOST_BIG_ENDIAN)
+            if (NPY_HOST_BIG_ENDIAN)
                 u = __builtin_bswap32(u);
             float f;
             memcpy(&f, &u, 4);
             dst[i] = f;
         }
-    } else if (HOST_BIG_ENDIAN) {
+    } else if (NPY_HOST_BIG_ENDIAN) {
         for (size_t i = 0; i < count; i++) {
             uint64_t u;
             memcpy(&u, src + 8 * i, 8);
@@ -296,72 +289,4 @@ int npy_read(struct input *in, struct matrix *m, struct diag *d)
     m->cols = cols;
     m->data = data;
     return 1;
-}
-
-/* Write the preamble and header of a rows x cols '<f8' C-order array,
- * padded with spaces so the data starts at a multiple of 64 bytes; for
- * writers that stream the rows after it (bvh2ang). */
-int npy_write_header(FILE *fp, unsigned long long rows, size_t cols)
-{
-    char hdr[192];
-    int n = snprintf(hdr + 10, sizeof hdr - 10,
-                     "{'descr': '<f8', 'fortran_order': False, 'shape': (%llu, %zu), }", rows, cols);
-    size_t total = 10 + (size_t)n + 1;
-    total = (total + 63) / 64 * 64;
-    memset(hdr + 10 + n, ' ', total - 10 - (size_t)n - 1);
-    hdr[total - 1] = '\n';
-    memcpy(hdr, NPY_MAGIC, 6);
-    hdr[6] = 1;
-    hdr[7] = 0;
-    hdr[8] = (char)((total - 10) & 0xff);
-    hdr[9] = (char)((total - 10) >> 8);
-    return fwrite(hdr, 1, total, fp) == total ? 0 : -1;
-}
-
-/* Write a block of doubles as one .npy v1.0 array, header padded to 64. */
-int npy_write_data(FILE *fp, size_t rows, size_t cols, const double *data)
-{
-    if (npy_write_header(fp, rows, cols) < 0)
-        return -1;
-    size_t count = rows * cols;
-    if (!HOST_BIG_ENDIAN) {
-        if (count && fwrite(data, sizeof *data, count, fp) != count)
-            return -1;
-    } else {
-        for (size_t i = 0; i < count; i++) {
-            uint64_t u;
-            memcpy(&u, data + i, 8);
-            u = __builtin_bswap64(u);
-            if (fwrite(&u, 8, 1, fp) != 1)
-                return -1;
-        }
-    }
-    return 0;
-}
-
-/* Write a matrix as one .npy array. */
-int npy_write(FILE *fp, const struct matrix *m)
-{
-    return npy_write_data(fp, m->rows, m->cols, m->data);
-}
-
-/* Programs that handle one matrix: read the first, warn about the rest. */
-void npy_read_single(const char *path, struct matrix *m)
-{
-    struct input in;
-    struct diag d = {0, ""};
-    const char *name = cli_input_name(path);
-    if (input_open(&in, path, &d) < 0)
-        cli_fail(name, &d);
-    int rc = npy_read(&in, m, &d);
-    if (rc < 0)
-        cli_fail(name, &d);
-    if (rc == 0)
-        cli_die(name, 0, "The input is empty; a .npy matrix was expected.");
-    int at_end = input_at_eof(&in, &d);
-    if (at_end < 0)
-        cli_fail(name, &d);
-    if (!at_end)
-        cli_warn(name, 0, "more data follows the first array; only the first is used.");
-    input_close(&in);
 }

@@ -1,6 +1,8 @@
-/* cli.c - command-line conventions every mocapidx program shares. */
+/* cli.c - command-line conventions every mocapidx program shares: its
+ * name, messages, exit codes, option parsing, signal handlers. */
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,12 +13,31 @@
 
 const char *cli_program = "mocapidx";
 
-/* Remember the program's base name for every message it prints. */
+/* Remove temporary files left by outputs still open, then die of the
+ * signal as the default action would. */
+static void on_fatal_signal(int sig)
+{
+    output_abort_all();
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+/* Remember the program's base name for every message it prints, and make
+ * an interrupted program remove its half-written -o file. */
 void cli_init(int argc, char **argv)
 {
     if (argc > 0 && argv[0] && argv[0][0]) {
         const char *slash = strrchr(argv[0], '/');
         cli_program = slash ? slash + 1 : argv[0];
+    }
+    static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+        struct sigaction sa;
+        if (sigaction(sigs[i], NULL, &sa) == 0 && sa.sa_handler == SIG_IGN)
+            continue;   /* keep an inherited "ignore" */
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_fatal_signal;
+        sigaction(sigs[i], &sa, NULL);
     }
 }
 

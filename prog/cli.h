@@ -1,0 +1,139 @@
+/* cli.h - the program-support layer (prog/): what every mocapidx program
+ * shares and no library function may do, because it prints or exits.  Its
+ * name in messages, error and warning formats, exit codes, the common
+ * options (--help, --version), number parsing for options, the name
+ * standard input goes by, the signal handlers that remove a half-written
+ * -o file, and the "open the input, open the output, commit or fail"
+ * sequence (cli_io.c) with out-of-memory handling.
+ *
+ * Exit codes: 0 success, 1 bad input or failed operation, 2 usage error.
+ */
+#ifndef MOCAPIDX_CLI_H
+#define MOCAPIDX_CLI_H
+
+#include <stddef.h>
+#include <stdnoreturn.h>
+#include "diag.h"
+#include "io.h"
+#include "matrix.h"
+
+#define EXIT_BAD_INPUT 1
+#define EXIT_USAGE 2
+
+extern const char *cli_program;   /* base name of argv[0] */
+
+/* The common options, GNU datamash style: one macro each for the option
+ * table entries, the switch cases and the help text.  CLI_OPT_VERSION is
+ * above any program's own option numbers (which start at 256).
+ *
+ *     static const struct option longopts[] = { ..., CLI_COMMON_LONGOPTS, {0} };
+ *     switch (c) { ... CLI_COMMON_CASES(usage); }
+ *     printf(... CLI_COMMON_HELP("   ") ...);
+ *
+ * CLI_COMMON_HELP(PAD): the -h and --version lines, their descriptions at
+ * column 15 + strlen(PAD), so each program keeps its own alignment. */
+#define CLI_OPT_VERSION 0x7000
+#define CLI_COMMON_LONGOPTS \
+    {"help", no_argument, NULL, 'h'}, \
+    {"version", no_argument, NULL, CLI_OPT_VERSION}
+#define CLI_COMMON_CASES(usage_fn) \
+    case 'h': \
+        usage_fn(EXIT_SUCCESS); \
+        break; \
+    case CLI_OPT_VERSION: \
+        cli_version(); \
+    default: \
+        usage_fn(EXIT_USAGE)
+#define CLI_COMMON_HELP(PAD) \
+    "  -h, --help   " PAD "show this help and exit\n" \
+    "      --version" PAD "show the version and exit\n"
+#define CLI_EXIT_STATUS_HELP \
+    "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n"
+
+/* Set cli_program from argv[0] and install the signal handlers (SIGINT,
+ * SIGTERM, SIGHUP; an inherited "ignore" is kept) that remove any -o
+ * temporary file before the program dies; call first thing in main. */
+void cli_init(int argc, char **argv);
+
+/* The name an input operand goes by in messages: "(standard input)" for
+ * NULL or "-", else the operand itself. */
+const char *cli_input_name(const char *operand);
+
+/* For programs that read one FILE operand: argv[optind], or NULL when
+ * there is none (standard input); more than one is a usage error. */
+const char *cli_single_operand(int argc, char **argv, int optind);
+
+/* "PROGRAM: FILE:LINE: message" (or "PROGRAM: FILE: message" when d->line is
+ * 0, or "PROGRAM: message" when file is NULL) on stderr; removes any
+ * temporary output file not yet committed; exit 1. */
+noreturn void cli_fail(const char *file, const struct diag *d);
+
+/* Same, with a printf-style message instead of a diag. */
+noreturn void cli_die(const char *file, long line, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* "PROGRAM: FILE:LINE: warning: message" on stderr (file may be NULL,
+ * line 0 to omit). */
+void cli_warn(const char *file, long line, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* "PROGRAM: message" then "Try 'PROGRAM --help' for more information." on
+ * stderr; exit 2. */
+noreturn void cli_usage_error(const char *fmt, ...)
+    __attribute__((format(printf, 1, 2)));
+
+/* Print "Try 'PROGRAM --help' for more information." to stderr. */
+void cli_try_help(void);
+
+/* Print "PROGRAM (mocapidx) VERSION" and the licence line to stdout, exit 0. */
+noreturn void cli_version(void);
+
+/* Parse an option's argument as a whole number / real number within
+ * [min, max]; anything else (junk, empty, out of range, NaN) is a usage
+ * error that quotes the option and the value. */
+long cli_parse_long(const char *option, const char *arg, long min, long max);
+double cli_parse_double(const char *option, const char *arg, double min, double max);
+
+/* ---------------------------------------------------------- cli_io.c */
+
+/* Open the named input (NULL or "-": standard input) or fail naming it. */
+void cli_input_open(struct input *in, const char *path);
+
+/* Open the output (NULL or "-": standard output) or fail naming it. */
+void cli_output_open(struct output *out, const char *path);
+
+/* Commit the output (flush, check, rename into place) or fail naming it;
+ * path is the one given to cli_output_open. */
+void cli_output_commit(struct output *out, const char *path);
+
+/* The name an output goes by in messages: "(standard output)" for NULL
+ * or "-", else the path itself. */
+const char *cli_output_name(const char *path);
+
+/* malloc(n), or exit through cli_die with "Out of memory." (file may be
+ * NULL); n == 0 allocates one byte, so the result is never NULL. */
+void *cli_malloc(const char *file, size_t n);
+
+/* For programs that handle one matrix: read the first array of the named
+ * input (NULL or "-": stdin); a missing array is an error; when more arrays
+ * follow, warn that only the first is used.  Exits through cli_fail on
+ * error. */
+void npy_read_single(const char *path, struct matrix *m);
+
+/* For programs that handle a stream of matrices, one result per array:
+ * the next array of in (named name in messages) into m.  *count is the
+ * number of arrays read so far (start it at 0).  Returns 1 for an array,
+ * 0 at the end of the stream.  A stream without any array, or a bad array,
+ * fails (exit 1); a bad array after the first is named by its position:
+ * "Array 2 of the stream: ...". */
+int cli_npy_next(struct input *in, const char *name, long *count, struct matrix *m);
+
+/* Fail (exit 1) about array number index (from 1) of the stream name: its
+ * position is given when the stream has had an array before it. */
+noreturn void cli_fail_array(const char *name, long index, const struct diag *d);
+
+/* Same, with a printf-style message instead of a diag. */
+noreturn void cli_die_array(const char *name, long index, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#endif

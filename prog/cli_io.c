@@ -1,0 +1,100 @@
+/* cli_io.c - the programs' side of input and output: open the input, open
+ * the output, commit it or fail, read a .npy matrix or a stream of them,
+ * allocate or fail.  Every failure exits through cli_fail / cli_die (so:
+ * programs only; the library returns a struct diag instead). */
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "npy.h"
+
+/* Open an input operand or fail with its name and the reason. */
+void cli_input_open(struct input *in, const char *path)
+{
+    struct diag d = {0, ""};
+    if (input_open(in, path, &d) < 0)
+        cli_fail(cli_input_name(path), &d);
+}
+
+/* Open -o FILE (or standard output) or fail. */
+void cli_output_open(struct output *out, const char *path)
+{
+    struct diag d = {0, ""};
+    if (output_open(out, path, &d) < 0)
+        cli_fail(path, &d);
+}
+
+/* Commit -o FILE (or flush standard output) or fail. */
+void cli_output_commit(struct output *out, const char *path)
+{
+    struct diag d = {0, ""};
+    if (output_commit(out, &d) < 0)
+        cli_fail(path, &d);
+}
+
+/* The name an output goes by in messages. */
+const char *cli_output_name(const char *path)
+{
+    return !path || strcmp(path, "-") == 0 ? "(standard output)" : path;
+}
+
+/* Allocate or exit: the one out-of-memory message of the programs. */
+void *cli_malloc(const char *file, size_t n)
+{
+    void *p = malloc(n ? n : 1);
+    if (!p)
+        cli_die(file, 0, "Out of memory.");
+    return p;
+}
+
+/* A bad array of a stream, named by its position after the first. */
+void cli_fail_array(const char *name, long index, const struct diag *d)
+{
+    if (index > 1)
+        cli_die(name, 0, "Array %ld of the stream: %s", index, d->msg);
+    cli_fail(name, d);
+}
+
+/* A failure about one array of a stream, described in place. */
+void cli_die_array(const char *name, long index, const char *fmt, ...)
+{
+    struct diag d = {0, ""};
+    va_list ap;
+    va_start(ap, fmt);
+    diag_vset(&d, 0, fmt, ap);
+    va_end(ap);
+    cli_fail_array(name, index, &d);
+}
+
+/* The next array of a stream of motions (one result per array). */
+int cli_npy_next(struct input *in, const char *name, long *count, struct matrix *m)
+{
+    struct diag d = {0, ""};
+    int rc = npy_read(in, m, &d);
+    if (rc < 0)
+        cli_fail_array(name, *count + 1, &d);
+    if (rc == 0 && *count == 0)
+        cli_die(name, 0, "The input is empty; a .npy matrix was expected.");
+    *count += rc;
+    return rc;
+}
+
+/* Programs that handle one matrix: read the first, warn about the rest. */
+void npy_read_single(const char *path, struct matrix *m)
+{
+    struct input in;
+    struct diag d = {0, ""};
+    const char *name = cli_input_name(path);
+    cli_input_open(&in, path);
+    int rc = npy_read(&in, m, &d);
+    if (rc < 0)
+        cli_fail(name, &d);
+    if (rc == 0)
+        cli_die(name, 0, "The input is empty; a .npy matrix was expected.");
+    int at_end = input_at_eof(&in, &d);
+    if (at_end < 0)
+        cli_fail(name, &d);
+    if (!at_end)
+        cli_warn(name, 0, "more data follows the first array; only the first is used.");
+    input_close(&in);
+}
