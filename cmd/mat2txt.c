@@ -8,6 +8,13 @@
 #include "npy.h"
 #include "text.h"
 
+/* Everything the command line says. */
+struct options {
+    const char *in_path, *out_path;
+    const char *sep;            /* between numbers */
+    int digits;
+};
+
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
@@ -24,80 +31,66 @@ static void usage(int status)
            "                          number reads back exactly)\n"
            "  -d, --delimiter=SEP     put SEP between numbers (default ' '; '\\t' is a tab)\n"
            "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           "  -h, --help              show this help and exit\n"
-           "      --version           show the version and exit\n"
+           CLI_COMMON_HELP("           ")
            "\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program, TEXT_DIGITS_MAX, TEXT_DIGITS_DEFAULT);
     exit(0);
 }
 
-int main(int argc, char **argv)
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"precision", required_argument, NULL, 'p'},
         {"delimiter", required_argument, NULL, 'd'},
         {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},
+        CLI_COMMON_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    int digits = TEXT_DIGITS_DEFAULT, c;
-    const char *sep = " ", *out_path = NULL;
-
-    cli_init(argc, argv);
+    *o = (struct options){ .sep = " ", .digits = TEXT_DIGITS_DEFAULT };
+    int c;
     while ((c = getopt_long(argc, argv, "p:d:o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'p':
-            digits = (int)cli_parse_long("-p", optarg, 1, TEXT_DIGITS_MAX);
+            o->digits = (int)cli_parse_long("-p", optarg, 1, TEXT_DIGITS_MAX);
             break;
         case 'd':
-            sep = strcmp(optarg, "\\t") == 0 ? "\t" : optarg;
-            if (*sep == '\0' || strpbrk(sep, "\n\r"))
+            o->sep = strcmp(optarg, "\\t") == 0 ? "\t" : optarg;
+            if (*o->sep == '\0' || strpbrk(o->sep, "\n\r"))
                 cli_usage_error("-d takes a non-empty delimiter without line breaks.");
             break;
         case 'o':
-            out_path = optarg;
+            o->out_path = optarg;
             break;
-        case 'h':
-            usage(0);
-            break;
-        case 'V':
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_COMMON_CASES(usage);
         }
     }
-    const char *in_path = cli_single_operand(argc, argv, optind);
-    const char *name = cli_input_name(in_path);
+    o->in_path = cli_single_operand(argc, argv, optind);
+}
 
+/* mat2txt's main: every array of the stream as text, a blank line between. */
+int main(int argc, char **argv)
+{
+    struct options o;
     struct input in;
     struct output out;
-    struct diag d = {0, ""};
-    if (input_open(&in, in_path, &d) < 0)
-        cli_fail(name, &d);
-    if (output_open(&out, out_path, &d) < 0)
-        cli_fail(out_path, &d);
     struct matrix m;
     long count = 0;
-    int rc;
-    while ((rc = npy_read(&in, &m, &d)) == 1) {
-        /* A blank line between matrices. */
-        int wrc = count++ > 0 && putc('\n', out.fp) == EOF ? -1
-                                                           : text_write(out.fp, &m, digits, sep);
+
+    cli_init(argc, argv);
+    parse_command_line(argc, argv, &o);
+    const char *name = cli_input_name(o.in_path);
+    cli_input_open(&in, o.in_path);
+    cli_output_open(&out, o.out_path);
+    while (cli_npy_next(&in, name, &count, &m) == 1) {
+        int wrc = count > 1 && putc('\n', out.fp) == EOF
+                      ? -1 : text_write(out.fp, &m, o.digits, o.sep);
         matrix_free(&m);
         if (wrc < 0)
-            break;
+            break;      /* output_commit reports the write error */
     }
-    if (rc < 0) {
-        if (count > 0)
-            cli_die(name, 0, "Array %ld of the stream: %s", count + 1, d.msg);
-        cli_fail(name, &d);
-    }
-    if (rc == 0 && count == 0)
-        cli_die(name, 0, "The input is empty; a .npy matrix was expected.");
     input_close(&in);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(out_path, &d);
+    cli_output_commit(&out, o.out_path);
     return 0;
 }

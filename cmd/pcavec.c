@@ -1,4 +1,5 @@
-/* pcavec - the first principal axes of a matrix's rows: one index vector. */
+/* pcavec - the first principal axes of a matrix's rows: one index vector
+ * per .npy matrix of the input stream (one motion each), in order. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +14,14 @@
 /* What --summary can list; each block is written in the order given. */
 enum block { B_AXES, B_MEAN, B_STD, NBLOCKS };
 static const char *const block_names[NBLOCKS] = {"axes", "mean", "std"};
+
+/* Everything the command line says. */
+struct options {
+    const char *in_path, *out_path;
+    size_t k, nblocks;
+    enum block order[NBLOCKS];  /* --summary, nblocks of them */
+    int want_axes, shares, verbose;
+};
 
 /* Parse --summary's comma list of block names into order[] (returns the
  * count); an unknown name, an empty item or a repeat is a usage error. */
@@ -52,6 +61,8 @@ static void usage(int status)
            "principal axes (right singular vectors, unit length, largest variance\n"
            "first, largest-magnitude component positive) as a K x n .npy matrix;\n"
            "with --summary, other summaries of the rows instead of or beside them.\n"
+           "A stream of several matrices is a stream of motions: one result each,\n"
+           "written in order.\n"
            "\n"
            "  -k, --axes=K        write K axes (default 1); K may not exceed the\n"
            "                      number of directions the input varies along\n"
@@ -64,15 +75,15 @@ static void usage(int status)
            "                      column standard deviations, divisor r)\n"
            "  -v, --verbose       print each axis' share of the variance on stderr\n"
            "  -o, --output=FILE   write FILE (atomically) instead of standard output\n"
-           "  -h, --help          show this help and exit\n"
-           "      --version       show the version and exit\n"
+           CLI_COMMON_HELP("       ")
            "\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program);
     exit(0);
 }
 
-int main(int argc, char **argv)
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"axes", required_argument, NULL, 'k'},
@@ -80,109 +91,121 @@ int main(int argc, char **argv)
         {"summary", required_argument, NULL, 'S'},
         {"verbose", no_argument, NULL, 'v'},
         {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},
+        CLI_COMMON_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    size_t k = 1, nblocks = 1;
-    enum block order[NBLOCKS] = {B_AXES};
-    int shares = 0, verbose = 0, c;
-    const char *out_path = NULL;
-
-    cli_init(argc, argv);
+    *o = (struct options){ .k = 1, .nblocks = 1, .order = {B_AXES} };
+    int c;
     while ((c = getopt_long(argc, argv, "k:svo:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'k':
-            k = (size_t)cli_parse_long("-k", optarg, 1, MAX_AXES);
+            o->k = (size_t)cli_parse_long("-k", optarg, 1, MAX_AXES);
             break;
         case 's':
-            shares = 1;
+            o->shares = 1;
             break;
         case 'S':
-            nblocks = parse_summary(optarg, order);
+            o->nblocks = parse_summary(optarg, o->order);
             break;
         case 'v':
-            verbose = 1;
+            o->verbose = 1;
             break;
         case 'o':
-            out_path = optarg;
+            o->out_path = optarg;
             break;
-        case 'h':
-            usage(0);
-            break;
-        case 'V':
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_COMMON_CASES(usage);
         }
     }
-    const char *in_path = cli_single_operand(argc, argv, optind);
-    int want_axes = 0;
-    for (size_t b = 0; b < nblocks; b++)
-        want_axes |= order[b] == B_AXES;
-    if (shares && (nblocks != 1 || !want_axes))
+    o->in_path = cli_single_operand(argc, argv, optind);
+    for (size_t b = 0; b < o->nblocks; b++)
+        o->want_axes |= o->order[b] == B_AXES;
+    if (o->shares && (o->nblocks != 1 || !o->want_axes))
         cli_usage_error("-s writes the axes' variance shares; it needs --summary=axes alone.");
-    const char *name = cli_input_name(in_path);
+}
 
-    struct matrix x, axes = {0, 0, NULL}, out_m;
+/* Fail unless the summary row src (mean or std of x's columns) has a
+ * direction to index: a zero row cannot be normalised. */
+static void check_row(const double *src, size_t n, enum block b, const struct matrix *x,
+                      const char *name, long index)
+{
+    int nonzero = 0;
+    for (size_t j = 0; j < n; j++)
+        nonzero |= src[j] != 0;
+    if (nonzero)
+        return;
+    if (b == B_MEAN)
+        cli_die_array(name, index, "Every column mean of the %zu x %zu input is 0; a zero mean "
+                      "row has no direction to index.", x->rows, n);
+    if (x->rows == 1)
+        cli_die_array(name, index, "The input has a single row, so its spread is a zero row, "
+                      "which has no direction to index.");
+    cli_die_array(name, index, "All %zu rows of the input are equal; their spread is a zero "
+                  "row, which has no direction to index.", x->rows);
+}
+
+/* The result for one matrix x (array number index of the stream name):
+ * its summary rows in --summary's order, then -s's shares, written to fp. */
+static void summarise(const struct options *o, const struct matrix *x, const char *name,
+                      long index, FILE *fp)
+{
+    struct matrix axes = {0, 0, NULL}, out_m;
     struct diag d = {0, ""};
-    npy_read_single(in_path, &x);
-    double *share = malloc(k * sizeof *share);
-    if (!share)
-        cli_die(name, 0, "Out of memory.");
-    if (want_axes && pca_axes(&x, k, &axes, share, NULL, &d) < 0)
-        cli_fail(name, &d);
-    size_t n = x.cols, rows = 0;
-    for (size_t b = 0; b < nblocks; b++)
-        rows += order[b] == B_AXES ? k : 1;
-    if (x.rows == 0 || n == 0)
-        cli_die(name, 0, "The input is a %zu x %zu matrix; a summary needs rows and columns.",
-                x.rows, n);
+    size_t k = o->k, n = x->cols, rows = 0;
+    double *share = cli_malloc(name, k * sizeof *share);
+    if (o->want_axes && pca_axes(x, k, &axes, share, NULL, &d) < 0)
+        cli_fail_array(name, index, &d);
+    for (size_t b = 0; b < o->nblocks; b++)
+        rows += o->order[b] == B_AXES ? k : 1;
+    if (x->rows == 0 || n == 0)
+        cli_die_array(name, index, "The input is a %zu x %zu matrix; a summary needs rows and "
+                      "columns.", x->rows, n);
     if (matrix_alloc(&out_m, rows, n, &d) < 0)
-        cli_fail(name, &d);
-    double *mean = malloc(n * sizeof *mean), *sd = malloc(n * sizeof *sd);
-    if (!mean || !sd)
-        cli_die(name, 0, "Out of memory.");
-    pca_column_stats(&x, mean, sd);
+        cli_fail_array(name, index, &d);
+    double *mean = cli_malloc(name, n * sizeof *mean), *sd = cli_malloc(name, n * sizeof *sd);
+    pca_column_stats(x, mean, sd);
     size_t row = 0;
-    for (size_t b = 0; b < nblocks; b++) {
-        if (order[b] == B_AXES) {
+    for (size_t b = 0; b < o->nblocks; b++) {
+        if (o->order[b] == B_AXES) {
             memcpy(MATRIX_ROW(&out_m, row), axes.data, k * n * sizeof *axes.data);
             row += k;
             continue;
         }
-        const double *src = order[b] == B_MEAN ? mean : sd;
-        int nonzero = 0;
-        for (size_t j = 0; j < n; j++)
-            nonzero |= src[j] != 0;
-        if (!nonzero && order[b] == B_MEAN)
-            cli_die(name, 0, "Every column mean of the %zu x %zu input is 0; a zero mean row "
-                    "has no direction to index.", x.rows, n);
-        if (!nonzero && x.rows == 1)
-            cli_die(name, 0, "The input has a single row, so its spread is a zero row, which "
-                    "has no direction to index.");
-        if (!nonzero)
-            cli_die(name, 0, "All %zu rows of the input are equal; their spread is a zero row, "
-                    "which has no direction to index.", x.rows);
+        const double *src = o->order[b] == B_MEAN ? mean : sd;
+        check_row(src, n, o->order[b], x, name, index);
         memcpy(MATRIX_ROW(&out_m, row++), src, n * sizeof *src);
     }
-    matrix_free(&x);
     matrix_free(&axes);
     free(mean);
     free(sd);
-    if (verbose && want_axes)
+    if (o->verbose && o->want_axes)
         for (size_t i = 0; i < k; i++)
             fprintf(stderr, "%s: axis %zu: %.1f%% of the variance\n", cli_program, i + 1,
                     100 * share[i]);
-
-    struct output out;
-    if (output_open(&out, out_path, &d) < 0)
-        cli_fail(out_path, &d);
-    if (npy_write(out.fp, &out_m) == 0 && shares)
-        npy_write_data(out.fp, 1, k, share);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(out_path, &d);
+    if (npy_write(fp, &out_m) == 0 && o->shares)
+        npy_write_data(fp, 1, k, share);   /* write errors surface at the commit */
     matrix_free(&out_m);
     free(share);
+}
+
+/* pcavec's main: options, then one result per array of the input stream. */
+int main(int argc, char **argv)
+{
+    struct options o;
+    struct input in;
+    struct output out;
+    struct matrix x;
+    long count = 0;
+
+    cli_init(argc, argv);
+    parse_command_line(argc, argv, &o);
+    const char *name = cli_input_name(o.in_path);
+    cli_input_open(&in, o.in_path);
+    cli_output_open(&out, o.out_path);
+    while (cli_npy_next(&in, name, &count, &x) == 1) {
+        summarise(&o, &x, name, count, out.fp);
+        matrix_free(&x);
+    }
+    input_close(&in);
+    cli_output_commit(&out, o.out_path);
     return 0;
 }

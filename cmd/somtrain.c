@@ -1,6 +1,7 @@
 /* somtrain - train a self-organizing map on the rows of a matrix and write
- * its weights (the paper's "main surface"): parse options, read the .npy
- * matrix, normalise, train (lib/som.c), write the (a*b) x n weights. */
+ * its weights (the paper's "main surface"): parse options, then for every
+ * .npy matrix of the input stream (one motion each) normalise, train
+ * (lib/som.c) and write the (a*b) x n weights, one array per input array. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,6 +10,14 @@
 #include "matrix.h"
 #include "npy.h"
 #include "som.h"
+
+/* Everything the command line says. */
+struct options {
+    struct som_options som;
+    enum som_norm norm;
+    const char *in_path, *out_path;
+    int verbose;
+};
 
 /* Full help on stdout (exit 0) or the hint on stderr. */
 static void usage(int status)
@@ -20,7 +29,8 @@ static void usage(int status)
     printf("Usage: %s [OPTION]... [FILE]\n", cli_program);
     printf("Train a self-organizing map on the rows of the .npy matrix FILE (standard\n"
            "input when FILE is absent or -) and write its weights as an (A*B) x n .npy\n"
-           "matrix: row y*A+x is node (x, y).\n\n");
+           "matrix: row y*A+x is node (x, y).  A stream of several matrices is a\n"
+           "stream of motions: one map each, written in order.\n\n");
     printf("  -x, --width=A          map columns (default %d)\n", SOM_DEFAULT_A);
     printf("  -y, --height=B         map rows (default %d); A*B at most %u nodes\n",
            SOM_DEFAULT_B, SOM_MAX_NODES);
@@ -45,12 +55,11 @@ static void usage(int status)
     printf("  -v, --verbose          quantization and topographic error on stderr,\n"
            "                         before and after training\n");
     printf("  -o, --output=FILE      write to FILE (atomically) instead of stdout\n");
-    printf("  -h, --help             show this help and exit\n");
-    printf("      --version          show the version and exit\n");
+    printf(CLI_COMMON_HELP("          "));
     exit(0);
 }
 
-enum { OPT_ORDER = 256, OPT_SEED, OPT_INIT, OPT_NORMALIZE, OPT_BATCH, OPT_VERSION };
+enum { OPT_ORDER = 256, OPT_SEED, OPT_INIT, OPT_NORMALIZE, OPT_BATCH };
 
 /* Parse a name-valued option through its table lookup; usage error if unknown. */
 static int parse_name(const char *option, const char *arg, int (*parse)(const char *),
@@ -62,8 +71,8 @@ static int parse_name(const char *option, const char *arg, int (*parse)(const ch
     return v;
 }
 
-/* somtrain's main: options, input, training, output. */
-int main(int argc, char **argv)
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"width", required_argument, NULL, 'x'},
@@ -77,106 +86,112 @@ int main(int argc, char **argv)
         {"batch", no_argument, NULL, OPT_BATCH},
         {"verbose", no_argument, NULL, 'v'},
         {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, OPT_VERSION},
+        CLI_COMMON_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    struct som_options opts;
-    enum som_norm norm = SOM_DEFAULT_NORM;
-    const char *outpath = NULL;
-    int verbose = 0, have_e = 0, have_init = 0, c;
-
-    cli_init(argc, argv);
-    som_options_default(&opts);
+    struct som_options *so = &o->som;
+    int have_e = 0, have_init = 0, c;
+    *o = (struct options){ .norm = SOM_DEFAULT_NORM };
+    som_options_default(so);
     while ((c = getopt_long(argc, argv, "x:y:e:t:vo:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'x':
-            opts.a = (unsigned)cli_parse_long("-x", optarg, 1, SOM_MAX_NODES);
+            so->a = (unsigned)cli_parse_long("-x", optarg, 1, SOM_MAX_NODES);
             break;
         case 'y':
-            opts.b = (unsigned)cli_parse_long("-y", optarg, 1, SOM_MAX_NODES);
+            so->b = (unsigned)cli_parse_long("-y", optarg, 1, SOM_MAX_NODES);
             break;
         case 'e':
-            opts.epochs = (uint64_t)cli_parse_long("-e", optarg, 0, SOM_MAX_EPOCHS);
-            opts.min_steps = 0;
+            so->epochs = (uint64_t)cli_parse_long("-e", optarg, 0, SOM_MAX_EPOCHS);
+            so->min_steps = 0;
             have_e = 1;
             break;
         case 't':
-            opts.steps = (uint64_t)cli_parse_long("-t", optarg, 0, (long)SOM_MAX_STEPS);
-            opts.use_steps = 1;
+            so->steps = (uint64_t)cli_parse_long("-t", optarg, 0, (long)SOM_MAX_STEPS);
+            so->use_steps = 1;
             break;
         case OPT_ORDER:
-            opts.order = parse_name("--order", optarg, som_order_parse,
-                                    "sequential or shuffled");
+            so->order = parse_name("--order", optarg, som_order_parse, "sequential or shuffled");
             break;
         case OPT_SEED:
-            opts.seed = (unsigned long)cli_parse_long("--seed", optarg, 0, 4294967295L);
+            so->seed = (unsigned long)cli_parse_long("--seed", optarg, 0, 4294967295L);
             break;
         case OPT_INIT:
-            opts.init = parse_name("--init", optarg, som_init_parse,
-                                   "midpoint, random or linear");
+            so->init = parse_name("--init", optarg, som_init_parse, "midpoint, random or linear");
             have_init = 1;
             break;
         case OPT_NORMALIZE:
-            norm = parse_name("--normalize", optarg, som_norm_parse,
-                              "none, zscore, range or unit");
+            o->norm = parse_name("--normalize", optarg, som_norm_parse,
+                                 "none, zscore, range or unit");
             break;
         case OPT_BATCH:
-            opts.batch = 1;
+            so->batch = 1;
             break;
         case 'v':
-            verbose = 1;
+            o->verbose = 1;
             break;
         case 'o':
-            outpath = optarg;
+            o->out_path = optarg;
             break;
-        case 'h':
-            usage(0);
-            break;
-        case OPT_VERSION:
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_COMMON_CASES(usage);
         }
     }
-    if (have_e && opts.use_steps)
+    if (have_e && so->use_steps)
         cli_usage_error("-e and -t both set the training length; give one of them.");
-    if (opts.batch && !have_init)
-        opts.init = SOM_INIT_LINEAR;
-    if (opts.batch && opts.init == SOM_INIT_MIDPOINT)
+    if (so->batch && !have_init)
+        so->init = SOM_INIT_LINEAR;
+    if (so->batch && so->init == SOM_INIT_MIDPOINT)
         cli_warn(NULL, 0, "--batch from --init midpoint starts with every node equal; "
                  "the map may stay collapsed (--init linear is the batch default).");
-    const char *path = cli_single_operand(argc, argv, optind);
-    if ((uint64_t)opts.a * opts.b > SOM_MAX_NODES)
-        cli_usage_error("a %u x %u map has %llu nodes; at most %u are allowed.", opts.a, opts.b,
-                        (unsigned long long)opts.a * opts.b, SOM_MAX_NODES);
+    o->in_path = cli_single_operand(argc, argv, optind);
+    if ((uint64_t)so->a * so->b > SOM_MAX_NODES)
+        cli_usage_error("a %u x %u map has %llu nodes; at most %u are allowed.", so->a, so->b,
+                        (unsigned long long)so->a * so->b, SOM_MAX_NODES);
+}
 
-    const char *name = cli_input_name(path);
-    struct matrix x = {0, 0, NULL}, w;
+/* Train one map on the rows of x (array number index of the stream name;
+ * x is normalised in place) and write its weights to fp. */
+static void train_one(const struct options *o, struct matrix *x, const char *name,
+                      long index, FILE *fp)
+{
+    struct matrix w;
     struct som_report rep;
     struct diag d = {0, ""};
-    npy_read_single(path, &x);
-    som_normalize(&x, norm);
-    if (som_train(&x, &opts, &w, verbose ? &rep : NULL, &d) < 0)
-        cli_fail(name, &d);
-    if (verbose) {
+    som_normalize(x, o->norm);
+    if (som_train(x, &o->som, &w, o->verbose ? &rep : NULL, &d) < 0)
+        cli_fail_array(name, index, &d);
+    if (o->verbose) {
         fprintf(stderr, "%s: before training: quantization error %.6g, topographic error %.6g\n",
                 cli_program, rep.qe0, rep.te0);
         fprintf(stderr, "%s: after %llu %s: quantization error %.6g, topographic error %.6g\n",
                 cli_program, (unsigned long long)rep.tm,
-                opts.batch ? "epochs" : "presentations", rep.qe, rep.te);
+                o->som.batch ? "epochs" : "presentations", rep.qe, rep.te);
     }
-    matrix_free(&x);
-
-    struct output out;
-    if (output_open(&out, outpath, &d) < 0)
-        cli_fail(outpath, &d);
-    if (npy_write(out.fp, &w) < 0) {
-        matrix_free(&w);
-        cli_die(outpath ? outpath : "(standard output)", 0, "Writing the weights failed.");
-    }
+    int wrc = npy_write(fp, &w);
     matrix_free(&w);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(outpath, &d);
+    if (wrc < 0)
+        cli_die(cli_output_name(o->out_path), 0, "Writing the weights failed.");
+}
+
+/* somtrain's main: options, then one map per array of the input stream. */
+int main(int argc, char **argv)
+{
+    struct options o;
+    struct input in;
+    struct output out;
+    struct matrix x;
+    long count = 0;
+
+    cli_init(argc, argv);
+    parse_command_line(argc, argv, &o);
+    const char *name = cli_input_name(o.in_path);
+    cli_input_open(&in, o.in_path);
+    cli_output_open(&out, o.out_path);
+    while (cli_npy_next(&in, name, &count, &x) == 1) {
+        train_one(&o, &x, name, count, out.fp);
+        matrix_free(&x);
+    }
+    input_close(&in);
+    cli_output_commit(&out, o.out_path);
     return 0;
 }

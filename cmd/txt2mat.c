@@ -7,6 +7,12 @@
 #include "npy.h"
 #include "text.h"
 
+/* Everything the command line says. */
+struct options {
+    const char *in_path, *out_path;
+    int split;                  /* -s: one array per block of rows */
+};
+
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
@@ -22,72 +28,68 @@ static void usage(int status)
            "  -s, --split         a blank line ends a matrix: write one array per block\n"
            "                      of rows, as a .npy stream (what mat2txt prints)\n"
            "  -o, --output=FILE   write FILE (atomically) instead of standard output\n"
-           "  -h, --help          show this help and exit\n"
-           "      --version       show the version and exit\n"
+           CLI_COMMON_HELP("       ")
            "\n"
            "Every row must hold as many numbers as the first; NaN, infinities and\n"
            "input without any number are errors.\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program);
     exit(0);
 }
 
-int main(int argc, char **argv)
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"split", no_argument, NULL, 's'},
         {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},
+        CLI_COMMON_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    int split = 0, c;
-    const char *out_path = NULL;
-
-    cli_init(argc, argv);
+    *o = (struct options){ .split = 0 };
+    int c;
     while ((c = getopt_long(argc, argv, "so:h", longopts, NULL)) != -1) {
         switch (c) {
         case 's':
-            split = 1;
+            o->split = 1;
             break;
         case 'o':
-            out_path = optarg;
+            o->out_path = optarg;
             break;
-        case 'h':
-            usage(0);
-            break;
-        case 'V':
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_COMMON_CASES(usage);
         }
     }
-    const char *in_path = cli_single_operand(argc, argv, optind);
-    const char *name = cli_input_name(in_path);
+    o->in_path = cli_single_operand(argc, argv, optind);
+}
 
+/* txt2mat's main: the text's matrix (or, with -s, each block) as .npy. */
+int main(int argc, char **argv)
+{
+    struct options o;
     struct input in;
     struct output out;
     struct diag d = {0, ""};
-    if (input_open(&in, in_path, &d) < 0)
-        cli_fail(name, &d);
-    if (output_open(&out, out_path, &d) < 0)
-        cli_fail(out_path, &d);
     struct matrix m;
     long count = 0;
     int rc;
-    while ((rc = text_read(&in, &m, split, &d)) == 1) {
+
+    cli_init(argc, argv);
+    parse_command_line(argc, argv, &o);
+    const char *name = cli_input_name(o.in_path);
+    cli_input_open(&in, o.in_path);
+    cli_output_open(&out, o.out_path);
+    while ((rc = text_read(&in, &m, o.split, &d)) == 1) {
         int wrc = npy_write(out.fp, &m);
         matrix_free(&m);
         count++;
-        if (wrc < 0 || !split)
-            break;
+        if (wrc < 0 || !o.split)
+            break;      /* output_commit reports a write error */
     }
     if (rc < 0)
         cli_fail(name, &d);
     if (count == 0)
         cli_die(name, 0, "The input holds no numbers; there is no matrix to write.");
     input_close(&in);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(out_path, &d);
+    cli_output_commit(&out, o.out_path);
     return 0;
 }

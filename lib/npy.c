@@ -186,6 +186,38 @@ static void decode(double *dst, const unsigned char *src, size_t count, int is_f
     }
 }
 
+/* 1 when the bytes p[0..n) start like a BVH file: an optional UTF-8 byte
+ * order mark and white space, then HIERARCHY in any case, as the BVH
+ * parser accepts it. */
+static int looks_like_bvh(const unsigned char *p, size_t n)
+{
+    static const char word[] = "HIERARCHY";
+    size_t i = 0;
+    if (n >= 3 && p[0] == 0xef && p[1] == 0xbb && p[2] == 0xbf)
+        i = 3;
+    while (i < n && (p[i] == ' ' || p[i] == '\t' || p[i] == '\r' || p[i] == '\n'))
+        i++;
+    size_t k = 0;
+    while (k < 9 && i + k < n && toupper(p[i + k]) == (unsigned char)word[k])
+        k++;
+    return k == 9;
+}
+
+/* The error for an input that is not a .npy array: a BVH file (common: a
+ * motion given straight to somtrain or pcavec) gets a message saying what
+ * to run first.  Reads up to 256 more bytes to see past white space. */
+static int not_npy(struct input *in, const unsigned char *pre, size_t got, struct diag *d)
+{
+    unsigned char head[266];
+    memcpy(head, pre, got);
+    ssize_t more = input_read(in, head + got, sizeof head - got, d);
+    size_t n = got + (more > 0 ? (size_t)more : 0);
+    if (looks_like_bvh(head, n))
+        return diag_set(d, 0, "This is a BVH file, not a .npy matrix; convert it first "
+                              "with bvh2ang (or examples/pipeline).");
+    return diag_set(d, 0, "This is not a .npy array (no \\x93NUMPY magic at its start).");
+}
+
 /* Read the next array of a stream. */
 int npy_read(struct input *in, struct matrix *m, struct diag *d)
 {
@@ -198,7 +230,7 @@ int npy_read(struct input *in, struct matrix *m, struct diag *d)
     if (got == 0)
         return 0;
     if (memcmp(pre, NPY_MAGIC, (size_t)got < 6 ? (size_t)got : 6) != 0)
-        return diag_set(d, 0, "This is not a .npy array (no \\x93NUMPY magic at its start).");
+        return not_npy(in, pre, (size_t)got, d);
     if (got < 10)
         return diag_set(d, 0, "The .npy header is truncated.");
     unsigned major = pre[6];

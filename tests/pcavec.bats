@@ -124,13 +124,68 @@ mat() { printf "$1" | txt2mat -o "$2"; }
   expect_error 1 "Cannot open the file: No such file or directory."
 }
 
-@test "pcavec: more than one array in the input: a warning, the first is used" {
-  cat "$P/line.npy" "$P/aniso.npy" > "$BATS_TEST_TMPDIR/s.npy"
-  run sh -c "pcavec '$BATS_TEST_TMPDIR/s.npy' 2>&1 >/dev/null"
+@test "pcavec: a stream of arrays is a stream of motions: one result each, in order" {
+  T=$BATS_TEST_TMPDIR
+  pcavec "$P/line.npy" > "$T/r1.npy"
+  pcavec "$P/aniso.npy" > "$T/r2.npy"
+  cat "$P/line.npy" "$P/aniso.npy" > "$T/two.npy"
+  run pcavec "$T/two.npy" -o "$T/out2.npy"
   expect_status 0
-  [ "$output" = "pcavec: $BATS_TEST_TMPDIR/s.npy: warning: more data follows the first array; only the first is used." ]
-  run sh -c "pcavec '$BATS_TEST_TMPDIR/s.npy' 2>/dev/null | mat2txt -p 15"
+  [ -z "$output" ]
+  cat "$T/r1.npy" "$T/r2.npy" | cmp - "$T/out2.npy"
+  cat "$P/aniso.npy" "$P/line.npy" "$P/aniso.npy" | pcavec > "$T/out3.npy"
+  cat "$T/r2.npy" "$T/r1.npy" "$T/r2.npy" | cmp - "$T/out3.npy"
+  run sh -c "mat2txt -p 15 '$T/out2.npy' | head -n 1"
   [ "$output" = "0.6 0.8" ]
+}
+
+@test "pcavec: a stream with -s and -v: each result's axes then its shares, in order" {
+  T=$BATS_TEST_TMPDIR
+  cat "$P/line.npy" "$P/aniso.npy" > "$T/two.npy"
+  pcavec -s "$P/line.npy" > "$T/s1.npy"
+  pcavec -s "$P/aniso.npy" > "$T/s2.npy"
+  pcavec -s "$T/two.npy" | cmp - <(cat "$T/s1.npy" "$T/s2.npy")
+  run --separate-stderr pcavec -v "$T/two.npy"
+  expect_status 0
+  [ "${#stderr_lines[@]}" -eq 2 ]
+  [ "${stderr_lines[0]}" = "$(pcavec -v "$P/line.npy" 2>&1 >/dev/null)" ]
+  [ "${stderr_lines[1]}" = "$(pcavec -v "$P/aniso.npy" 2>&1 >/dev/null)" ]
+}
+
+@test "pcavec: a bad array after the first is named by its position; no output file" {
+  T=$BATS_TEST_TMPDIR
+  cat "$P/line.npy" "$DATA/npy/nan.npy" > "$T/bad2.npy"
+  run pcavec -o "$T/out.npy" "$T/bad2.npy"
+  expect_error 1 "pcavec: $T/bad2.npy: Array 2 of the stream: The array holds NaN"
+  [ ! -e "$T/out.npy" ]
+  cat "$P/line.npy" "$P/aniso.npy" "$DATA/npy/truncated-body.npy" > "$T/bad3.npy"
+  run pcavec -o "$T/out.npy" "$T/bad3.npy"
+  expect_error 1 "pcavec: $T/bad3.npy: Array 3 of the stream: The array is truncated"
+  [ ! -e "$T/out.npy" ]
+  # What fails in the computation is named by position too.
+  cat "$P/aniso.npy" "$P/line.npy" > "$T/rank.npy"
+  run pcavec -k 2 -o "$T/out.npy" "$T/rank.npy"
+  expect_error 1 "pcavec: $T/rank.npy: Array 2 of the stream: 2 principal axes were asked for"
+  [ ! -e "$T/out.npy" ]
+  run sh -c ": | pcavec -o '$T/out.npy'"
+  expect_error 1 "pcavec: (standard input): The input is empty; a .npy matrix was expected."
+  [ ! -e "$T/out.npy" ]
+}
+
+@test "pcavec: a BVH file where a .npy is expected says to run bvh2ang first" {
+  T=$BATS_TEST_TMPDIR
+  msg="This is a BVH file, not a .npy matrix; convert it first with bvh2ang (or examples/pipeline)."
+  run pcavec "$DATA/bvh/small.bvh"
+  expect_error 1 "pcavec: $DATA/bvh/small.bvh: $msg"
+  printf '\357\273\277\r\n  \n' | cat - "$DATA/bvh/small.bvh" | gzip > "$T/bom.bvh.gz"
+  run pcavec "$T/bom.bvh.gz"
+  expect_error 1 "$msg"
+  # Not every non-.npy input is a BVH file.
+  printf 'HIERARCH' > "$T/short"
+  run pcavec "$T/short"
+  expect_error 1 "This is not a .npy array"
+  run pcavec "$DATA/npy/bad-magic.npy"
+  expect_error 1 "This is not a .npy array"
 }
 
 @test "pcavec: reads stdin ('-' or none) and gzip input" {

@@ -362,6 +362,53 @@ holds() { awk "BEGIN { exit !($1) }"; }
     [ ! -e "$T/out.npy" ]
 }
 
+@test "somtrain: a stream of arrays is a stream of motions: one map each, in order" {
+    uniform a.npy 40 3 1
+    uniform b.npy 25 3 2
+    uniform c.npy 30 5 3
+    for f in a b c; do somtrain -x 3 -y 2 -e 2 "$T/$f.npy" > "$T/$f.w"; done
+    cat "$T/a.npy" "$T/b.npy" > "$T/two.npy"
+    run somtrain -x 3 -y 2 -e 2 -o "$T/two.w" "$T/two.npy"
+    expect_status 0
+    [ -z "$output" ]
+    cat "$T/a.w" "$T/b.w" | cmp - "$T/two.w"
+    # Three, of different widths, from standard input; the same seed each.
+    cat "$T/c.npy" "$T/a.npy" "$T/c.npy" | somtrain -x 3 -y 2 -e 2 > "$T/three.w"
+    cat "$T/c.w" "$T/a.w" "$T/c.w" | cmp - "$T/three.w"
+    # -v reports each map, in order.
+    run --separate-stderr somtrain -v -x 3 -y 2 -e 2 "$T/two.npy"
+    [ "${#stderr_lines[@]}" -eq 4 ]
+    [ "${stderr_lines[2]}" = "$(somtrain -v -x 3 -y 2 -e 2 "$T/b.npy" 2>&1 >/dev/null | head -n 1)" ]
+}
+
+@test "somtrain: a bad array after the first is named by its position; no output file" {
+    uniform a.npy 40 3
+    cat "$T/a.npy" "$DATA/npy/nan.npy" > "$T/bad2.npy"
+    run somtrain -e 1 -o "$T/out.npy" "$T/bad2.npy"
+    expect_error 1 "somtrain: $T/bad2.npy: Array 2 of the stream: The array holds NaN"
+    [ ! -e "$T/out.npy" ]
+    cat "$T/a.npy" "$T/a.npy" "$DATA/som/zero-rows.npy" > "$T/bad3.npy"
+    run somtrain -e 1 -o "$T/out.npy" "$T/bad3.npy"
+    expect_error 1 "somtrain: $T/bad3.npy: Array 3 of the stream: The input has no rows"
+    [ ! -e "$T/out.npy" ]
+    cat "$T/a.npy" "$DATA/npy/truncated-header.npy" > "$T/cut.npy"
+    run somtrain -e 1 -o "$T/out.npy" "$T/cut.npy"
+    expect_error 1 "somtrain: $T/cut.npy: Array 2 of the stream: The .npy header is truncated."
+    [ ! -e "$T/out.npy" ]
+}
+
+@test "somtrain: a BVH file where a .npy is expected says to run bvh2ang first" {
+    msg="This is a BVH file, not a .npy matrix; convert it first with bvh2ang (or examples/pipeline)."
+    run somtrain "$DATA/bvh/small.bvh"
+    expect_error 1 "somtrain: $DATA/bvh/small.bvh: $msg"
+    run sh -c 'gzip -c "$1" | somtrain' sh "$DATA/bvh/small-crlf.bvh"
+    expect_error 1 "somtrain: (standard input): $msg"
+    printf '\357\273\277  \thierarchy\n' > "$T/bom.bvh"
+    run somtrain -o "$T/out.npy" "$T/bom.bvh"
+    expect_error 1 "$msg"
+    [ ! -e "$T/out.npy" ]
+}
+
 @test "somtrain: a write error is reported" {
     [ -w /dev/full ] || skip "/dev/full not available"
     uniform in.npy 10 2
