@@ -43,10 +43,19 @@ idxeval_SOURCES = cmd/idxeval.c
 mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
 
-dist_man_MANS = \
-	man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
-	man/idxquery.1 man/idxeval.1 man/mat2txt.1 man/txt2mat.1 \
-	man/mocapidx-npy.5 man/mocapidx-index.5
+# Man pages.  Those with a .in file get their .TH date and version from
+# configure (MAN_DATE, PACKAGE_VERSION in configure.ac); the rest are
+# distributed as they are (phase 2 of issue 15 converts them).
+GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
+	man/mocapidx-npy.5 man/mocapidx.7
+man_MANS = $(GEN_MANS)
+dist_man_MANS = man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
+$(GEN_MANS): %: %.in Makefile
+	@mkdir -p man
+	$(AM_V_GEN)sed -e 's|@MAN_DATE[@]|$(MAN_DATE)|g' \
+	  -e 's|@PACKAGE_VERSION[@]|$(PACKAGE_VERSION)|g' $< > $@-t && mv $@-t $@
+CLEANFILES = $(GEN_MANS)
+EXTRA_DIST = $(GEN_MANS:=.in)
 
 # ---------------------------------------------------------------- tests
 # C drivers that exercise library functions directly; the bats files run them.
@@ -73,7 +82,7 @@ check_DATA = tests/faults/libfailread.so
 tests/faults/libfailread.so: $(srcdir)/tests/faults/failread.c
 	@mkdir -p tests/faults
 	$(CC) -shared -fPIC -O1 -o $@ $(srcdir)/tests/faults/failread.c -ldl
-CLEANFILES = tests/faults/libfailread.so
+CLEANFILES += tests/faults/libfailread.so
 
 TEST_EXTENSIONS = .bats
 BATS_LOG_COMPILER = $(BATS)
@@ -94,7 +103,7 @@ TESTS = \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
 
-EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
+EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench \
 	tests/fuzz/regress tests/faults/failread.c \
 	README.md .ci/run
 

@@ -2,6 +2,9 @@
 AC_PREREQ([2.69])
 AC_INIT([mocapidx], [0.1.0], [], [mocapidx])
 AC_CONFIG_SRCDIR([lib/npy.c])
+# The date the man pages carry on their .TH line: the release date of the
+# version above (bump both together).
+AC_SUBST([MAN_DATE], [2026-12-15])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_HEADERS([config.h])
 AM_INIT_AUTOMAKE([-Wall -Werror -Wno-portability foreign subdir-objects color-tests parallel-tests 1.14])

@@ -1,5 +1,5 @@
 #!/usr/bin/env bats
-# cli.bats - the conventions every program shares (DESIGN.md, HACKING.md):
+# cli.bats - the conventions every program shares (mocapidx(7), HACKING.md):
 # --help and --version, usage errors with exit 2 and a hint, unreadable
 # input with exit 1 and a one-line message naming the file, write errors,
 # and man pages that lint clean and document every option --help lists.
@@ -75,7 +75,7 @@ PROGRAMS="bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat"
 @test "cli: man pages lint clean with groff and mandoc" {
     command -v groff >/dev/null || skip "groff not installed"
     local m out
-    for m in "$MOCAPIDX_SRCDIR"/man/*.[15]; do
+    for m in $(all_man_pages); do
         out=$(groff -man -ww -z "$m" 2>&1)
         [ -z "$out" ] || { echo "groff: $m: $out"; return 1; }
         if command -v mandoc >/dev/null; then
@@ -87,7 +87,8 @@ PROGRAMS="bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat"
 
 @test "cli: every program has a man page with the standard sections" {
     for p in $PROGRAMS; do
-        local m="$MOCAPIDX_SRCDIR/man/$p.1"
+        local m
+        m=$(man_page "$p.1")
         [ -f "$m" ] || { echo "missing $m"; return 1; }
         for s in NAME SYNOPSIS DESCRIPTION OPTIONS "EXIT STATUS" EXAMPLES "SEE ALSO"; do
             grep -q "^\.SH \"\?$s\"\?" "$m" || { echo "$m lacks section $s"; return 1; }
@@ -98,11 +99,63 @@ PROGRAMS="bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat"
 @test "cli: every long option in --help is documented in the man page" {
     for p in $PROGRAMS; do
         local page opts o
-        page=$(sed -e 's/\\-/-/g' -e 's/\\f[BIRP]//g' -e 's/\\(em//g' "$MOCAPIDX_SRCDIR/man/$p.1")
+        page=$(sed -e 's/\\-/-/g' -e 's/\\f[BIRP]//g' -e 's/\\(em//g' "$(man_page "$p.1")")
         opts=$("$p" --help | grep -oE -- '--[a-z][a-z0-9-]+' | sort -u)
         for o in $opts; do
             grep -qF -- "$o" <<<"$page" || { echo "$p: $o is in --help but not in man/$p.1"; return 1; }
         done
+    done
+}
+
+@test "cli: every number --help gives as a default is the default the man page gives" {
+    # Programs whose pages are generated from man/*.in (the idx* pages
+    # follow in phase 2 of issue 15).
+    for p in bvh2ang somtrain pcavec mat2txt txt2mat; do
+        local page
+        page=$(sed -e 's/\\-/-/g' -e 's/\\f[BIRP]//g' -e 's/\\(em//g' "$(man_page "$p.1")")
+        "$p" --help | PAGE=$page awk -v prog="$p" '
+            # The entry of option OPT in the OPTIONS section: from the
+            # line naming it to the next .TP or .SH.
+            function entry(opt,   n, i, l, out, on, inopt) {
+                n = split(ENVIRON["PAGE"], l, "\n")
+                for (i = 1; i <= n; i++) {
+                    if (l[i] ~ /^\.SH/) { if (inopt) break; inopt = l[i] ~ /^\.SH OPTIONS/; continue }
+                    if (!inopt) continue
+                    if (on && l[i] ~ /^\.TP/) { if (out != "") break; continue }
+                    if (!on && index(l[i], "--" opt) && l[i] ~ /^\.(B|BI|BR|IP|TP)/) on = 1
+                    if (on) out = out " " l[i]
+                }
+                return out
+            }
+            match($0, /^ +(-[A-Za-z], )?--[a-z][a-z0-9-]*/) {
+                opt = substr($0, RSTART, RLENGTH); sub(/.*--/, "", opt)
+            }
+            match($0, /default:? [0-9][0-9.:]*/) {
+                v = substr($0, RSTART, RLENGTH); sub(/default:? /, "", v); sub(/[.:]$/, "", v)
+                e = entry(opt)
+                if (e == "") { printf "%s: --%s: no entry in the man page\n", prog, opt; bad = 1 }
+                else if (!match(e, "default[^0-9]*" v "([^0-9]|$)")) {
+                    printf "%s: --%s: --help says default %s, the man page does not\n", prog, opt, v; bad = 1
+                }
+            }
+            END { exit bad }' || return 1
+    done
+}
+
+@test "cli: every man page has its sections in one order, and configure's date and version" {
+    local order="NAME SYNOPSIS DESCRIPTION OPTIONS EXIT_STATUS LIMITS NOTES EXAMPLES SEE_ALSO"
+    for m in $(all_man_pages); do
+        case $m in "$MOCAPIDX_SRCDIR"/man/*) continue ;; esac   # not generated: phase 2
+        local got last=-1 s i
+        got=$(sed -n 's/^\.SH "\{0,1\}\([^"]*\)"\{0,1\}$/\1/p' "$m" | tr ' ' _)
+        for s in $got; do
+            i=$(tr ' ' '\n' <<<"$order" | grep -nx -- "$s" | cut -d: -f1)
+            [ -n "$i" ] || continue      # a page's own section (FORMAT, THE INDEX ...)
+            [ "$i" -gt "$last" ] || { echo "$m: section $s out of order: $(echo $got)"; return 1; }
+            last=$i
+        done
+        head -n 1 "$m" | grep -q " $(sed -n 's/.*MAN_DATE = //p' "$MOCAPIDX_BUILDDIR/Makefile") \"mocapidx $(somtrain --version | sed -n '1s/.* //p')\" " ||
+            { echo "$m: $(head -n 1 "$m")"; return 1; }
     done
 }
 

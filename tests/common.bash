@@ -16,6 +16,24 @@ UNIT="$MOCAPIDX_BUILDDIR/tests/unit"
 CMU="$MOCAPIDX_SHARED/data/cmu"
 EDGE="$MOCAPIDX_SHARED/data/bvh-edge"
 
+# The path of man page NAME.SECTION: the one configure's date and version
+# went into (built from man/NAME.SECTION.in), else the source's own.
+man_page() {
+    if [ -f "$MOCAPIDX_SRCDIR/man/$1.in" ]; then
+        echo "$MOCAPIDX_BUILDDIR/man/$1"
+    else
+        echo "$MOCAPIDX_SRCDIR/man/$1"
+    fi
+}
+
+# Every man page, one path a line.
+all_man_pages() {
+    local f
+    for f in "$MOCAPIDX_SRCDIR"/man/*.[157] "$MOCAPIDX_SRCDIR"/man/*.[157].in; do
+        [ -f "$f" ] && man_page "$(basename "${f%.in}")"
+    done
+}
+
 # Skip the test unless the shared CMU set is there.
 need_cmu() {
     [ -f "$CMU/labels.tsv" ] || skip "shared CMU data not present ($CMU)"
