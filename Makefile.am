@@ -104,7 +104,7 @@ TESTS = \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
 
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench \
-	tests/fuzz/regress tests/faults/failread.c \
+	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
 	README.md .ci/run
 
 # ---------------------------------------------------------------- bench
@@ -124,31 +124,9 @@ bench: all tests/bench/zlib_inflate$(EXEEXT)
 # ---------------------------------------------------------------- examples
 # make demo: build the index of the bundled CMU motions, rank it against
 # motions that are not in it, and print leave-one-out precision/recall.
-EXAMPLE_FILES = examples/Makefile examples/pr.gnuplot \
-	examples/parallel.sh examples/evaluate.sh examples/eval-configs.tsv examples/pipeline \
-	examples/motions/labels.tsv examples/queries/labels.tsv \
-	examples/motions/02_01.bvh.gz \
-	examples/motions/02_03.bvh.gz \
-	examples/motions/05_03.bvh.gz \
-	examples/motions/05_08.bvh.gz \
-	examples/motions/05_11.bvh.gz \
-	examples/motions/05_14.bvh.gz \
-	examples/motions/05_15.bvh.gz \
-	examples/motions/05_16.bvh.gz \
-	examples/motions/06_01.bvh.gz \
-	examples/motions/07_01.bvh.gz \
-	examples/motions/07_02.bvh.gz \
-	examples/motions/08_01.bvh.gz \
-	examples/motions/08_02.bvh.gz \
-	examples/motions/09_01.bvh.gz \
-	examples/motions/09_02.bvh.gz \
-	examples/motions/09_03.bvh.gz \
-	examples/motions/09_04.bvh.gz \
-	examples/motions/09_05.bvh.gz \
-	examples/queries/05_10.bvh.gz \
-	examples/queries/08_03.bvh.gz \
-	examples/queries/09_06.bvh.gz
-EXTRA_DIST += $(EXAMPLE_FILES) HACKING.md
+# Everything under examples/ is distributed (scripts, the bundled motions
+# and their labels): a new example needs no list entry.
+EXTRA_DIST += examples HACKING.md
 
 DEMO_OUT = $(abs_top_builddir)/examples-out
 demo: all
@@ -168,63 +146,6 @@ eval: all
 
 .PHONY: demo eval
 
-# ---------------------------------------------------------------- fuzzing
-# make fuzz [FUZZ_SECONDS=N]: build the libFuzzer harnesses with clang,
-# ASan and UBSan, and run each for N seconds, seeded from the test
-# fixtures (tests/data/HARNESS) and the regression inputs
-# (tests/fuzz/regress/HARNESS).  The corpus and any crash land in fuzz-out/.
-FUZZ_SECONDS = 60
-FUZZ_HARNESSES = npy index bvh
-FUZZ_LIB = lib/diag.c lib/io.c lib/matrix.c lib/npy.c lib/npy_write.c lib/bvh.c lib/bvh_lex.c lib/bvh_frames.c lib/bvh_names.c lib/rot.c lib/crc32.c lib/index.c
-FUZZ_CFLAGS = -g -O1 -std=c11 -fsanitize=fuzzer,address,undefined \
-	-fno-sanitize-recover=undefined -I$(srcdir)/lib -I$(top_builddir) \
-	-D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
-
-if HAVE_CLANG
-fuzz/fuzz_%: $(srcdir)/tests/fuzz/fuzz_%.c $(FUZZ_LIB:%=$(srcdir)/%)
-	@mkdir -p fuzz
-	$(CLANG) $(FUZZ_CFLAGS) -o $@ $< $(FUZZ_LIB:%=$(srcdir)/%) $(LIBS)
-
-fuzz: $(FUZZ_HARNESSES:%=fuzz/fuzz_%)
-	@for h in $(FUZZ_HARNESSES); do \
-	  mkdir -p fuzz-out/$$h/corpus fuzz-out/$$h/crashes; \
-	  seeds=; for d in $(srcdir)/tests/fuzz/regress/$$h $(srcdir)/tests/data/$$h; do \
-	    [ -d "$$d" ] && seeds="$$seeds $$d"; done; \
-	  echo "== fuzz $$h for $(FUZZ_SECONDS) s"; \
-	  rc=0; ./fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-	    -max_len=1048576 -artifact_prefix=fuzz-out/$$h/crashes/ -print_final_stats=1 \
-	    fuzz-out/$$h/corpus $$seeds > fuzz-out/$$h/log 2>&1 || rc=$$?; \
-	  grep -E '^(stat::number_of_executed_units|stat::average_exec_per_sec|#[0-9]+ +DONE)' fuzz-out/$$h/log; \
-	  if [ $$rc -ne 0 ]; then tail -n 40 fuzz-out/$$h/log; echo "fuzz $$h: failed, input in fuzz-out/$$h/crashes/" >&2; exit 1; fi; \
-	done
-else
-fuzz:
-	@echo "make fuzz needs clang with libFuzzer (Debian package clang); configure did not find clang." >&2; exit 1
-endif
-
-clean-fuzz:
-	rm -rf fuzz fuzz-out valgrind-bin valgrind-logs
-.PHONY: fuzz clean-fuzz
-
-# ---------------------------------------------------------------- valgrind
-# make check-valgrind: the bats files of the programs again, with every
-# program run under valgrind memcheck (wrappers first on PATH).  Any
-# memory error or definite/indirect leak makes the program exit 99, which
-# fails the test that ran it; the logs are kept in valgrind-logs/.
-# MOCAPIDX_VALGRIND=1 lets the slowest tests (whole CMU set) skip.
-VALGRIND_TESTS = tests/npy.bats tests/cli.bats tests/mat2txt.bats tests/txt2mat.bats \
-	tests/bvh2ang.bats tests/somtrain.bats tests/pcavec.bats \
-	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats
-check-valgrind: all
-	@command -v valgrind >/dev/null || { echo "check-valgrind needs valgrind (Debian package valgrind)" >&2; exit 1; }
-	rm -rf valgrind-bin valgrind-logs && mkdir -p valgrind-bin valgrind-logs
-	@for p in $(bin_PROGRAMS); do \
-	  { echo '#!/bin/sh'; \
-	    echo "exec valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect --log-file='$(abs_top_builddir)/valgrind-logs/$$p.%p.log' '$(abs_top_builddir)/$$p' \"\$$@\""; \
-	  } > valgrind-bin/$$p; chmod +x valgrind-bin/$$p; done
-	$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(VALGRIND_TESTS)' \
-	  VALGRIND_PATH='$(abs_top_builddir)/valgrind-bin:' MOCAPIDX_VALGRIND=1
-	@bad=$$(find valgrind-logs -type f -size +0 | wc -l); \
-	 echo "valgrind: $$(ls valgrind-logs | wc -l) program runs checked, $$bad with reports"; \
-	 if [ "$$bad" -ne 0 ]; then find valgrind-logs -type f -size +0 | head -n 5 | xargs cat; exit 1; fi
-.PHONY: check-valgrind
+# ---------------------------------------------------------------- fuzzing, valgrind
+# make fuzz and make check-valgrind: their rules are in tests/local.mk.
+include $(srcdir)/tests/local.mk

@@ -61,11 +61,11 @@ static void print_prefix(const char *file, long line)
 }
 
 /* The one input operand of a filter, or NULL for standard input. */
-const char *cli_single_operand(int argc, char **argv, int optind)
+const char *cli_single_operand(int argc, char **argv, int first)
 {
-    if (argc - optind > 1)
-        cli_usage_error("Too many operands: '%s'; give at most one FILE.", argv[optind + 1]);
-    return optind < argc ? argv[optind] : NULL;
+    if (argc - first > 1)
+        cli_usage_error("Too many operands: '%s'; give at most one FILE.", argv[first + 1]);
+    return first < argc ? argv[first] : NULL;
 }
 
 /* Report a library failure and exit 1, removing partial outputs. */

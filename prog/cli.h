@@ -59,9 +59,10 @@ void cli_init(int argc, char **argv);
  * NULL or "-", else the operand itself. */
 const char *cli_input_name(const char *operand);
 
-/* For programs that read one FILE operand: argv[optind], or NULL when
- * there is none (standard input); more than one is a usage error. */
-const char *cli_single_operand(int argc, char **argv, int optind);
+/* For programs that read one FILE operand: argv[first] (getopt's optind),
+ * or NULL when there is none (standard input); more than one is a usage
+ * error. */
+const char *cli_single_operand(int argc, char **argv, int first);
 
 /* "PROGRAM: FILE:LINE: message" (or "PROGRAM: FILE: message" when d->line is
  * 0, or "PROGRAM: message" when file is NULL) on stderr; removes any

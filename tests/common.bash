@@ -50,30 +50,31 @@ need_edge() {
     [ -d "$EDGE" ] || skip "shared bvh-edge data not present ($EDGE)"
 }
 
-# Set $PYTHON to a python3 that has numpy, or skip the test.  The Debian
+# Print the first python3 (on PATH, then /usr/bin/python3) that can import
+# every module named as an argument; fail when there is none.  The Debian
 # python3-numpy package installs into /usr/bin/python3, which may not be
 # the first python3 on PATH.
-need_numpy() {
-    local p
+find_python() {
+    local p m ok
     for p in python3 /usr/bin/python3; do
-        if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import numpy' 2>/dev/null; then
-            PYTHON=$p
-            return 0
-        fi
+        command -v "$p" >/dev/null 2>&1 || continue
+        ok=1
+        for m in "$@"; do
+            "$p" -c "import $m" 2>/dev/null || { ok=; break; }
+        done
+        [ -n "$ok" ] && { echo "$p"; return 0; }
     done
-    skip "python3 with numpy not available"
+    return 1
+}
+
+# Set $PYTHON to a python3 that has numpy, or skip the test.
+need_numpy() {
+    PYTHON=$(find_python numpy) || skip "python3 with numpy not available"
 }
 
 # Set $PY to a python3 (numpy not needed), or skip the test.
 need_python() {
-    local p
-    for p in python3 /usr/bin/python3; do
-        if command -v "$p" >/dev/null 2>&1; then
-            PY=$p
-            return 0
-        fi
-    done
-    skip "python3 not available"
+    PY=$(find_python) || skip "python3 not available"
 }
 
 # Assert the last `run` exited with status $1 and, when $2 is given, that

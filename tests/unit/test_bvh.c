@@ -16,14 +16,13 @@
 #include <string.h>
 #include <time.h>
 #include "bvh.h"
+#include "check.h"
 
-static int failures;
-
-/* Report a failed check (tests only). */
+/* Report a failed check (CHECK's report), giving up after 20. */
 static void fail(const char *what)
 {
-    fprintf(stderr, "FAIL: %s\n", what);
-    if (++failures >= 20) {
+    CHECK(0, "%s", what);
+    if (failures >= 20) {
         fprintf(stderr, "too many failures\n");
         exit(1);
     }

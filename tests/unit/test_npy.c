@@ -23,6 +23,7 @@
 #include <unistd.h>
 #include "io.h"
 #include "npy.h"
+#include "check.h"
 #include "text.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -32,19 +33,6 @@
 #define UNDER_ASAN 1
 #endif
 #endif
-
-static int failures;
-
-/* Report a failed check and remember it, for every test below. */
-#define CHECK(cond, ...)                                                   \
-    do {                                                                   \
-        if (!(cond)) {                                                     \
-            printf("FAIL: %s:%d: ", __FILE__, __LINE__);                   \
-            printf(__VA_ARGS__);                                           \
-            putchar('\n');                                                 \
-            failures++;                                                    \
-        }                                                                  \
-    } while (0)
 
 /* Print a diag the way the bats files expect, and exit 1. */
 static int report(const struct diag *d)
@@ -71,29 +59,6 @@ static int dump_stream(struct input *in)
         return report(&d);
     printf("end\n");
     return 0;
-}
-
-/* Load a whole file into memory for the memory-input path. */
-static unsigned char *slurp(const char *path, size_t *len)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    unsigned char *buf = NULL;
-    size_t cap = 0, n = 0, got;
-    do {
-        if (n == cap) {
-            cap = cap ? 2 * cap : 4096;
-            buf = realloc(buf, cap);
-            if (!buf)
-                exit(2);
-        }
-        got = fread(buf + n, 1, cap - n, fp);
-        n += got;
-    } while (got > 0);
-    fclose(fp);
-    *len = n;
-    return buf;
 }
 
 /* A deterministic stream of awkward doubles: signs, zeros, denormals,

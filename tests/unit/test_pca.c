@@ -16,19 +16,7 @@
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_randist.h>
 #include "pca.h"
-
-static int failures;
-
-/* Report a failed check and remember it, for every test below. */
-#define CHECK(cond, ...)                                                   \
-    do {                                                                   \
-        if (!(cond)) {                                                     \
-            printf("FAIL: %s:%d: ", __FILE__, __LINE__);                   \
-            printf(__VA_ARGS__);                                           \
-            putchar('\n');                                                 \
-            failures++;                                                    \
-        }                                                                  \
-    } while (0)
+#include "check.h"
 
 /* The largest absolute difference between n values. */
 static double maxdiff(const double *a, const double *b, size_t n)

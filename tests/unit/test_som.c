@@ -18,18 +18,7 @@
 #include "matrix.h"
 #include "npy.h"
 #include "som.h"
-
-static int failures;
-
-/* Report a failed check (and count it) for the test's output. */
-#define CHECK(cond, ...) do { \
-        if (!(cond)) { \
-            failures++; \
-            fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__); \
-            fprintf(stderr, __VA_ARGS__); \
-            fputc('\n', stderr); \
-        } \
-    } while (0)
+#include "check.h"
 
 /* A rows x cols matrix of uniform [0, 1) numbers from seed, for checks. */
 static struct matrix uniform(size_t rows, size_t cols, unsigned long seed)
