@@ -65,8 +65,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"stride", required_argument, NULL, OPT_STRIDE},
         {"strict", no_argument, NULL, OPT_STRICT},
         {"repr", required_argument, NULL, OPT_REPR},
-        {"output", required_argument, NULL, 'o'},
-        CLI_COMMON_LONGOPTS,
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     *o = (struct options){ .stride = 1, .repr = BVH_REPR_EULER };
@@ -96,10 +95,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             if ((o->repr = bvh_repr_parse(optarg)) < 0)
                 cli_usage_error("--repr takes euler, unwrap, expmap, quat or 6d, not '%s'.", optarg);
             break;
-        case 'o':
-            o->out_path = optarg;
-            break;
-        CLI_COMMON_CASES(usage);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);

@@ -44,8 +44,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     static const struct option longopts[] = {
         {"precision", required_argument, NULL, 'p'},
         {"delimiter", required_argument, NULL, 'd'},
-        {"output", required_argument, NULL, 'o'},
-        CLI_COMMON_LONGOPTS,
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     *o = (struct options){ .sep = " ", .digits = TEXT_DIGITS_DEFAULT };
@@ -60,37 +59,29 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             if (*o->sep == '\0' || strpbrk(o->sep, "\n\r"))
                 cli_usage_error("-d takes a non-empty delimiter without line breaks.");
             break;
-        case 'o':
-            o->out_path = optarg;
-            break;
-        CLI_COMMON_CASES(usage);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);
+}
+
+/* cli_array_fn: one array as text, after a blank line unless it is the
+ * first; -1 on a write error (output_commit reports it). */
+static int print_one(void *ctx, struct matrix *m, const char *name, long index, FILE *fp)
+{
+    const struct options *o = ctx;
+    (void)name;
+    if (index > 1 && putc('\n', fp) == EOF)
+        return -1;
+    return text_write(fp, m, o->digits, o->sep);
 }
 
 /* mat2txt's main: every array of the stream as text, a blank line between. */
 int main(int argc, char **argv)
 {
     struct options o;
-    struct input in;
-    struct output out;
-    struct matrix m;
-    long count = 0;
-
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    const char *name = cli_input_name(o.in_path);
-    cli_input_open(&in, o.in_path);
-    cli_output_open(&out, o.out_path);
-    while (cli_npy_next(&in, name, &count, &m) == 1) {
-        int wrc = count > 1 && putc('\n', out.fp) == EOF
-                      ? -1 : text_write(out.fp, &m, o.digits, o.sep);
-        matrix_free(&m);
-        if (wrc < 0)
-            break;      /* output_commit reports the write error */
-    }
-    input_close(&in);
-    cli_output_commit(&out, o.out_path);
+    cli_each_array(o.in_path, o.out_path, print_one, &o);
     return 0;
 }

@@ -90,8 +90,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"shares", no_argument, NULL, 's'},
         {"summary", required_argument, NULL, 'S'},
         {"verbose", no_argument, NULL, 'v'},
-        {"output", required_argument, NULL, 'o'},
-        CLI_COMMON_LONGOPTS,
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     *o = (struct options){ .k = 1, .nblocks = 1, .order = {B_AXES} };
@@ -110,10 +109,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 'v':
             o->verbose = 1;
             break;
-        case 'o':
-            o->out_path = optarg;
-            break;
-        CLI_COMMON_CASES(usage);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);
@@ -143,11 +139,12 @@ static void check_row(const double *src, size_t n, enum block b, const struct ma
                   "row, which has no direction to index.", x->rows);
 }
 
-/* The result for one matrix x (array number index of the stream name):
- * its summary rows in --summary's order, then -s's shares, written to fp. */
-static void summarise(const struct options *o, const struct matrix *x, const char *name,
-                      long index, FILE *fp)
+/* cli_array_fn: the result for one matrix x (array number index of the
+ * stream name): its summary rows in --summary's order, then -s's shares,
+ * written to fp. */
+static int summarise(void *ctx, struct matrix *x, const char *name, long index, FILE *fp)
 {
+    const struct options *o = ctx;
     struct matrix axes = {0, 0, NULL}, out_m;
     struct diag d = {0, ""};
     size_t k = o->k, n = x->cols, rows = 0;
@@ -185,27 +182,15 @@ static void summarise(const struct options *o, const struct matrix *x, const cha
         npy_write_data(fp, 1, k, share);   /* write errors surface at the commit */
     matrix_free(&out_m);
     free(share);
+    return 0;
 }
 
 /* pcavec's main: options, then one result per array of the input stream. */
 int main(int argc, char **argv)
 {
     struct options o;
-    struct input in;
-    struct output out;
-    struct matrix x;
-    long count = 0;
-
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    const char *name = cli_input_name(o.in_path);
-    cli_input_open(&in, o.in_path);
-    cli_output_open(&out, o.out_path);
-    while (cli_npy_next(&in, name, &count, &x) == 1) {
-        summarise(&o, &x, name, count, out.fp);
-        matrix_free(&x);
-    }
-    input_close(&in);
-    cli_output_commit(&out, o.out_path);
+    cli_each_array(o.in_path, o.out_path, summarise, &o);
     return 0;
 }

@@ -85,8 +85,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"normalize", required_argument, NULL, OPT_NORMALIZE},
         {"batch", no_argument, NULL, OPT_BATCH},
         {"verbose", no_argument, NULL, 'v'},
-        {"output", required_argument, NULL, 'o'},
-        CLI_COMMON_LONGOPTS,
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     struct som_options *so = &o->som;
@@ -130,10 +129,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 'v':
             o->verbose = 1;
             break;
-        case 'o':
-            o->out_path = optarg;
-            break;
-        CLI_COMMON_CASES(usage);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     if (have_e && so->use_steps)
@@ -149,11 +145,11 @@ static void parse_command_line(int argc, char **argv, struct options *o)
                         (unsigned long long)so->a * so->b, SOM_MAX_NODES);
 }
 
-/* Train one map on the rows of x (array number index of the stream name;
- * x is normalised in place) and write its weights to fp. */
-static void train_one(const struct options *o, struct matrix *x, const char *name,
-                      long index, FILE *fp)
+/* cli_array_fn: train one map on the rows of x (array number index of the
+ * stream name; x is normalised in place) and write its weights to fp. */
+static int train_one(void *ctx, struct matrix *x, const char *name, long index, FILE *fp)
 {
+    const struct options *o = ctx;
     struct matrix w;
     struct som_report rep;
     struct diag d = {0, ""};
@@ -171,27 +167,15 @@ static void train_one(const struct options *o, struct matrix *x, const char *nam
     matrix_free(&w);
     if (wrc < 0)
         cli_die(cli_output_name(o->out_path), 0, "Writing the weights failed.");
+    return 0;
 }
 
 /* somtrain's main: options, then one map per array of the input stream. */
 int main(int argc, char **argv)
 {
     struct options o;
-    struct input in;
-    struct output out;
-    struct matrix x;
-    long count = 0;
-
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    const char *name = cli_input_name(o.in_path);
-    cli_input_open(&in, o.in_path);
-    cli_output_open(&out, o.out_path);
-    while (cli_npy_next(&in, name, &count, &x) == 1) {
-        train_one(&o, &x, name, count, out.fp);
-        matrix_free(&x);
-    }
-    input_close(&in);
-    cli_output_commit(&out, o.out_path);
+    cli_each_array(o.in_path, o.out_path, train_one, &o);
     return 0;
 }

@@ -42,8 +42,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"split", no_argument, NULL, 's'},
-        {"output", required_argument, NULL, 'o'},
-        CLI_COMMON_LONGOPTS,
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     *o = (struct options){ .split = 0 };
@@ -53,10 +52,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 's':
             o->split = 1;
             break;
-        case 'o':
-            o->out_path = optarg;
-            break;
-        CLI_COMMON_CASES(usage);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);

@@ -44,6 +44,17 @@ extern const char *cli_program;   /* base name of argv[0] */
         cli_version(); \
     default: \
         usage_fn(EXIT_USAGE)
+/* The same for a filter's -o FILE as well (every program but idxbuild,
+ * whose -o is required): the table entries, and the cases, which store
+ * the -o argument in OUT_PATH. */
+#define CLI_FILTER_LONGOPTS \
+    {"output", required_argument, NULL, 'o'}, \
+    CLI_COMMON_LONGOPTS
+#define CLI_FILTER_CASES(usage_fn, OUT_PATH) \
+    case 'o': \
+        (OUT_PATH) = optarg; \
+        break; \
+    CLI_COMMON_CASES(usage_fn)
 #define CLI_COMMON_HELP(PAD) \
     "  -h, --help   " PAD "show this help and exit\n" \
     "      --version" PAD "show the version and exit\n"
@@ -128,6 +139,17 @@ void npy_read_single(const char *path, struct matrix *m);
  * fails (exit 1); a bad array after the first is named by its position:
  * "Array 2 of the stream: ...". */
 int cli_npy_next(struct input *in, const char *name, long *count, struct matrix *m);
+
+/* What a stream program does with one array m (number index, from 1, of
+ * the stream name): write its result to fp.  0 goes on; -1 stops reading
+ * (a write error, which cli_output_commit then reports). */
+typedef int cli_array_fn(void *ctx, struct matrix *m, const char *name, long index, FILE *fp);
+
+/* The main loop of a program that makes one result per .npy array of its
+ * input (netpbm's "for every image in the stream"): open in_path and
+ * out_path, hand every array to fn in order (cli_npy_next's errors), free
+ * it, and commit the output. */
+void cli_each_array(const char *in_path, const char *out_path, cli_array_fn *fn, void *ctx);
 
 /* Fail (exit 1) about array number index (from 1) of the stream name: its
  * position is given when the stream has had an array before it. */

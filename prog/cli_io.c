@@ -79,6 +79,26 @@ int cli_npy_next(struct input *in, const char *name, long *count, struct matrix 
     return rc;
 }
 
+/* One result per array of the input stream, in order. */
+void cli_each_array(const char *in_path, const char *out_path, cli_array_fn *fn, void *ctx)
+{
+    struct input in;
+    struct output out;
+    struct matrix m;
+    long count = 0;
+    const char *name = cli_input_name(in_path);
+    cli_input_open(&in, in_path);
+    cli_output_open(&out, out_path);
+    while (cli_npy_next(&in, name, &count, &m) == 1) {
+        int rc = fn(ctx, &m, name, count, out.fp);
+        matrix_free(&m);
+        if (rc < 0)
+            break;
+    }
+    input_close(&in);
+    cli_output_commit(&out, out_path);
+}
+
 /* Programs that handle one matrix: read the first, warn about the rest. */
 void npy_read_single(const char *path, struct matrix *m)
 {
