@@ -1,4 +1,5 @@
 /* idxbuild - vector files and indexes in, one index file out. */
+#include <dirent.h>
 #include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
@@ -20,14 +21,16 @@ static void usage(int status)
         cli_try_help();
         exit(status);
     }
-    printf("Usage: %s -o INDEX [OPTION]... [-l LABEL] FILE... [-l LABEL FILE...]\n"
+    printf("Usage: %s -o INDEX [OPTION]... [-l LABEL] FILE|DIR... [-l LABEL FILE...]\n"
            "   or: %s --list INDEX\n"
            "   or: %s --info INDEX\n"
            "Build one index from vector files (a k x n .npy matrix of unit axes, such\n"
            "as pcavec writes, optionally followed by its 1 x k variance shares; gzip\n"
            "read transparently) and from other indexes (merged entry by entry, with\n"
            "their own names and labels).  A file is recognised as an index by its\n"
-           "content, not its name.  Entries keep the order of the command line.\n"
+           "content, not its name.  A directory stands for its vector files: the names\n"
+           "ending in .vec, .npy, .vec.gz or .npy.gz, not starting with '.', in byte\n"
+           "order.  Entries keep the order of the command line.\n"
            "\n"
            "  -o, --output=INDEX  the index to write (required), atomically: a\n"
            "                      failed or killed build leaves any old INDEX as it was\n"
@@ -40,9 +43,12 @@ static void usage(int status)
            "  -s, --sim=SIM       record the similarity queries default to: first\n"
            "                      (default), kwas, eros or zcos; without -s, the similarity\n"
            "                      recorded in the first index read is kept\n"
+           "  -k, --kind=KIND     what the vectors are: axes (principal axes, pcavec) or\n"
+           "                      summary (pcavec --summary); default summary with -s\n"
+           "                      zcos, axes otherwise, or the first index read's kind\n"
            "  -z, --gzip          write the index gzip-compressed\n"
            "      --list          print each entry of INDEX: name, label, shares (TSV)\n"
-           "      --info          print INDEX's entry count, sizes and similarity (TSV)\n"
+           "      --info          print INDEX's entry count, sizes, similarity, kind (TSV)\n"
            "  -h, --help          show this help and exit\n"
            "      --version       show the version and exit\n"
            "\n"
@@ -106,6 +112,69 @@ static void add_source(struct sources *s, const char *path, const char *label)
     s->n++;
 }
 
+/* 1 for the names a directory operand contributes: a vector file's
+ * suffixes (entry_name strips them), no hidden files. */
+static int is_vector_name(const char *name)
+{
+    static const char *const suffixes[] = {".vec", ".npy", ".vec.gz", ".npy.gz"};
+    size_t len = strlen(name);
+    if (name[0] == '.')
+        return 0;
+    for (int i = 0; i < 4; i++) {
+        size_t sl = strlen(suffixes[i]);
+        if (len > sl && strcmp(name + len - sl, suffixes[i]) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+/* qsort comparator: byte order of names, whatever the locale. */
+static int cmp_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* Add the vector files of directory dir, sorted, under label; a directory
+ * without any is an error that says how else to name the inputs. */
+static void add_dir(struct sources *s, const char *dir, const char *label)
+{
+    DIR *dp = opendir(dir);
+    if (!dp)
+        cli_die(dir, 0, "Cannot read the directory: %s.", strerror(errno));
+    char **names = NULL;
+    size_t n = 0, cap = 0;
+    struct dirent *de;
+    while ((de = readdir(dp)) != NULL) {
+        if (!is_vector_name(de->d_name))
+            continue;
+        if (n == cap) {
+            cap = cap ? 2 * cap : 64;
+            char **nn = realloc(names, cap * sizeof *nn);
+            if (!nn)
+                cli_die(NULL, 0, "Out of memory.");
+            names = nn;
+        }
+        if (!(names[n++] = strdup(de->d_name)))
+            cli_die(NULL, 0, "Out of memory.");
+    }
+    closedir(dp);
+    if (n == 0)
+        cli_die(dir, 0, "The directory holds no vector files (names ending in .vec, .npy, "
+                ".vec.gz or .npy.gz); name the files, or list them with -f LIST.");
+    qsort(names, n, sizeof *names, cmp_name);
+    size_t dl = strlen(dir);
+    for (size_t i = 0; i < n; i++) {
+        char *path = malloc(dl + strlen(names[i]) + 2);
+        if (!path)
+            cli_die(NULL, 0, "Out of memory.");
+        sprintf(path, "%s%s%s", dir, dl && dir[dl - 1] == '/' ? "" : "/", names[i]);
+        add_source(s, path, label);
+        free(path);
+        free(names[i]);
+    }
+    free(names);
+}
+
 /* Read -f LIST: FILE<TAB>LABEL lines.  Labels are kept in *labels so they
  * can be freed at the end. */
 static void read_list(struct sources *s, const char *list, char ***labels, size_t *nlabels)
@@ -146,20 +215,7 @@ static void read_list(struct sources *s, const char *list, char ***labels, size_
 /* The entry name for a vector file: base name minus .gz, then .vec/.npy. */
 static char *entry_name(const char *path)
 {
-    const char *slash = strrchr(path, '/');
-    const char *base = slash ? slash + 1 : path;
-    size_t len = strlen(base);
-    static const char *const suffixes[] = {".gz", ".vec", ".npy"};
-    for (int i = 0; i < 3; i++) {
-        size_t sl = strlen(suffixes[i]);
-        if (len > sl && memcmp(base + len - sl, suffixes[i], sl) == 0) {
-            len -= sl;
-            if (i == 0)
-                continue;   /* a .gz may hide one of the others */
-            break;
-        }
-    }
-    char *name = strndup(base, len);
+    char *name = index_stem(path);
     if (!name)
         cli_die(NULL, 0, "Out of memory.");
     return name;
@@ -190,8 +246,27 @@ static enum kind file_kind(const char *path)
             "with %s).", diag_quote(q, (const char *)head, (size_t)got));
 }
 
+/* The kind of vector the build holds: from --kind, from -s, or decided by
+ * the first input read (an index's recorded kind; axes for a vector file);
+ * from says which, for messages. */
+struct build_kind {
+    int kind;                   /* -1 until decided */
+    char from[300];
+};
+
+/* Decide the kind if nothing has yet. */
+static void decide_kind(struct build_kind *bk, enum index_kind kind, const char *from,
+                        const char *path)
+{
+    if (bk->kind >= 0)
+        return;
+    bk->kind = kind;
+    snprintf(bk->from, sizeof bk->from, "%s%s", from, path ? path : "");
+}
+
 /* Add one vector file: a k x n array, optionally a 1 x k shares array. */
-static void add_vector_file(struct index_builder *b, const struct source *src, int replace)
+static void add_vector_file(struct index_builder *b, const struct source *src, int replace,
+                            struct build_kind *bk)
 {
     struct diag d = {0, ""};
     if (input_open(&st.in, src->path, &d) < 0 || npy_read(&st.in, &st.axes, &d) < 0)
@@ -213,6 +288,15 @@ static void add_vector_file(struct index_builder *b, const struct source *src, i
     if (k > INDEX_MAX_AXES || n > INDEX_MAX_DIM)
         cli_die(src->path, 0, "The vectors are %zu x %zu; an index allows at most %u axes "
                 "of %u values.", k, n, INDEX_MAX_AXES, INDEX_MAX_DIM);
+    decide_kind(bk, INDEX_KIND_AXES, "the default without -s or --kind", NULL);
+    int kind = bk->kind;
+    if (k >= 2 && index_rows_orthogonal(st.axes.data, (uint32_t)k, (uint32_t)n) !=
+                      (kind == INDEX_KIND_AXES))
+        cli_die(src->path, 0, kind == INDEX_KIND_AXES
+                ? "The %zu rows are not orthogonal, so they are summary rows (pcavec --summary), "
+                  "not principal axes; build with --kind summary (or -s zcos)."
+                : "The %zu rows are orthogonal: they are principal axes (pcavec), not summary "
+                  "rows; build with --kind axes and -s first, kwas or eros.", k);
     st.name = entry_name(src->path);
     if (index_builder_set_source(b, src->path) < 0)
         cli_die(NULL, 0, "Out of memory.");
@@ -228,7 +312,7 @@ static void add_vector_file(struct index_builder *b, const struct source *src, i
 /* Add every entry of an index; the first index read decides the recorded
  * similarity unless -s gave one. */
 static void add_index_file(struct index_builder *b, const char *path, int replace,
-                           int sim_given, const char **sim_from)
+                           int sim_given, const char **sim_from, struct build_kind *bk)
 {
     struct index *ix = &st.ix;
     struct diag d = {0, ""};
@@ -244,11 +328,24 @@ static void add_index_file(struct index_builder *b, const char *path, int replac
                     index_sim_name(index_builder_sim(b)));
         }
     }
+    decide_kind(bk, ix->kind, "the kind of ", path);
+    if (ix->kind != (enum index_kind)bk->kind)
+        cli_die(path, 0, "The index holds %s vectors, but this build holds %s (%s); an index "
+                "holds one kind: its vectors must come from the same pipeline.",
+                index_kind_name(ix->kind), index_kind_name((enum index_kind)bk->kind), bk->from);
     if (index_builder_set_source(b, path) < 0)
         cli_die(NULL, 0, "Out of memory.");
     if (index_builder_add_index(b, ix, replace, &d) < 0)
         cli_fail(path, &d);
     index_close(ix);
+}
+
+/* 1 when path names a directory (a directory operand stands for its
+ * vector files). */
+static int is_directory(const char *path)
+{
+    struct stat sb;
+    return stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
 }
 
 /* --list and --info: print what an index holds. */
@@ -269,9 +366,11 @@ static void show(const char *path, int list)
             putchar('\n');
         }
     } else {
-        printf("entries\t%llu\naxes\t%u\ndim\t%u\nsim\t%s\nshares\t%s\ncompressed\t%s\n",
+        printf("entries\t%llu\naxes\t%u\ndim\t%u\nsim\t%s\nshares\t%s\ncompressed\t%s\n"
+               "kind\t%s%s\n",
                (unsigned long long)ix.count, ix.axes, ix.dim, index_sim_name(ix.sim),
-               ix.has_shares ? "yes" : "no", ix.mapped ? "no" : "yes");
+               ix.has_shares ? "yes" : "no", ix.mapped ? "no" : "yes", index_kind_name(ix.kind),
+               ix.kind_recorded ? "" : " (not recorded: format 1.0)");
     }
     index_close(&st.ix);
     if (fflush(stdout) != 0 || ferror(stdout))
@@ -288,6 +387,7 @@ int main(int argc, char **argv)
         {"append", no_argument, NULL, 'a'},
         {"replace", no_argument, NULL, OPT_REPLACE},
         {"sim", required_argument, NULL, 's'},
+        {"kind", required_argument, NULL, 'k'},
         {"gzip", no_argument, NULL, 'z'},
         {"list", no_argument, NULL, OPT_LIST},
         {"info", no_argument, NULL, OPT_INFO},
@@ -295,20 +395,23 @@ int main(int argc, char **argv)
         {"version", no_argument, NULL, OPT_VERSION},
         {NULL, 0, NULL, 0},
     };
-    const char *out_path = NULL, *label = DEFAULT_LABEL;
-    int gzip = 0, append = 0, replace = 0, sim = -1, mode = 0, c;
+    const char *out_path = NULL, *label = DEFAULT_LABEL, *optarg_sim = NULL;
+    int gzip = 0, append = 0, replace = 0, sim = -1, kind = -1, mode = 0, c;
     struct sources *srcs = &st.srcs;
 
     cli_init(argc, argv);
     /* A leading '-' keeps operands in place among the options, so that
      * -l applies to the files after it. */
-    while ((c = getopt_long(argc, argv, "-o:l:f:as:zh", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "-o:l:f:as:k:zh", longopts, NULL)) != -1) {
         switch (c) {
         case 1:
             if (strcmp(optarg, "-") == 0)
                 cli_usage_error("Cannot read a vector file from standard input: an entry is "
                                 "named after its file.");
-            add_source(srcs, optarg, label);
+            if (is_directory(optarg))
+                add_dir(srcs, optarg, label);
+            else
+                add_source(srcs, optarg, label);
             break;
         case 'o':
             out_path = optarg;
@@ -328,8 +431,13 @@ int main(int argc, char **argv)
             replace = 1;
             break;
         case 's':
+            optarg_sim = optarg;
             if ((sim = index_sim_parse(optarg)) < 0)
                 cli_usage_error("Unknown similarity '%s' for -s; use first, kwas, eros or zcos.", optarg);
+            break;
+        case 'k':
+            if ((kind = index_kind_parse(optarg)) < 0)
+                cli_usage_error("Unknown kind '%s' for --kind; use axes or summary.", optarg);
             break;
         case 'z':
             gzip = 1;
@@ -350,7 +458,7 @@ int main(int argc, char **argv)
         }
     }
     if (mode) {
-        if (out_path || append || replace || gzip || sim >= 0 || st.nlist_labels)
+        if (out_path || append || replace || gzip || sim >= 0 || kind >= 0 || st.nlist_labels)
             cli_usage_error("--%s takes one INDEX and no other option.",
                             mode == OPT_LIST ? "list" : "info");
         if (srcs->n != 1)
@@ -366,6 +474,16 @@ int main(int argc, char **argv)
     if (srcs->n == 0)
         cli_usage_error("No input files; give vector files or indexes to build from.");
 
+    if (sim == INDEX_SIM_ZCOS && kind == INDEX_KIND_AXES)
+        cli_usage_error("-s zcos compares summary rows by their signed, standardised values; "
+                        "principal axes have no meaningful sign, so --kind axes takes first, "
+                        "kwas or eros.");
+    struct build_kind bk = {kind, ""};
+    if (kind >= 0)
+        snprintf(bk.from, sizeof bk.from, "--kind");
+    else if (sim >= 0)
+        decide_kind(&bk, index_kind_default((enum index_sim)sim), "the default of -s ", optarg_sim);
+
     struct diag d = {0, ""};
     struct index_builder *b = st.builder = index_builder_new();
     const char *sim_from = NULL;
@@ -373,21 +491,27 @@ int main(int argc, char **argv)
         cli_die(NULL, 0, "Out of memory.");
     if (sim >= 0)
         index_builder_set_sim(b, (enum index_sim)sim);
+
     /* The temporary file exists from here on; any failure removes it. */
     struct output out;
     if (output_open(&out, out_path, &d) < 0)
         cli_fail(out_path, &d);
     struct stat st;
     if (append && stat(out_path, &st) == 0)
-        add_index_file(b, out_path, replace, sim >= 0, &sim_from);
+        add_index_file(b, out_path, replace, sim >= 0, &sim_from, &bk);
     else if (append && errno != ENOENT)
         cli_die(out_path, 0, "Cannot read the index to append to: %s.", strerror(errno));
     for (size_t i = 0; i < srcs->n; i++) {
         if (file_kind(srcs->v[i].path) == KIND_INDEX)
-            add_index_file(b, srcs->v[i].path, replace, sim >= 0, &sim_from);
+            add_index_file(b, srcs->v[i].path, replace, sim >= 0, &sim_from, &bk);
         else
-            add_vector_file(b, &srcs->v[i], replace);
+            add_vector_file(b, &srcs->v[i], replace, &bk);
     }
+    if (index_builder_sim(b) == INDEX_SIM_ZCOS && bk.kind == INDEX_KIND_AXES)
+        cli_die(sim_from, 0, "The index records similarity zcos, which compares summary rows, but "
+                "this build holds principal axes (%s); choose first, kwas or eros with -s.",
+                bk.from);
+    index_builder_set_kind(b, (enum index_kind)bk.kind);
     if (index_builder_write(b, out.fp, gzip, &d) < 0)
         cli_fail(out_path, &d);
     if (output_commit(&out, &d) < 0)

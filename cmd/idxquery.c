@@ -27,9 +27,9 @@ static void usage(int status)
         cli_try_help();
         exit(status);
     }
-    printf("Usage: %s [OPTION]... INDEX [QUERY]\n"
-           "Rank the entries of INDEX against the query vectors in QUERY (.npy, plain\n"
-           "or gzip; standard input when QUERY is absent or '-').\n"
+    printf("Usage: %s [OPTION]... INDEX [QUERY]...\n"
+           "Rank the entries of INDEX against the query vectors in each QUERY file (.npy,\n"
+           "plain or gzip; standard input when there is none or for '-').\n"
            "\n"
            "  -e, --epsilon=EPS   match when 1 - similarity <= EPS (default %g; %g\n"
            "                      with zcos)\n"
@@ -44,9 +44,13 @@ static void usage(int status)
            "      --version       output version information and exit\n"
            "\n"
            "Output, tab-separated, best first: query rank name label cos angle_deg.\n"
-           "With an index of one axis per entry every row of a query matrix is a query;\n"
-           "otherwise each matrix (optionally followed by its 1 x k variance shares) is\n"
-           "one query.  See idxquery(1).\n",
+           "A query is named by its file as idxbuild names entries (walk02.vec: walk02),\n"
+           "with ':N' after it when the file holds several queries (walk02:2); queries\n"
+           "from standard input are numbered 1, 2, ...  With an index of one axis per\n"
+           "entry every row of a query's (orthogonal) axes is a query; otherwise each\n"
+           "matrix (optionally followed by its 1 x k variance shares) is one query.\n"
+           "A query must come from the same pipeline and skeleton as the index: its\n"
+           "shape and kind are checked.  See idxquery(1).\n",
            cli_program, DEFAULT_EPS, DEFAULT_EPS_ZCOS);
     exit(0);
 }
@@ -55,6 +59,52 @@ static void usage(int status)
 static int is_stdin(const char *operand)
 {
     return !operand || strcmp(operand, "-") == 0;
+}
+
+/* The queries of one QUERY operand, and the name its queries print as. */
+struct qfile {
+    struct query_list ql;
+    char *stem;                 /* NULL for standard input */
+};
+
+/* Read the queries of one file (NULL or "-": standard input); every file
+ * is read before anything is printed, so a bad file leaves no output. */
+static void read_queries(struct qfile *f, const struct index *ix, const struct query_sim *qs,
+                         const char *qpath)
+{
+    struct diag d = {0, ""};
+    struct input in;
+    const char *qname = cli_input_name(qpath);
+    if (input_open(&in, qpath, &d) < 0)
+        cli_fail(qname, &d);
+    if (query_list_read(&f->ql, &in, ix->dim, ix->axes, qs->k, ix->kind, &d) < 0)
+        cli_fail(qname, &d);
+    input_close(&in);
+    f->stem = NULL;
+    if (!is_stdin(qpath) && !(f->stem = index_stem(qpath)))
+        cli_die(NULL, 0, "Out of memory.");
+}
+
+/* Scan the index for each query of f and print its matches; a query is
+ * named by the file's stem, with ":N" when the file holds several, or by
+ * its number on standard input. */
+static void print_matches(const struct index *ix, const struct query_sim *qs,
+                          const struct query_opts *qo, const struct qfile *f, FILE *fp)
+{
+    struct diag d = {0, ""};
+    struct query_result r = {NULL, 0, 0};
+    for (size_t i = 0; i < f->ql.count; i++) {
+        char num[32] = "";
+        if (!f->stem || f->ql.count > 1)
+            snprintf(num, sizeof num, "%s%zu", f->stem ? ":" : "", i + 1);
+        if (query_scan(qs, ix, &f->ql.q[i], qo, &r, &d) < 0)
+            cli_fail(NULL, &d);
+        for (size_t j = 0; j < r.count; j++)
+            fprintf(fp, "%s%s\t%zu\t%s\t%s\t%.6f\t%.3f\n", f->stem ? f->stem : "", num, j + 1,
+                    index_name(ix, r.m[j].entry), index_label(ix, r.m[j].entry), r.m[j].sim,
+                    query_angle_deg(r.m[j].sim));
+    }
+    query_result_free(&r);
 }
 
 /* Options, index, queries, scan, output. */
@@ -115,12 +165,13 @@ int main(int argc, char **argv)
     qo.threshold = have_eps || have_angle || !qo.top_k;
     if (optind >= argc)
         cli_usage_error("missing INDEX operand.");
-    if (argc - optind > 2)
-        cli_usage_error("extra operand '%s'.", argv[optind + 2]);
     const char *ixpath = argv[optind];
-    const char *qpath = argc - optind == 2 ? argv[optind + 1] : NULL;
-    if (is_stdin(ixpath) && is_stdin(qpath))
-        cli_usage_error("INDEX and QUERY cannot both be standard input.");
+    int nq = argc - optind - 1, nstdin = nq == 0;
+    for (int i = optind + 1; i < argc; i++)
+        nstdin += is_stdin(argv[i]);
+    if (nstdin > 1 || (nstdin && is_stdin(ixpath)))
+        cli_usage_error(is_stdin(ixpath) ? "INDEX and QUERY cannot both be standard input."
+                                         : "Standard input can be only one of the QUERY files.");
 
     struct diag d = {0, ""};
     struct index ix;
@@ -134,33 +185,27 @@ int main(int argc, char **argv)
     if (query_sim_init(&qs, &ix, s, &d) < 0)
         cli_fail(cli_input_name(ixpath), &d);
 
-    struct input in;
-    struct query_list ql;
-    const char *qname = cli_input_name(qpath);
-    if (input_open(&in, qpath, &d) < 0)
-        cli_fail(qname, &d);
-    if (query_list_read(&ql, &in, ix.dim, ix.axes, qs.k, &d) < 0)
-        cli_fail(qname, &d);
-    input_close(&in);
+    int nfiles = nq ? nq : 1;
+    struct qfile *files = calloc((size_t)nfiles, sizeof *files);
+    if (!files)
+        cli_die(NULL, 0, "Out of memory.");
+    for (int i = 0; i < nfiles; i++)
+        read_queries(&files[i], &ix, &qs, nq ? argv[optind + 1 + i] : NULL);
 
     struct output out;
     if (output_open(&out, outpath, &d) < 0)
         cli_fail(outpath, &d);
     if (header)
         fputs("query\trank\tname\tlabel\tcos\tangle_deg\n", out.fp);
-    struct query_result r = {NULL, 0, 0};
-    for (size_t i = 0; i < ql.count; i++) {
-        if (query_scan(&qs, &ix, &ql.q[i], &qo, &r, &d) < 0)
-            cli_fail(NULL, &d);
-        for (size_t j = 0; j < r.count; j++)
-            fprintf(out.fp, "%zu\t%zu\t%s\t%s\t%.6f\t%.3f\n", i + 1, j + 1,
-                    index_name(&ix, r.m[j].entry), index_label(&ix, r.m[j].entry), r.m[j].sim,
-                    query_angle_deg(r.m[j].sim));
-    }
+    for (int i = 0; i < nfiles; i++)
+        print_matches(&ix, &qs, &qo, &files[i], out.fp);
     if (output_commit(&out, &d) < 0)
         cli_fail(outpath ? outpath : "(standard output)", &d);
-    query_result_free(&r);
-    query_list_free(&ql);
+    for (int i = 0; i < nfiles; i++) {
+        query_list_free(&files[i].ql);
+        free(files[i].stem);
+    }
+    free(files);
     query_sim_free(&qs);
     index_close(&ix);
     free(ixbuf);

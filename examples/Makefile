@@ -83,7 +83,7 @@ query: $(INDEX) $(QVECS)
 eval: $(OUT)/eval.tsv
 	@cat $<
 $(OUT)/eval.tsv: $(INDEX)
-	$(BIN)idxeval $(IDXEVAL_FLAGS) $< > $@
+	$(BIN)idxeval --sweep $(IDXEVAL_FLAGS) $< > $@
 
 # The precision/recall curve (the paper's Figure 4) as a PNG, with gnuplot.
 figure: $(OUT)/pr.png
@@ -103,9 +103,8 @@ clean:
 demo: $(INDEX)
 	@echo "Indexed $(words $(NAMES)) motions into $(INDEX)."
 	@$(MAKE) --no-print-directory -f $(lastword $(MAKEFILE_LIST)) query
-	@echo "== leave-one-out evaluation (idxeval): best-F1 epsilon per label, then mean average precision"
-	@$(BIN)idxeval $(IDXEVAL_FLAGS) $(INDEX) | \
-	  awk -F'\t' '$$1 == "kind" && n++ { print (n > 2 ? "\n" : "") $$0 } $$1 == "best" || $$1 == "map"'
+	@echo "== leave-one-out evaluation (idxeval): per label the best-F1 epsilon, precision at 5 and mAP; then hubness"
+	@$(BIN)idxeval $(IDXEVAL_FLAGS) $(INDEX) | cat -s
 	@echo "(The whole epsilon sweep: make -f examples/Makefile eval OUT=...; the precision/recall plot: the figure target.)"
 
 .PHONY: demo

@@ -10,7 +10,16 @@
 # the labels with at least MINCLASS motions, default 3; the other motions
 # stay in the index as distractors).  It prints one markdown table row per
 # configuration: macro-F1 at the best epsilon, mAP, and precision/recall of
-# walk, run and dance at their best-F1 epsilon (the paper's Table 2).
+# walk, run and dance at their best-F1 epsilon (the paper's Table 2); then,
+# held out, precision at 5, mAP and hubness (the largest share of queries
+# with one and the same top hit, and that entry) of queries from outside
+# the index (idxeval --queries).
+#
+# The held-out split, from the CMU names SUBJECT_TAKE: a class whose
+# motions all come from one subject is split by take (odd takes in the
+# index, even takes are queries); any other class by subject (odd subjects
+# in the index, even subjects' motions are queries).  The same vectors
+# serve both evaluations; nothing is recomputed.
 #
 # A configuration line has tab-separated fields:
 #   NAME  BVH2ANG_FLAGS  SOMTRAIN_FLAGS  PCAVEC_FLAGS  IDXBUILD_FLAGS  IDXEVAL_FLAGS
@@ -37,8 +46,21 @@ mkdir -p "$work"
 
 dash() { [ "$1" = - ] && echo "" || echo "$1"; }
 
-echo "| configuration | macro-F1 | mAP | walk P/R | run P/R | dance P/R | seconds |"
-echo "|---|---|---|---|---|---|---|"
+# split LIST: the lines of the idxbuild list LIST (VEC<TAB>LABEL) that go
+# into the held-out index ("index") or are its queries ("queries").
+split() {
+    awk -F'\t' -v want="$2" '
+        { n = $1; sub(/.*\//, "", n); sub(/\.vec$/, "", n)
+          subj = n; sub(/_.*/, "", subj); take = n; sub(/^[^_]*_?/, "", take)
+          line[NR] = $0; lab[NR] = $2; s[NR] = subj; t[NR] = take
+          if (!(($2, subj) in seen)) { seen[$2, subj] = 1; nsubj[$2]++ } }
+        END { for (i = 1; i <= NR; i++) {
+                  odd = (nsubj[lab[i]] == 1 ? t[i] : s[i]) % 2
+                  if ((want == "index") == (odd == 1)) print line[i] } }' "$1"
+}
+
+echo "| configuration | macro-F1 | mAP | walk P/R | run P/R | dance P/R | held-out P@5 | held-out mAP | hubness | seconds |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
 while IFS=$'\t' read -r name b2a som pca ib ie; do
     case $name in ''|'#'*) continue ;; esac
     out=$work/$name
@@ -48,10 +70,23 @@ while IFS=$'\t' read -r name b2a som pca ib ie; do
         PCAVEC_FLAGS="$(dash "$pca")" IDXBUILD_FLAGS="$(dash "$ib")" >&2
     end=$(date +%s.%N)
     # shellcheck disable=SC2046
-    "${bin}idxeval" --min-class "$minclass" -e 0:1:0.005 $(dash "$ie") "$out/motions.idx" > "$out/eval.tsv"
+    "${bin}idxeval" --sweep --min-class "$minclass" -e 0:1:0.005 $(dash "$ie") "$out/motions.idx" > "$out/eval.tsv"
+    # held out: the same vectors, split into an index and its queries
+    split "$out/list.tsv" index > "$out/held-index.tsv"
+    split "$out/list.tsv" queries > "$out/held-queries.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxbuild" $(dash "$ib") -o "$out/held-index.idx" -f "$out/held-index.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxbuild" $(dash "$ib") -o "$out/held-queries.idx" -f "$out/held-queries.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxeval" --min-class 2 $(dash "$ie") --queries "$out/held-queries.idx" \
+        "$out/held-index.idx" > "$out/held-out.tsv" || : > "$out/held-out.tsv"
     awk -F'\t' -v name="$name" -v secs="$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" '
-        $1 == "best" { p[$3] = sprintf("%.2f/%.2f", $4, $5); if ($3 == "macro") f1 = $6 }
-        $1 == "map" && $2 == "macro" { map = $4 }
-        END { printf "| %s | %.3f | %.3f | %s | %s | %s | %.1f |\n", name, f1, map,
-                     p["walk"], p["run"], p["dance"], secs }' "$out/eval.tsv"
+        FILENAME ~ /eval.tsv$/ && $1 == "best" { p[$3] = sprintf("%.2f/%.2f", $4, $5); if ($3 == "macro") f1 = $6 }
+        FILENAME ~ /eval.tsv$/ && $1 == "map" && $2 == "macro" { map = $4 }
+        FILENAME ~ /held-out.tsv$/ && $1 == "all" { hp = sprintf("%.3f", $8); hm = sprintf("%.3f", $9) }
+        FILENAME ~ /held-out.tsv$/ && $1 == "hubness" { hub = sprintf("%.3f (%s)", $6, $2) }
+        END { printf "| %s | %.3f | %.3f | %s | %s | %s | %s | %s | %s | %.1f |\n", name, f1, map,
+                     p["walk"], p["run"], p["dance"], hp == "" ? "-" : hp, hm == "" ? "-" : hm,
+                     hub == "" ? "-" : hub, secs }' "$out/eval.tsv" "$out/held-out.tsv"
 done < "$configs"

@@ -147,8 +147,10 @@ static int make_classes(const char *const *labels, uint64_t count, const struct 
     return 0;
 }
 
-/* The packed upper triangle of similarities between all entry pairs. */
-static double *pair_matrix(const struct index *ix, const struct query_sim *s, struct diag *d)
+/* The packed upper triangle of similarities between all entry pairs,
+ * reporting progress row by row. */
+static double *pair_matrix(const struct index *ix, const struct query_sim *s,
+                           const struct eval_opts *o, struct diag *d)
 {
     uint64_t n = ix->count;
     uint64_t pairs = n * (n - 1) / 2;   /* n <= EVAL_MAX_ENTRIES: no overflow */
@@ -166,32 +168,130 @@ static double *pair_matrix(const struct index *ix, const struct query_sim *s, st
             t[tri(i, j, n)] = query_similarity(
                 s, a, s->dim, as, ix->vectors + j * stride, s->dim,
                 s->entry_shares ? s->entry_shares + j * s->share_stride : NULL);
+        if (o->progress)
+            o->progress(o->progress_arg, (i + 1) * n - (i + 1) * (i + 2) / 2, pairs);
     }
     return t;
 }
 
-/* Leave-one-out evaluation (see eval.h). */
-int eval_run(const struct index *ix, const char *const *labels, const struct eval_opts *o,
-             struct eval_result *r, struct diag *d)
+/* The class of label lab among r's classes (sorted by label), or -1. */
+static long find_class(const struct eval_result *r, const char *lab)
 {
-    uint64_t n = ix->count;
+    size_t lo = 0, hi = r->nclasses;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        int c = strcmp(lab, r->c[mid].label);
+        if (c == 0)
+            return (long)mid;
+        if (c < 0)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return -1;
+}
+
+/* Held out: drop the classes no query carries (they have nothing to
+ * average) and renumber the queries' classes; an error when none is left. */
+static int drop_empty_classes(struct eval_result *r, long *qcls, uint64_t nq,
+                              uint64_t min_class, struct diag *d)
+{
+    long *map = xcalloc(r->nclasses, sizeof *map);
+    if (!map)
+        return diag_set(d, 0, "Out of memory for %zu classes.", r->nclasses);
+    size_t k = 0;
+    for (size_t c = 0; c < r->nclasses; c++) {
+        if (r->c[c].queries == 0) {
+            free(r->c[c].precision);
+            free(r->c[c].recall);
+            free(r->c[c].f1);
+            map[c] = -1;
+            continue;
+        }
+        map[c] = (long)k;
+        r->c[k++] = r->c[c];
+    }
+    r->nclasses = k;
+    for (uint64_t i = 0; i < nq; i++)
+        if (qcls[i] >= 0)
+            qcls[i] = map[qcls[i]];
+    free(map);
+    if (k == 0)
+        return diag_set(d, 0, "No query carries the label of a class of the index (a label with "
+                        "at least %llu entries there); there is nothing to evaluate.",
+                        (unsigned long long)min_class);
+    return 0;
+}
+
+/* Score one query's ranking row[0..len) (best first) for class c with
+ * rel relevant entries among the candidates; cls gives every candidate's
+ * class.  Adds to the class's sums and returns the average precision. */
+static double score_query(const struct ranked *row, size_t len, const long *cls, size_t c,
+                          double rel, const struct eval_opts *o, uint64_t at_k, size_t *relpre,
+                          double *sum_p, double *sum_r, double *sum_pk)
+{
+    double ap = 0;
+    relpre[0] = 0;
+    for (size_t t = 0; t < len; t++) {
+        int hit = cls[row[t].entry] == (long)c;
+        relpre[t + 1] = relpre[t] + (size_t)hit;
+        if (hit)
+            ap += (double)relpre[t + 1] / (double)(t + 1);
+    }
+    for (size_t e = 0; e < o->neps; e++) {
+        size_t got = retrieved_at(row, len, o->eps[e]);
+        double tp = (double)relpre[got];
+        sum_p[c * o->neps + e] += got ? tp / (double)got : 0.0;
+        sum_r[c * o->neps + e] += tp / rel;
+    }
+    size_t kk = at_k < len ? (size_t)at_k : len;
+    *sum_pk += kk ? (double)relpre[kk] / (double)kk : 0.0;
+    return ap / rel;
+}
+
+/* The hub: the entry that is the top hit of the most queries (first on
+ * ties), from top[] (per candidate entry, the number of queries it tops). */
+static void set_hub(struct eval_result *r, const uint64_t *top, uint64_t n, uint64_t queries)
+{
+    r->hub_queries = queries;
+    r->hub_entry = 0;
+    for (uint64_t i = 1; i < n; i++)
+        if (top[i] > top[r->hub_entry])
+            r->hub_entry = i;
+    r->hub_hits = top[r->hub_entry];
+    r->hub_share = queries ? (double)r->hub_hits / (double)queries : 0.0;
+}
+
+/* Leave-one-out (qix NULL) or held-out evaluation (see eval.h). */
+static int eval_core(const struct index *ix, const char *const *labels, const struct index *qix,
+                     const struct eval_opts *o, struct eval_result *r, struct diag *d)
+{
+    uint64_t n = ix->count, nq = qix ? qix->count : n;
     const char **own = NULL;
-    long *cls = NULL;
-    double *tri_m = NULL, *sum_p = NULL, *sum_r = NULL;
+    long *cls = NULL, *qcls = NULL;
+    double *tri_m = NULL, *sum_p = NULL, *sum_r = NULL, *sum_pk = NULL, *class_ap = NULL;
+    uint64_t *top = NULL;
     struct ranked *row = NULL;
     size_t *relpre = NULL;
-    double *class_ap = NULL;
+    struct query_result qr = {NULL, 0, 0};
     int rc = -1;
     struct query_sim s;
 
     memset(&s, 0, sizeof s);
     memset(r, 0, sizeof *r);
-    if (n < 2)
+    r->held_out = qix != NULL;
+    r->at_k = o->at_k ? o->at_k : 1;
+    if (!qix && n < 2)
         return diag_set(d, 0, "The index has %llu entries; leave-one-out needs at least 2.",
                         (unsigned long long)n);
-    if (n > EVAL_MAX_ENTRIES)
+    if (!qix && n > EVAL_MAX_ENTRIES)
         return diag_set(d, 0, "The index has %llu entries; idxeval keeps one similarity per pair "
                         "and handles at most %u entries.", (unsigned long long)n, EVAL_MAX_ENTRIES);
+    if (qix && (qix->dim != ix->dim || qix->axes != ix->axes || qix->kind != ix->kind))
+        return diag_set(d, 0, "The query index holds %u x %u %s vectors, the index %u x %u %s; the "
+                        "queries and the index must come from the same pipeline and skeleton.",
+                        qix->axes, qix->dim, index_kind_name(qix->kind), ix->axes, ix->dim,
+                        index_kind_name(ix->kind));
     if (!labels) {
         own = xcalloc(n, sizeof *own);
         if (!own)
@@ -206,63 +306,81 @@ int eval_run(const struct index *ix, const char *const *labels, const struct eva
     r->macro_r = xcalloc(o->neps, sizeof(double));
     r->macro_f1 = xcalloc(o->neps, sizeof(double));
     cls = xcalloc(n, sizeof *cls);
+    qcls = qix ? xcalloc(nq, sizeof *qcls) : cls;
+    top = xcalloc(n, sizeof *top);
     row = xcalloc(n, sizeof *row);
-    relpre = xcalloc(n, sizeof *relpre);
-    if (!r->eps || !r->macro_p || !r->macro_r || !r->macro_f1 || !cls || !row || !relpre) {
+    relpre = xcalloc(n + 1, sizeof *relpre);
+    if (!r->eps || !r->macro_p || !r->macro_r || !r->macro_f1 || !cls || !qcls || !top || !row ||
+        !relpre) {
         diag_set(d, 0, "Out of memory evaluating %llu entries.", (unsigned long long)n);
         goto out;
     }
     memcpy(r->eps, o->eps, o->neps * sizeof *r->eps);
     if (make_classes(labels, n, o, r, cls, d) < 0)
         goto out;
+    for (uint64_t i = 0; i < nq; i++) {
+        if (qix) {
+            const char *lab = index_label(qix, i);
+            qcls[i] = (!lab[0] || !strcmp(lab, "-")) ? -1 : find_class(r, lab);
+            r->skipped += qcls[i] < 0;
+        }
+        if (qcls[i] >= 0)
+            r->c[qcls[i]].queries++;
+    }
+    if (qix && drop_empty_classes(r, qcls, nq, o->min_class, d) < 0)
+        goto out;
     sum_p = xcalloc(r->nclasses * o->neps, sizeof *sum_p);
     sum_r = xcalloc(r->nclasses * o->neps, sizeof *sum_r);
+    sum_pk = xcalloc(r->nclasses, sizeof *sum_pk);
     class_ap = xcalloc(r->nclasses, sizeof *class_ap);
-    if (!sum_p || !sum_r || !class_ap) {
+    if (!sum_p || !sum_r || !sum_pk || !class_ap) {
         diag_set(d, 0, "Out of memory evaluating %llu entries.", (unsigned long long)n);
         goto out;
     }
     if (query_sim_init(&s, ix, o->sim, d) < 0)
         goto out;
-    tri_m = pair_matrix(ix, &s, d);
-    if (!tri_m)
+    if (!qix && !(tri_m = pair_matrix(ix, &s, o, d)))
         goto out;
 
-    double ap_total = 0;
-    for (uint64_t i = 0; i < n; i++) {
-        if (cls[i] < 0)
+    double ap_total = 0, pk_total = 0;
+    struct query_opts all = {0, 0, 0, 0, 0};
+    for (uint64_t i = 0; i < nq; i++) {
+        size_t len = 0;
+        if (qix) {
+            struct query q = {index_vector(qix, i), qix->axes,
+                              qix->has_shares ? qix->shares + i * qix->axes : NULL};
+            if (query_scan(&s, ix, &q, &all, &qr, d) < 0)
+                goto out;
+            for (; len < qr.count; len++) {
+                row[len].sim = qr.m[len].sim;
+                row[len].entry = qr.m[len].entry;
+            }
+            if (o->progress)
+                o->progress(o->progress_arg, i + 1, nq);
+        } else {
+            for (uint64_t j = 0; j < n; j++) {
+                if (j == i)
+                    continue;
+                row[len].sim = j < i ? tri_m[tri(j, i, n)] : tri_m[tri(i, j, n)];
+                row[len++].entry = j;
+            }
+            qsort(row, len, sizeof *row, cmp_ranked);
+        }
+        top[row[0].entry]++;
+        if (qcls[i] < 0)
             continue;
-        size_t len = 0, c = (size_t)cls[i];
-        for (uint64_t j = 0; j < n; j++) {
-            if (j == i)
-                continue;
-            row[len].sim = j < i ? tri_m[tri(j, i, n)] : tri_m[tri(i, j, n)];
-            row[len++].entry = j;
-        }
-        qsort(row, len, sizeof *row, cmp_ranked);
-        /* relpre[t]: relevant entries among the first t of the ranking. */
-        double rel = (double)(r->c[c].members - 1), ap = 0;
-        relpre[0] = 0;
-        for (size_t t = 0; t < len; t++) {
-            int hit = cls[row[t].entry] == (long)c;
-            relpre[t + 1] = relpre[t] + (size_t)hit;
-            if (hit)
-                ap += (double)relpre[t + 1] / (double)(t + 1);
-        }
-        ap /= rel;
+        size_t c = (size_t)qcls[i];
+        double rel = (double)(r->c[c].members - (qix ? 0 : 1));
+        double ap = score_query(row, len, cls, c, rel, o, r->at_k, relpre, sum_p, sum_r,
+                                 &sum_pk[c]);
         class_ap[c] += ap;
         ap_total += ap;
         r->queries++;
-        for (size_t e = 0; e < o->neps; e++) {
-            size_t got = retrieved_at(row, len, o->eps[e]);
-            double tp = (double)relpre[got];
-            sum_p[c * o->neps + e] += got ? tp / (double)got : 0.0;
-            sum_r[c * o->neps + e] += tp / rel;
-        }
     }
+    set_hub(r, top, n, nq);
     for (size_t c = 0; c < r->nclasses; c++) {
         struct eval_class *k = &r->c[c];
-        double m = (double)k->members;
+        double m = (double)k->queries;
         for (size_t e = 0; e < o->neps; e++) {
             k->precision[e] = sum_p[c * o->neps + e] / m;
             k->recall[e] = sum_r[c * o->neps + e] / m;
@@ -273,24 +391,47 @@ int eval_run(const struct index *ix, const char *const *labels, const struct eva
         }
         k->best = argmax(k->f1, o->neps);
         k->map = class_ap[c] / m;
+        k->p_at_k = sum_pk[c] / m;
         r->macro_map += k->map / (double)r->nclasses;
+        r->macro_p_at_k += k->p_at_k / (double)r->nclasses;
+        pk_total += sum_pk[c];
     }
     r->macro_best = argmax(r->macro_f1, o->neps);
     r->all_map = ap_total / (double)r->queries;
+    r->all_p_at_k = pk_total / (double)r->queries;
     rc = 0;
 out:
     query_sim_free(&s);
+    query_result_free(&qr);
     free(own);
+    if (qcls != cls)
+        free(qcls);
     free(cls);
+    free(top);
     free(tri_m);
     free(sum_p);
     free(sum_r);
+    free(sum_pk);
     free(row);
     free(relpre);
     free(class_ap);
     if (rc < 0)
         eval_result_free(r);
     return rc;
+}
+
+/* Leave-one-out evaluation (see eval.h). */
+int eval_run(const struct index *ix, const char *const *labels, const struct eval_opts *o,
+             struct eval_result *r, struct diag *d)
+{
+    return eval_core(ix, labels, NULL, o, r, d);
+}
+
+/* Held-out evaluation (see eval.h). */
+int eval_run_held_out(const struct index *ix, const struct index *queries,
+                      const struct eval_opts *o, struct eval_result *r, struct diag *d)
+{
+    return eval_core(ix, NULL, queries, o, r, d);
 }
 
 /* One row of the sweep or best section. */
@@ -325,9 +466,49 @@ void eval_write(FILE *fp, const struct eval_result *r)
     fputs("\n\nkind\tlabel\tqueries\tmap\n", fp);
     for (size_t c = 0; c < r->nclasses; c++)
         fprintf(fp, "map\t%s\t%llu\t%.6f\n", r->c[c].label,
-                (unsigned long long)r->c[c].members, r->c[c].map);
+                (unsigned long long)r->c[c].queries, r->c[c].map);
     fprintf(fp, "map\tmacro\t%llu\t%.6f\n", (unsigned long long)r->queries, r->macro_map);
     fprintf(fp, "map\tall\t%llu\t%.6f\n", (unsigned long long)r->queries, r->all_map);
+}
+
+/* The hubness line (idxeval(1), OUTPUT), after its header. */
+static void write_hub(FILE *fp, const struct eval_result *r, const struct index *ix)
+{
+    fputs("kind\tname\tlabel\ttop_hits\tqueries\tshare\n", fp);
+    fprintf(fp, "hubness\t%s\t%s\t%llu\t%llu\t%.6f\n", index_name(ix, r->hub_entry),
+            index_label(ix, r->hub_entry), (unsigned long long)r->hub_hits,
+            (unsigned long long)r->hub_queries, r->hub_share);
+}
+
+/* The summary: one row per class, macro and all, then the hubness line
+ * (two blank lines apart, as the sections of the sweep). */
+void eval_write_summary(FILE *fp, const struct eval_result *r, const struct index *ix)
+{
+    fprintf(fp, "kind\tlabel\tqueries\teps\tprecision\trecall\tf1\tp_at_%llu\tmap\n",
+            (unsigned long long)r->at_k);
+    for (size_t c = 0; c < r->nclasses; c++) {
+        const struct eval_class *k = &r->c[c];
+        size_t b = k->best;
+        fprintf(fp, "class\t%s\t%llu\t%.12g\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\n", k->label,
+                (unsigned long long)k->queries, r->eps[b], k->precision[b], k->recall[b],
+                k->f1[b], k->p_at_k, k->map);
+    }
+    size_t b = r->macro_best;
+    fprintf(fp, "macro\tmacro\t%llu\t%.12g\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\n",
+            (unsigned long long)r->queries, r->eps[b], r->macro_p[b], r->macro_r[b],
+            r->macro_f1[b], r->macro_p_at_k, r->macro_map);
+    fprintf(fp, "all\tall\t%llu\t-\t-\t-\t-\t%.6f\t%.6f\n", (unsigned long long)r->queries,
+            r->all_p_at_k, r->all_map);
+    fputs("\n\n", fp);
+    write_hub(fp, r, ix);
+}
+
+/* The whole sweep, best and map sections, then the hubness line. */
+void eval_write_sweep(FILE *fp, const struct eval_result *r, const struct index *ix)
+{
+    eval_write(fp, r);
+    fputs("\n\n", fp);
+    write_hub(fp, r, ix);
 }
 
 /* Parse one epsilon of a list or sweep: a number in [0, 1]. */

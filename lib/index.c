@@ -23,7 +23,7 @@
 
 #define MAGIC "MOCAPIDX"
 #define VERSION_MAJOR 1u
-#define VERSION_MINOR 0u
+#define VERSION_MINOR 1u      /* 1.1 records the kind of vector; 1.0 opens */
 #define HEADER_SIZE 144u
 #define ENTRY_SIZE 24u
 #define FLAG_SHARES 1u
@@ -125,7 +125,7 @@ struct section {
 };
 
 struct header {
-    uint32_t major, minor, dim, axes, sim, flags;
+    uint32_t major, minor, dim, axes, sim, flags, kind;
     uint64_t count;
     struct section sec[NSEC];
 };
@@ -141,7 +141,7 @@ struct header {
 #define H_SIM 32
 #define H_FLAGS 36
 #define H_SECTIONS 40   /* NSEC x (offset u64, size u64, crc u32, zero u32) */
-#define H_RESERVED 136
+#define H_KIND 136      /* reserved (zero) in format 1.0 */
 #define H_CRC 140
 
 /* Encode a header into its 144 bytes, CRC included (for the writer). */
@@ -159,6 +159,7 @@ static void header_encode(const struct header *h, unsigned char *p)
     put64(p + H_COUNT, h->count);
     put32(p + H_SIM, h->sim);
     put32(p + H_FLAGS, h->flags);
+    put32(p + H_KIND, h->kind);
     for (int s = 0; s < NSEC; s++) {
         unsigned char *q = p + H_SECTIONS + 24 * s;
         put64(q, h->sec[s].off);
@@ -195,8 +196,12 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
     h->count = get64(p + H_COUNT);
     h->sim = get32(p + H_SIM);
     h->flags = get32(p + H_FLAGS);
-    if (get32(p + H_RESERVED) != 0)
+    h->kind = get32(p + H_KIND);
+    if (h->minor == 0 && h->kind != 0)
         return diag_set(d, 0, "The header's reserved field is not zero.");
+    if (h->minor > 0 && h->kind != INDEX_KIND_AXES && h->kind != INDEX_KIND_SUMMARY)
+        return diag_set(d, 0, "The header records an unknown kind of vector %u; 1 (axes) and "
+                        "2 (summary) are known.", h->kind);
     if (h->flags & ~FLAG_SHARES)
         return diag_set(d, 0, "The header has unknown flags 0x%x.", h->flags & ~FLAG_SHARES);
     if (h->dim < 1 || h->dim > INDEX_MAX_DIM)
@@ -365,6 +370,8 @@ int index_open_memory(struct index *ix, const void *data, size_t len, struct dia
     ix->axes = h.axes;
     ix->count = h.count;
     ix->sim = (enum index_sim)h.sim;
+    ix->kind_recorded = h.kind != INDEX_KIND_UNKNOWN;
+    ix->kind = ix->kind_recorded ? (enum index_kind)h.kind : index_kind_default(ix->sim);
     ix->has_shares = (h.flags & FLAG_SHARES) != 0;
     ix->entries = p + h.sec[SEC_ENTRIES].off;
     ix->strings = (const char *)p + h.sec[SEC_STRINGS].off;
@@ -639,6 +646,7 @@ struct index_builder {
     uint32_t dim, axes;         /* fixed by the first entry */
     int shares_mode;            /* -1 undecided, 0 none, 1 every entry */
     enum index_sim sim;
+    enum index_kind kind;       /* INDEX_KIND_UNKNOWN: the default of sim */
     uint64_t count, cap;
     char **names, **labels;
     const char **sources;       /* per entry, interned in source_list */
@@ -701,6 +709,11 @@ int index_builder_set_source(struct index_builder *b, const char *source)
 void index_builder_set_sim(struct index_builder *b, enum index_sim sim)
 {
     b->sim = sim;
+}
+
+void index_builder_set_kind(struct index_builder *b, enum index_kind kind)
+{
+    b->kind = kind;
 }
 
 enum index_sim index_builder_sim(const struct index_builder *b)
@@ -776,7 +789,8 @@ static int builder_add(struct index_builder *b, const char *name, const char *la
                         INDEX_MAX_DIM);
     if (b->count > 0 && (k != b->axes || n != b->dim))
         return diag_set(d, 0, "Entry %s has %u x %u axes (k x n), but entry %s%s has %u x %u; "
-                        "an index holds one size.", name, k, n, b->names[0],
+                        "an index holds one size: its vectors must come from the same "
+                        "pipeline and skeleton.", name, k, n, b->names[0],
                         from(b->sources[0], fa, sizeof fa), b->axes, b->dim);
     if (b->count > 0 && (shares != NULL) != (b->shares_mode == 1))
         return diag_set(d, 0, "Entry %s %s variance shares, but entry %s%s %s; give every entry "
@@ -972,6 +986,7 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
     h.count = b->count;
     h.sim = b->sim;
     h.flags = b->shares_mode == 1 ? FLAG_SHARES : 0;
+    h.kind = b->kind != INDEX_KIND_UNKNOWN ? b->kind : index_kind_default(b->sim);
     const void *data[NSEC] = {entries, b->shares, b->vectors, strings};
     uint64_t size[NSEC] = {
         b->count * ENTRY_SIZE,
@@ -1030,6 +1045,67 @@ int index_sim_parse(const char *s)
 const char *index_sim_name(enum index_sim sim)
 {
     return (unsigned)sim < INDEX_SIM_COUNT && sim_names[sim] ? sim_names[sim] : "unknown";
+}
+
+/* The name idxbuild gives the entry of a vector file, and idxquery a
+ * query file: the base name without .gz and then .vec or .npy. */
+char *index_stem(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    size_t len = strlen(base);
+    static const char *const suffixes[] = {".gz", ".vec", ".npy"};
+    for (int i = 0; i < 3; i++) {
+        size_t sl = strlen(suffixes[i]);
+        if (len > sl && memcmp(base + len - sl, suffixes[i], sl) == 0) {
+            len -= sl;
+            if (i == 0)
+                continue;   /* a .gz may hide one of the others */
+            break;
+        }
+    }
+    return strndup(base, len);
+}
+
+/* Summary rows for zcos, principal axes for the others (index.h). */
+enum index_kind index_kind_default(enum index_sim sim)
+{
+    return sim == INDEX_SIM_ZCOS ? INDEX_KIND_SUMMARY : INDEX_KIND_AXES;
+}
+
+/* 1 when the k rows of n doubles at rows are pairwise orthogonal (|cos| <=
+ * INDEX_ORTHO_TOLERANCE), as principal axes are and summary rows (means,
+ * deviations) are not: how idxbuild and idxquery tell the two kinds apart
+ * when k >= 2.  A zero row counts as orthogonal to everything. */
+int index_rows_orthogonal(const double *rows, uint32_t k, uint32_t n)
+{
+    for (uint32_t a = 0; a < k; a++)
+        for (uint32_t b = a + 1; b < k; b++) {
+            const double *x = rows + (size_t)a * n, *y = rows + (size_t)b * n;
+            double xy = 0, xx = 0, yy = 0;
+            for (uint32_t c = 0; c < n; c++) {
+                xy += x[c] * y[c];
+                xx += x[c] * x[c];
+                yy += y[c] * y[c];
+            }
+            if (xx > 0 && yy > 0 && fabs(xy) > INDEX_ORTHO_TOLERANCE * sqrt(xx) * sqrt(yy))
+                return 0;
+        }
+    return 1;
+}
+
+/* "axes" and "summary" to the enum (idxbuild --kind); -1 otherwise. */
+int index_kind_parse(const char *s)
+{
+    if (strcmp(s, "axes") == 0)
+        return INDEX_KIND_AXES;
+    return strcmp(s, "summary") == 0 ? INDEX_KIND_SUMMARY : -1;
+}
+
+/* The name of a kind, for messages and idxbuild --info. */
+const char *index_kind_name(enum index_kind kind)
+{
+    return kind == INDEX_KIND_AXES ? "axes" : kind == INDEX_KIND_SUMMARY ? "summary" : "unknown";
 }
 
 /* 1 when the first bytes look like an index (plain), for programs that

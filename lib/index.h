@@ -34,6 +34,18 @@ enum index_sim {
 };
 #define INDEX_SIM_COUNT 5
 
+/* What kind of vector the entries are (recorded in the header since
+ * format 1.1; mocapidx-index(5)). */
+enum index_kind {
+    INDEX_KIND_UNKNOWN = 0,     /* format 1.0: not recorded */
+    INDEX_KIND_AXES = 1,        /* principal axes (pcavec): orthonormal rows */
+    INDEX_KIND_SUMMARY = 2,     /* summary rows (pcavec --summary) */
+};
+
+/* The kind an index of similarity sim holds when none is recorded (and
+ * idxbuild's default): summary for zcos, axes otherwise. */
+enum index_kind index_kind_default(enum index_sim sim);
+
 /* An index opened for reading.  All pointers point into the mapping (or
  * the inflated copy) and stay valid until index_close. */
 struct index {
@@ -41,6 +53,8 @@ struct index {
     uint32_t axes;              /* k: axes per entry */
     uint64_t count;             /* entries */
     enum index_sim sim;         /* recorded similarity */
+    enum index_kind kind;       /* recorded kind, or index_kind_default(sim) */
+    int kind_recorded;          /* 0 for a format 1.0 index */
     int has_shares;             /* entries carry variance shares */
     const double *vectors;      /* count * axes * dim */
     const double *shares;       /* count * axes variance shares (0 when !has_shares) */
@@ -91,6 +105,8 @@ int index_builder_add_index(struct index_builder *b, const struct index *ix, int
                             struct diag *d);
 
 void index_builder_set_sim(struct index_builder *b, enum index_sim sim);
+/* The kind recorded (default: index_kind_default of the similarity). */
+void index_builder_set_kind(struct index_builder *b, enum index_kind kind);
 enum index_sim index_builder_sim(const struct index_builder *b);
 uint64_t index_builder_count(const struct index_builder *b);
 
@@ -105,6 +121,19 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
 /* "first", "kwas", "eros", "zcos" <-> enum; -1 for an unknown name (and 3). */
 int index_sim_parse(const char *s);
 const char *index_sim_name(enum index_sim sim);
+/* 1 when the k x n rows are pairwise orthogonal within
+ * INDEX_ORTHO_TOLERANCE (|cos|): principal axes are, summary rows are not. */
+#define INDEX_ORTHO_TOLERANCE 1e-6
+int index_rows_orthogonal(const double *rows, uint32_t k, uint32_t n);
+
+/* "axes", "summary" <-> enum; -1 for an unknown name. */
+int index_kind_parse(const char *s);
+const char *index_kind_name(enum index_kind kind);
+
+/* An entry's default name from its file's path: the base name without
+ * .gz, then without .vec or .npy (walk01.vec.gz: walk01).  malloc'ed;
+ * NULL when out of memory. */
+char *index_stem(const char *path);
 
 /* 1 when data (len bytes, the start of a file after any gzip is inflated)
  * begins with the index magic "MOCAPIDX": how idxbuild tells an index from

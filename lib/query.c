@@ -65,13 +65,40 @@ static double znorm_row(const struct query_sim *s, uint32_t j, const double *x)
     return sqrt(ss);
 }
 
+/* qsort comparator for doubles, ascending (the median below). */
+static int cmp_double(const void *pa, const void *pb)
+{
+    double a = *(const double *)pa, b = *(const double *)pb;
+    return (a > b) - (a < b);
+}
+
+/* The robust scale of one row for zcos: the median of its n column
+ * deviations sd[] that exceed ZCOS_MIN_SCALE (a constant column says
+ * nothing about how much comparable columns vary), the mean of the two
+ * middle values for an even count; 0 when every column is constant.
+ * tmp holds n doubles. */
+double zcos_median_scale(const double *sd, size_t n, double *tmp)
+{
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (sd[i] >= ZCOS_MIN_SCALE)
+            tmp[m++] = sd[i];
+    if (m == 0)
+        return 0.0;
+    qsort(tmp, m, sizeof *tmp, cmp_double);
+    return m % 2 ? tmp[m / 2] : 0.5 * (tmp[m / 2 - 1] + tmp[m / 2]);
+}
+
 /* zcos statistics of ix into s: per row position j and column c the mean
  * and 1/std over all entries (two passes, in entry order, so reproducible
- * and without the cancellation of a one-pass variance), then every
- * entry's standardised row norms. */
+ * and without the cancellation of a one-pass variance), the deviations
+ * shrunk towards each row's median deviation, then every entry's
+ * standardised row norms. */
 static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d)
 {
     size_t kn = (size_t)s->k * s->dim;
+    /* The scratch (k * dim + k doubles) also holds one row's sorted
+     * deviations while the scales are computed. */
     s->center = calloc(kn, sizeof *s->center);
     s->inv_scale = calloc(kn, sizeof *s->inv_scale);
     s->scratch = calloc(kn + s->k, sizeof *s->scratch);
@@ -94,9 +121,18 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
             s->inv_scale[i] += dv * dv;
         }
     }
-    for (size_t i = 0; i < kn; i++) {
-        double sd = sqrt(s->inv_scale[i] / cnt);
-        s->inv_scale[i] = sd < 1e-12 ? 0.0 : 1.0 / sd;
+    for (size_t i = 0; i < kn; i++)
+        s->inv_scale[i] = sqrt(s->inv_scale[i] / cnt);
+    /* Shrink each row's column variances towards the row's typical one:
+     * s'^2 = s^2 + (m/2)^2 (query.h), m the median of the row's
+     * non-constant column deviations.  The scratch holds the sorted copy. */
+    for (uint32_t j = 0; j < s->k; j++) {
+        double *sd = s->inv_scale + (size_t)j * s->dim;
+        double m = zcos_median_scale(sd, s->dim, s->scratch);
+        for (uint32_t c = 0; c < s->dim; c++) {
+            double sh = sqrt(sd[c] * sd[c] + ZCOS_SHRINK * ZCOS_SHRINK * m * m);
+            sd[c] = sh < ZCOS_MIN_SCALE ? 0.0 : 1.0 / sh;
+        }
     }
     for (uint64_t e = 0; e < ix->count; e++)
         for (uint32_t j = 0; j < s->k; j++)
@@ -414,13 +450,43 @@ static int list_keep(struct query_list *ql, struct matrix *m, struct diag *d)
     return 0;
 }
 
+/* Check that array arr (m) is the kind of vector the index holds
+ * (idxquery(1), QUERIES): k summary rows, exactly, for a summary index;
+ * pairwise orthogonal rows (principal axes of one motion) for an axes
+ * index.  A frames or map-weights matrix fails both. */
+static int check_kind(const struct matrix *m, size_t arr, uint32_t axes, enum index_kind kind,
+                      struct diag *d)
+{
+    const char *same = "make the query with the same pipeline and skeleton as the index";
+    if (kind == INDEX_KIND_SUMMARY && m->rows != axes)
+        return diag_set(d, 0, "Query array %zu is %zu x %zu, but the index holds %u x %zu summary "
+                        "vectors (one motion each, not frames or map weights); %s.",
+                        arr, m->rows, m->cols, axes, m->cols, same);
+    if (m->rows < 2 || m->rows > INDEX_MAX_AXES * 4u)
+        return m->rows <= 1 ? 0 : diag_set(d, 0, "Query array %zu is %zu x %zu: far more rows than "
+                                           "an index entry has (%u), so frames or map weights, "
+                                           "not index vectors; %s.", arr, m->rows, m->cols, axes,
+                                           same);
+    int ortho = index_rows_orthogonal(m->data, (uint32_t)m->rows, (uint32_t)m->cols);
+    if (kind == INDEX_KIND_SUMMARY && ortho)
+        return diag_set(d, 0, "Query array %zu has orthogonal rows, principal axes (pcavec), but the "
+                        "index holds summary rows (pcavec --summary); %s.", arr, same);
+    if (kind != INDEX_KIND_SUMMARY && !ortho)
+        return diag_set(d, 0, "Query array %zu is %zu x %zu and its rows are not orthogonal, so they "
+                        "are not the principal axes the index holds (frames, map weights or "
+                        "summary rows?); %s.", arr, m->rows, m->cols, same);
+    return 0;
+}
+
 /* Turn motion matrix number arr (kept as ql->mats[mi]) and its shares (or
  * NULL) into queries: with one axis per index entry and no shares, every
  * row is a query; otherwise the matrix is one motion, one query. */
 static int list_motion(struct query_list *ql, size_t mi, const double *shares, size_t arr,
-                       uint32_t axes, uint32_t need_axes, struct diag *d)
+                       uint32_t axes, uint32_t need_axes, enum index_kind kind, struct diag *d)
 {
     struct matrix *m = &ql->mats[mi];
+    if (check_kind(m, arr, axes, kind, d) < 0)
+        return -1;
     for (size_t i = 0; i < m->rows; i++) {
         double *row = MATRIX_ROW(m, i);
         double norm = sqrt(dot(row, row, m->cols));
@@ -430,7 +496,7 @@ static int list_motion(struct query_list *ql, size_t mi, const double *shares, s
         for (size_t j = 0; j < m->cols; j++)
             row[j] /= norm;
     }
-    if (axes == 1 && !shares) {
+    if (axes == 1 && !shares && kind != INDEX_KIND_SUMMARY) {
         for (size_t i = 0; i < m->rows; i++)
             if (list_push(ql, MATRIX_ROW(m, i), 1, NULL, d) < 0)
                 return -1;
@@ -447,7 +513,7 @@ static int list_motion(struct query_list *ql, size_t mi, const double *shares, s
  * columns are motions; a 1 x r array right after an r-row motion (r other
  * than dim) holds that motion's variance shares. */
 int query_list_read(struct query_list *ql, struct input *in, uint32_t dim, uint32_t axes,
-                    uint32_t need_axes, struct diag *d)
+                    uint32_t need_axes, enum index_kind kind, struct diag *d)
 {
     struct matrix m = {0, 0, NULL};
     size_t arr = 0;
@@ -461,7 +527,7 @@ int query_list_read(struct query_list *ql, struct input *in, uint32_t dim, uint3
             break;
         arr++;
         if (m.cols == dim) {
-            if (pending && list_motion(ql, ql->nmats - 1, NULL, arr - 1, axes, need_axes, d) < 0)
+            if (pending && list_motion(ql, ql->nmats - 1, NULL, arr - 1, axes, need_axes, kind, d) < 0)
                 goto fail;
             if (list_keep(ql, &m, d) < 0)
                 return -1;
@@ -479,7 +545,7 @@ int query_list_read(struct query_list *ql, struct input *in, uint32_t dim, uint3
             if (list_keep(ql, &m, d) < 0)
                 return -1;
             if (list_motion(ql, ql->nmats - 2, ql->mats[ql->nmats - 1].data, arr - 1, axes,
-                            need_axes, d) < 0)
+                            need_axes, kind, d) < 0)
                 return -1;
             pending = 0;
             continue;
@@ -489,11 +555,12 @@ int query_list_read(struct query_list *ql, struct input *in, uint32_t dim, uint3
                      "or be the 1 x %zu variance shares of the query before it.",
                      arr, m.rows, m.cols, dim, ql->mats[ql->nmats - 1].rows);
         else
-            diag_set(d, 0, "Query array %zu is %zu x %zu: a query must have %u columns (the index dimension), not %zu.",
+            diag_set(d, 0, "Query array %zu is %zu x %zu: a query must have %u columns (the index dimension), not %zu; "
+                     "the index and the query must come from the same pipeline and skeleton.",
                      arr, m.rows, m.cols, dim, m.cols);
         goto fail;
     }
-    if (pending && list_motion(ql, ql->nmats - 1, NULL, arr, axes, need_axes, d) < 0)
+    if (pending && list_motion(ql, ql->nmats - 1, NULL, arr, axes, need_axes, kind, d) < 0)
         return -1;
     if (arr == 0)
         return diag_set(d, 0, "The query input is empty; a .npy matrix of query vectors was expected.");

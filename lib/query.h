@@ -12,11 +12,16 @@
  *          of their renormalised shares (Yang and Shahabi's Eros, whose
  *          weight vector aggregates the eigenvalues of the whole data set);
  *   zcos   (1/k) sum_i cos(z_i(q_i), z_i(v_i)), signed, where
- *          z_i(x)_c = (x_c - m_ic) / s_ic and m_ic, s_ic are the mean and
- *          the population standard deviation of column c of row i over
- *          all index entries (a column with s_ic < 1e-12 is left out:
- *          z = 0); a zero z vector gives cos 0.  Rows are summaries, not
- *          sign-ambiguous axes, so the sign counts.
+ *          z_i(x)_c = (x_c - m_ic) / s'_ic, m_ic the mean of column c of
+ *          row i over all index entries and s'_ic = sqrt(s_ic^2 + (M_i/2)^2)
+ *          its population standard deviation s_ic shrunk towards M_i, the
+ *          median of s_ic over the columns of row i with s_ic >= 1e-12.
+ *          A column the index barely varies in is scaled by half a
+ *          typical column's spread instead of by its own, so a vector from
+ *          outside the index that differs there cannot swamp the other
+ *          columns (idxquery(1), NOTES).  A column with s'_ic < 1e-12 is
+ *          left out (z = 0); a zero z vector gives cos 0.  Rows are
+ *          summaries, not sign-ambiguous axes, so the sign counts.
  *
  * first, kwas and eros lie in [0, 1], zcos in [-1, 1].  A motion without
  * shares counts as having equal shares 1/k.  A query q matches entry v
@@ -49,6 +54,18 @@ struct query_sim {
     double *znorm;                  /* count * k */
     double *scratch;                /* k * dim + k */
 };
+
+/* Below this a column deviation counts as zero (a constant column). */
+#define ZCOS_MIN_SCALE 1e-12
+/* The share of the median deviation added in quadrature (1/2: a column of
+ * median spread keeps 89% of its weight, a constant one gets at most twice
+ * a typical column's weight instead of 1/s). */
+#define ZCOS_SHRINK 0.5
+
+/* The median of the n deviations sd[] that are at least ZCOS_MIN_SCALE
+ * (0 when none is): zcos's robust scale of a row, M_i above.  tmp holds n
+ * doubles.  Exported for the unit tests. */
+double zcos_median_scale(const double *sd, size_t n, double *tmp);
 
 /* Prepare s for comparing motions with the entries of ix under sim (for
  * zcos: one pass over the vector block for the column means, one for the
@@ -118,12 +135,15 @@ struct query_list {
 
 /* Read every array of in as queries against an index of dimension dim and
  * axes per entry, needing need_axes axes per query (1 for first, else
- * axes).  Rows are normalised to unit length.  An array of the wrong
- * width, a zero row, a negative share, too few axes or an empty stream is
- * an error naming the array and the sizes.  Free ql with query_list_free
+ * axes), the index holding vectors of the given kind.  Rows are
+ * normalised to unit length.  An array of the wrong width, a zero row, a
+ * negative share, too few axes, an empty stream, or an array that is not
+ * of the kind (a summary index: exactly axes rows, not pairwise
+ * orthogonal when there are two or more; an axes index: pairwise
+ * orthogonal rows) is an error naming the array and the sizes.  Free ql with query_list_free
  * after a failure too. */
 int query_list_read(struct query_list *ql, struct input *in, uint32_t dim, uint32_t axes,
-                    uint32_t need_axes, struct diag *d);
+                    uint32_t need_axes, enum index_kind kind, struct diag *d);
 
 void query_list_free(struct query_list *ql);
 

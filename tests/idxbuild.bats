@@ -24,7 +24,7 @@ list() {
 @test "idxbuild: --help documents every option and exits 0" {
     run idxbuild --help
     expect_status 0 "Usage: idxbuild -o INDEX"
-    for opt in --output --label --files --append --replace --sim --gzip --list --info --help --version; do
+    for opt in --output --label --files --append --replace --sim --kind --gzip --list --info --help --version; do
         [[ "$output" == *"$opt"* ]] || { echo "help lacks $opt"; return 1; }
     done
 }
@@ -72,7 +72,72 @@ list() {
     expect_status 0
     [ "$output" = "$(printf 'a.b\t-\t-\nwalk01\twalk\t-\nwalk02\twalk\t-\nrun01\trun\t-\nrun02\trun\t-')" ]
     run idxbuild --info db.idx
-    [ "$output" = "$(printf 'entries\t5\naxes\t1\ndim\t3\nsim\tfirst\nshares\tno\ncompressed\tno')" ]
+    [ "$output" = "$(printf 'entries\t5\naxes\t1\ndim\t3\nsim\tfirst\nshares\tno\ncompressed\tno\nkind\taxes')" ]
+}
+
+@test "idxbuild DIR: a directory stands for its vector files, in byte order" {
+    mkdir vecs empty
+    "$T" vec vecs/b.vec "0,1,0"
+    "$T" vec vecs/a.npy "1,0,0"
+    "$T" vec vecs/C.vec "0,0,1"
+    gzip -c vecs/b.vec > vecs/d.vec.gz
+    "$T" vec vecs/.hidden.vec "1,1,0"
+    echo notes > vecs/README
+    cp walk01.vec vecs/e.npy.gz
+    run idxbuild -o db.idx -l walk vecs/ -l run run01.npy
+    expect_status 0
+    [ "$(list db.idx | cut -f1,2 | tr '\t\n' ': ')" = "C:walk a:walk b:walk d:walk e:walk run01:run " ]
+    [ "$(idxbuild -o db2.idx -l walk vecs && list db2.idx | cut -f1 | tr '\n' ' ')" = "C a b d e " ]
+    run idxbuild -o db.idx empty
+    expect_error 1 "idxbuild: empty: The directory holds no vector files (names ending in .vec, .npy, .vec.gz or .npy.gz); name the files, or list them with -f LIST."
+    chmod 000 empty
+    if [ ! -r empty ]; then
+        run idxbuild -o db.idx empty
+        expect_error 1 "idxbuild: empty: Cannot read the directory: Permission denied."
+    fi
+    chmod 755 empty
+}
+
+@test "idxbuild --kind: the kind is recorded, checked against the vectors and other indexes" {
+    "$T" vec ax.vec "1,0,0/0,1,0"
+    "$T" vec sum.vec "0.6,0.8,0/0.5,0.5,0.1"
+    "$T" vec one.vec "0.6,0.8,0"
+    # the default is axes, summary with -s zcos
+    idxbuild -o a.idx ax.vec
+    [ "$(idxbuild --info a.idx | grep kind)" = "$(printf 'kind\taxes')" ]
+    idxbuild -s zcos -o s.idx sum.vec
+    [ "$(idxbuild --info s.idx | grep kind)" = "$(printf 'kind\tsummary')" ]
+    idxbuild --kind summary -o s1.idx one.vec
+    [ "$(idxbuild --info s1.idx | grep -E '^(kind|sim)' | tr '\t\n' ': ')" = "sim:first kind:summary " ]
+    # summary rows are not orthogonal, principal axes are
+    run idxbuild -o x.idx sum.vec
+    expect_error 1 "idxbuild: sum.vec: The 2 rows are not orthogonal, so they are summary rows (pcavec --summary), not principal axes; build with --kind summary (or -s zcos)."
+    run idxbuild -s zcos -o x.idx ax.vec
+    expect_error 1 "idxbuild: ax.vec: The 2 rows are orthogonal: they are principal axes (pcavec), not summary rows; build with --kind axes and -s first, kwas or eros."
+    # zcos on principal axes is refused
+    run idxbuild -s zcos --kind axes -o x.idx ax.vec
+    expect_status 2 "idxbuild: -s zcos compares summary rows by their signed, standardised values; principal axes have no meaningful sign, so --kind axes takes first, kwas or eros."
+    # indexes of another kind do not merge; the first index read decides
+    run idxbuild -o x.idx s1.idx a.idx
+    expect_error 1 "idxbuild: a.idx: The index holds axes vectors, but this build holds summary (the kind of s1.idx); an index holds one kind: its vectors must come from the same pipeline."
+    run idxbuild -s zcos -o x.idx a.idx
+    expect_error 1 "idxbuild: a.idx: The index holds axes vectors, but this build holds summary (the default of -s zcos)"
+    run idxbuild --kind axes -o x.idx s.idx
+    expect_error 1 "idxbuild: s.idx: The index holds summary vectors, but this build holds axes (--kind)"
+    cp sum.vec sum2.vec
+    idxbuild --kind summary -o s2.idx sum2.vec
+    idxbuild -s zcos -o m.idx s.idx s2.idx
+    [ "$(idxbuild --info m.idx | grep -E '^(kind|sim)' | tr '\t\n' ': ')" = "sim:zcos kind:summary " ]
+    run idxbuild -a -o s.idx ax.vec
+    expect_error 1 "idxbuild: ax.vec: The 2 rows are orthogonal: they are principal axes"
+    run idxbuild --kind rows -o x.idx ax.vec
+    expect_status 2 "Unknown kind 'rows' for --kind; use axes or summary."
+    run idxbuild --info --kind axes a.idx
+    expect_status 2 "--info takes one INDEX and no other option."
+    # an index of format 1.0 (no kind recorded) opens as the kind of its similarity
+    run idxbuild --info "$BATS_TEST_DIRNAME/data/index/three.idx"
+    expect_status 0
+    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1.0)')" ]
 }
 
 @test "idxbuild: vectors are stored normalised to unit length" {
@@ -171,7 +236,7 @@ list() {
     "$T" vec n4.vec "1,0,0,0"
     "$T" vec k2.vec "1,0,0/0,1,0"
     run idxbuild -o db.idx walk01.vec walk02.vec n4.vec
-    expect_error 1 "idxbuild: n4.vec: Entry n4 has 1 x 4 axes (k x n), but entry walk01 from walk01.vec has 1 x 3; an index holds one size."
+    expect_error 1 "idxbuild: n4.vec: Entry n4 has 1 x 4 axes (k x n), but entry walk01 from walk01.vec has 1 x 3; an index holds one size: its vectors must come from the same pipeline and skeleton."
     run idxbuild -o db.idx walk01.vec k2.vec
     expect_error 1 "idxbuild: k2.vec: Entry k2 has 2 x 3 axes (k x n), but entry walk01 from walk01.vec has 1 x 3"
     idxbuild -o four.idx n4.vec
@@ -186,7 +251,7 @@ list() {
     "$T" vec s3.vec "0,0,1/0,1,0"
     idxbuild -o db.idx -l a s1.vec s2.vec
     [ "$(list db.idx)" = "$(printf 's1\ta\t0.7,0.2\ns2\ta\t0.5,0.25')" ]
-    [ "$(idxbuild --info db.idx | grep -E 'shares|axes')" = "$(printf 'axes\t2\nshares\tyes')" ]
+    [ "$(idxbuild --info db.idx | grep -E '^(shares|axes)')" = "$(printf 'axes\t2\nshares\tyes')" ]
     run idxbuild -o x.idx s1.vec s3.vec
     expect_error 1 "idxbuild: s3.vec: Entry s3 has no variance shares, but entry s1 from s1.vec has; give every entry shares (pcavec -s) or none."
     run idxbuild -o x.idx s3.vec s1.vec
@@ -275,8 +340,9 @@ list() {
     head -c 140 walk01.vec > cut.vec
     run idxbuild -o db.idx cut.vec
     expect_error 1 "idxbuild: cut.vec:"
-    run idxbuild -o db.idx .
-    expect_error 1 "idxbuild: .: Cannot read the file: it is a directory."
+    mkdir novec
+    run idxbuild -o db.idx novec
+    expect_error 1 "idxbuild: novec: The directory holds no vector files"
     [ ! -e db.idx ]
 }
 
@@ -354,7 +420,7 @@ list() {
     [ "${lines[6]}" = "Entry a's axis 1 has variance share 1.5, outside [0, 1]." ]
     [ "${lines[7]}" = "Entry a has 0 axes; the limit is 1 to 64." ]
     [ "${lines[8]}" = "Entry a has vectors of 0 values; the limit is 1 to 65536." ]
-    [ "${lines[9]}" = "Entry b has 1 x 4 axes (k x n), but entry a from a.vec has 1 x 3; an index holds one size." ]
+    [ "${lines[9]}" = "Entry b has 1 x 4 axes (k x n), but entry a from a.vec has 1 x 3; an index holds one size: its vectors must come from the same pipeline and skeleton." ]
     [ "${lines[10]}" = "Entry b has no variance shares, but entry a from a.vec has; give every entry shares (pcavec -s) or none." ]
     [ "${lines[11]}" = "The name a from b.vec is already taken by the entry from a.vec; rename a file or use --replace." ]
 }
@@ -417,7 +483,7 @@ list() {
         expect_error 1 "$3"
         [[ "$output" == "idxbuild: bad.idx: "* ]]
     }
-    check major 2 "The index has format version 2.0; this program reads version 1.x only."
+    check major 2 "The index has format version 2.1; this program reads version 1.x only."
     check count 4 "The header says the index holds 4 entries (k = 1, n = 3), so the entries section should be 96 bytes, but it is 72."
     check count 2 "so the entries section should be 48 bytes, but it is 72."
     check count 0 "The header says the index holds 0 entries; the limit is 1 to 4294967296."
@@ -429,7 +495,18 @@ list() {
     check flags 1 "so the shares section should be 24 bytes, but it is 0."
     check flags 4 "The header has unknown flags 0x4."
     check hsize 128 "The header says it is 128 bytes long; version 1 headers are 144."
-    check reserved 7 "The header's reserved field is not zero."
+    check reserved 7 "The header records an unknown kind of vector 7; 1 (axes) and 2 (summary) are known."
+    check reserved 0 "The header records an unknown kind of vector 0; 1 (axes) and 2 (summary) are known."
+    # format 1.0: the field was reserved (zero); the kind is then not recorded
+    cp good.idx old.idx
+    "$T" set old.idx minor 0
+    "$T" set old.idx reserved 5
+    run idxbuild --info old.idx
+    expect_error 1 "idxbuild: old.idx: The header's reserved field is not zero."
+    "$T" set old.idx reserved 0
+    run idxbuild --info old.idx
+    expect_status 0
+    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1.0)')" ]
     check entries.off 100 "The entries section starts at byte 100, inside what comes before it (which ends at byte 144)."
     check entries.off 148 "The entries section starts at byte 148, which is not a multiple of 8."
     check vectors.off 248 "The vectors section starts at byte 248, which is not a multiple of 64."

@@ -35,7 +35,7 @@ mk_kwas() {
 
 @test "idxquery --help and --version" {
     run idxquery --help
-    expect_status 0 "Usage: idxquery [OPTION]... INDEX [QUERY]"
+    expect_status 0 "Usage: idxquery [OPTION]... INDEX [QUERY]..."
     [[ "$output" == *"--sim=NAME"* ]]
     run idxquery --version
     expect_status 0 "idxquery (mocapidx)"
@@ -44,20 +44,20 @@ mk_kwas() {
 @test "idxquery: header and rows, best first, ties in entry order" {
     run idxquery -H -e 0.5 "$T/five.idx" "$T/q.npy"
     expect_status 0
-    [ "$output" = "$(printf 'query\trank\tname\tlabel\tcos\tangle_deg\n1\t1\te0\twalk\t1.000000\t0.000\n1\t2\te1\twalk\t0.750000\t41.410\n1\t3\te3\trun\t0.750000\t41.410\n1\t4\te2\trun\t0.500000\t60.000')" ]
+    [ "$output" = "$(printf 'query\trank\tname\tlabel\tcos\tangle_deg\nq\t1\te0\twalk\t1.000000\t0.000\nq\t2\te1\twalk\t0.750000\t41.410\nq\t3\te3\trun\t0.750000\t41.410\nq\t4\te2\trun\t0.500000\t60.000')" ]
 }
 
 @test "idxquery: default epsilon is 0.05" {
     run idxquery "$T/five.idx" "$T/q.npy"
     expect_status 0
-    [ "$output" = "$(printf '1\t1\te0\twalk\t1.000000\t0.000')" ]
+    [ "$output" = "$(printf 'q\t1\te0\twalk\t1.000000\t0.000')" ]
     "$UNIT/test_query" npy "$T/q95.npy" 1 2 0.95 0.31224989991991992
     # 1 - 0.95 = 0.05000000000000004 > 0.05 for e0; nothing else is near
     run idxquery "$T/five.idx" "$T/q95.npy"
     expect_status 0
     [ -z "$output" ]
     run idxquery -e 0.0500001 "$T/five.idx" "$T/q95.npy"
-    [ "${lines[0]}" = "$(printf '1\t1\te0\twalk\t0.950000\t18.195')" ]
+    [ "${lines[0]}" = "$(printf 'q95\t1\te0\twalk\t0.950000\t18.195')" ]
 }
 
 @test "idxquery -e: the boundary 1 - sim = eps matches" {
@@ -78,7 +78,7 @@ mk_kwas() {
     [ "$(cut -f3 <<<"$output" | tr '\n' ' ')" = "e0 " ]
     run idxquery --angle=90 "$T/five.idx" "$T/q.npy"
     [ "${#lines[@]}" -eq 5 ]
-    [ "${lines[4]}" = "$(printf '1\t5\te4\tdance\t0.000000\t90.000')" ]
+    [ "${lines[4]}" = "$(printf 'q\t5\te4\tdance\t0.000000\t90.000')" ]
     run idxquery -a 89.999 "$T/five.idx" "$T/q.npy"
     [ "${#lines[@]}" -eq 4 ]
 }
@@ -114,24 +114,82 @@ mk_kwas() {
     cat "$T/qq.npy" "$T/qr.npy" >"$T/stream.npy"
     run idxquery -k 1 "$T/five.idx" "$T/stream.npy"
     expect_status 0
-    [ "$output" = "$(printf '1\t1\te0\twalk\t1.000000\t0.000\n2\t1\te4\tdance\t1.000000\t0.000\n3\t1\te2\trun\t1.000000\t0.000')" ]
+    [ "$output" = "$(printf 'stream:1\t1\te0\twalk\t1.000000\t0.000\nstream:2\t1\te4\tdance\t1.000000\t0.000\nstream:3\t1\te2\trun\t1.000000\t0.000')" ]
+    # from standard input the queries are numbered
+    run sh -c "idxquery -k 1 '$T/five.idx' < '$T/stream.npy' | cut -f1 | tr '\n' ' '"
+    [ "$output" = "1 2 3 " ]
 }
 
 @test "idxquery: query rows are normalised" {
     "$UNIT/test_query" npy "$T/q34.npy" 1 2 3 -4
     run idxquery -k 1 "$T/five.idx" "$T/q34.npy"
-    [ "$output" = "$(printf '1\t1\te1\twalk\t0.979150\t11.720')" ]
+    [ "$output" = "$(printf 'q34\t1\te1\twalk\t0.979150\t11.720')" ]
 }
 
 @test "idxquery: query from standard input, '-', and gzip" {
     expected=$(idxquery -e 0.5 "$T/five.idx" "$T/q.npy")
+    [ "$(cut -f1 <<<"$expected" | sort -u)" = q ]
+    # from standard input the query is numbered instead of named
     run bash -c "idxquery -e 0.5 '$T/five.idx' < '$T/q.npy'"
-    [ "$output" = "$expected" ]
+    [ "$output" = "$(sed 's/^q\t/1\t/' <<<"$expected")" ]
     run bash -c "idxquery -e 0.5 '$T/five.idx' - < '$T/q.npy'"
-    [ "$output" = "$expected" ]
+    [ "$output" = "$(sed 's/^q\t/1\t/' <<<"$expected")" ]
     gzip -c "$T/q.npy" >"$T/q.npy.gz"
     run idxquery -e 0.5 "$T/five.idx" "$T/q.npy.gz"
     [ "$output" = "$expected" ]
+}
+
+@test "idxquery: several query files, each query named by its file's stem" {
+    "$UNIT/test_query" npy "$T/walk02.vec" 1 2 1 0
+    "$UNIT/test_query" npy "$T/two.npy" 2 2 0 1 1 0
+    gzip -c "$T/walk02.vec" >"$T/run07.vec.gz"
+    run idxquery -k 1 "$T/five.idx" "$T/walk02.vec" "$T/two.npy" "$T/run07.vec.gz"
+    expect_status 0
+    [ "$output" = "$(printf 'walk02\t1\te0\twalk\t1.000000\t0.000\ntwo:1\t1\te4\tdance\t1.000000\t0.000\ntwo:2\t1\te0\twalk\t1.000000\t0.000\nrun07\t1\te0\twalk\t1.000000\t0.000')" ]
+    # standard input among them: numbered
+    run bash -c "idxquery -k 1 '$T/five.idx' '$T/walk02.vec' - < '$T/two.npy' | cut -f1 | tr '\n' ' '"
+    [ "$output" = "walk02 1 2 " ]
+    # a bad file anywhere: an error and no output at all
+    run idxquery -k 1 "$T/five.idx" "$T/walk02.vec" "$T/missing.npy"
+    expect_error 1 "idxquery: $T/missing.npy: Cannot open the file"
+}
+
+@test "idxquery: frames, map weights and the wrong kind of vector are refused" {
+    # an axes index takes the orthogonal axes of one motion: rows that are
+    # not orthogonal are frames or map weights
+    "$UNIT/test_query" npy "$T/frames.npy" 3 2 1 0.1 0.9 0.2 1 0.3
+    run idxquery "$T/five.idx" "$T/frames.npy"
+    expect_error 1 "idxquery: $T/frames.npy: Query array 1 is 3 x 2 and its rows are not orthogonal, so they are not the principal axes the index holds (frames, map weights or summary rows?); make the query with the same pipeline and skeleton as the index."
+    # a summary index takes exactly its rows per query, not orthogonal ones
+    mk_zcos
+    run idxquery "$T/z.idx" "$T/frames.npy"
+    expect_error 1 "idxquery: $T/frames.npy: Query array 1 is 3 x 2, but the index holds 2 x 2 summary vectors (one motion each, not frames or map weights); make the query with the same pipeline and skeleton as the index."
+    "$UNIT/test_query" npy "$T/axes.npy" 2 2 1 0 0 1
+    run idxquery "$T/z.idx" "$T/axes.npy"
+    expect_error 1 "Query array 1 has orthogonal rows, principal axes (pcavec), but the index holds summary rows (pcavec --summary)"
+    # an index of format 1.0 records no kind: zcos means summary rows
+    run idxbuild --info "$BATS_TEST_DIRNAME/data/index/three.idx"
+    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1.0)')" ]
+}
+
+@test "unit: a near-constant column cannot make one entry everybody's top hit" { run "$UNIT/test_query" check zcos-hijack; expect_status 0 ok; }
+
+@test "idxquery: zcos, a near-constant column, queries that differ only there" {
+    # six entries; the last column varies by 2e-8 across the index
+    "$UNIT/test_query" mkindex "$T/h.idx" zcos 1 4 0 \
+        a x 0.9 0.1 0.2 0.30000001   b x 0.1 0.8 0.3 0.29999999 \
+        c y 0.2 0.2 0.9 0.30000001   d y 0.7 0.6 0.1 0.29999999 \
+        e z 0.3 0.9 0.7 0.30000001   f z 0.6 0.2 0.6 0.29999999
+    names=""
+    for e in a:0.9:0.1:0.2 b:0.1:0.8:0.3 c:0.2:0.2:0.9 d:0.7:0.6:0.1 e:0.3:0.9:0.7 f:0.6:0.2:0.6; do
+        IFS=: read -r n x y z <<<"$e"
+        "$UNIT/test_query" npy "$T/q$n.npy" 1 4 "$x" "$y" "$z" 0.35
+        names="$names $T/q$n.npy"
+    done
+    # shellcheck disable=SC2086
+    run idxquery -k 1 "$T/h.idx" $names
+    expect_status 0
+    [ "$(cut -f1,3 <<<"$output" | tr '\t\n' ': ')" = "qa:a qb:b qc:c qd:d qe:e qf:f " ]
 }
 
 @test "idxquery: index from a gzip file and from standard input" {
@@ -154,7 +212,7 @@ mk_kwas() {
     idxbuild -o "$T/b.idx" -l walk "$T/a.npy" -l run "$T/b.npy"
     run idxquery -H -e 0.3 "$T/b.idx" "$T/q.npy"
     expect_status 0
-    [ "$output" = "$(printf 'query\trank\tname\tlabel\tcos\tangle_deg\n1\t1\ta\twalk\t1.000000\t0.000\n1\t2\tb\trun\t0.750000\t41.410')" ]
+    [ "$output" = "$(printf 'query\trank\tname\tlabel\tcos\tangle_deg\nq\t1\ta\twalk\t1.000000\t0.000\nq\t2\tb\trun\t0.750000\t41.410')" ]
 }
 
 @test "idxquery: the recorded similarity is the default; --sim overrides" {
@@ -163,18 +221,18 @@ mk_kwas() {
     # kwas: (0.75,0.25) and (0.8,0.2) -> w (0.775, 0.225): 0.7325
     run idxquery -e 1 "$T/k2.idx" "$T/q2all.npy"
     expect_status 0
-    [ "${lines[0]}" = "$(printf '1\t1\tw\trun\t1.000000\t0.000')" ]
-    [ "${lines[1]}" = "$(printf '1\t2\tv\twalk\t0.732500\t42.904')" ]
+    [ "${lines[0]}" = "$(printf 'q2all\t1\tw\trun\t1.000000\t0.000')" ]
+    [ "${lines[1]}" = "$(printf 'q2all\t2\tv\twalk\t0.732500\t42.904')" ]
     # no query shares: (0.5,0.5) with (0.8,0.2) -> (0.65, 0.35): 0.695
     run idxquery -e 1 "$T/k2.idx" "$T/q2.npy"
-    [ "${lines[1]}" = "$(printf '1\t2\tv\twalk\t0.695000\t45.973')" ]
+    [ "${lines[1]}" = "$(printf 'q2\t2\tv\twalk\t0.695000\t45.973')" ]
     run idxquery -e 1 --sim first "$T/k2.idx" "$T/q2all.npy"
-    [ "${lines[1]}" = "$(printf '1\t2\tv\twalk\t0.800000\t36.870')" ]
+    [ "${lines[1]}" = "$(printf 'q2all\t2\tv\twalk\t0.800000\t36.870')" ]
     # eros: weights = mean of (0.8,0.2) and (0.5,0.5) = (0.65, 0.35): 0.695
     run idxquery -e 1 --sim=eros "$T/k2.idx" "$T/q2all.npy"
-    [ "${lines[1]}" = "$(printf '1\t2\tv\twalk\t0.695000\t45.973')" ]
+    [ "${lines[1]}" = "$(printf 'q2all\t2\tv\twalk\t0.695000\t45.973')" ]
     run idxquery -e 1 --sim kwas "$T/five.idx" "$T/q.npy"
-    [ "${lines[1]}" = "$(printf '1\t2\te1\twalk\t0.750000\t41.410')" ]
+    [ "${lines[1]}" = "$(printf 'q\t2\te1\twalk\t0.750000\t41.410')" ]
 }
 
 @test "idxquery: a multi-axis query needs enough axes" {
@@ -184,7 +242,7 @@ mk_kwas() {
     expect_error 1 "idxquery: $T/q1.npy: Query array 1 has 1 axis, but the similarity compares 2 axes per entry."
     run idxquery -e 1 --sim first "$T/k2.idx" "$T/q1.npy"
     expect_status 0
-    [ "${lines[1]}" = "$(printf '1\t2\tv\twalk\t0.800000\t36.870')" ]
+    [ "${lines[1]}" = "$(printf 'q1\t2\tv\twalk\t0.800000\t36.870')" ]
 }
 
 @test "idxquery -o writes the file; a bad -o leaves nothing" {
@@ -200,7 +258,7 @@ mk_kwas() {
 @test "idxquery: dimension mismatch names both sizes" {
     "$UNIT/test_query" npy "$T/q3.npy" 1 3 1 0 0
     run idxquery "$T/five.idx" "$T/q3.npy"
-    expect_error 1 "idxquery: $T/q3.npy: Query array 1 is 1 x 3: a query must have 2 columns (the index dimension), not 3."
+    expect_error 1 "idxquery: $T/q3.npy: Query array 1 is 1 x 3: a query must have 2 columns (the index dimension), not 3; the index and the query must come from the same pipeline and skeleton."
 }
 
 @test "idxquery: an array that is neither a query nor its shares" {
@@ -257,16 +315,21 @@ mk_kwas() {
     expect_status 2 "-e and -a both set a match limit"
     run idxquery
     expect_status 2 "idxquery: missing INDEX operand."
-    run idxquery "$T/five.idx" "$T/q.npy" extra
-    expect_status 2 "idxquery: extra operand 'extra'."
     run idxquery - -
     expect_status 2 "INDEX and QUERY cannot both be standard input."
+    run idxquery -
+    expect_status 2 "INDEX and QUERY cannot both be standard input."
+    run idxquery "$T/five.idx" - "$T/q.npy" -
+    expect_status 2 "idxquery: Standard input can be only one of the QUERY files."
 }
 
 @test "unit: zcos similarity, column statistics, constant columns, one entry" { run "$UNIT/test_query" check zcos; expect_status 0 ok; }
 
 # The four-entry, two-row index of test_query check zcos, recorded zcos:
-# against q the zcos are 0.753553 (e1), 0.653553 (e0), -0.653553, -0.753553.
+# against q the zcos are 0.743001 (e1), 0.643001 (e0), -0.643001, -0.743001:
+# row 0 is scaled by sqrt(0.6^2 + 0.35^2) and sqrt(0.8^2 + 0.35^2) (the
+# deviations shrunk towards half their median), so the row-0 cosine of q
+# with e0 and e1 is 0.686002, and row 1 adds 0.6 or 0.8.
 mk_zcos() {
     "$UNIT/test_query" mkindex "$T/z.idx" zcos 2 2 0 \
         e0 walk 0.6 0.8 1 0 \
@@ -280,25 +343,25 @@ mk_zcos() {
     mk_zcos
     run idxquery "$T/z.idx" "$T/qz.npy"
     expect_status 0
-    [ "$output" = $'1\t1\te1\twalk\t0.753553\t41.101\n1\t2\te0\twalk\t0.653553\t49.190' ]
-    # -e below 1 - 0.653553 drops e0; -k alone ranks all, negatives last
+    [ "$output" = $'qz\t1\te1\twalk\t0.743001\t42.012\nqz\t2\te0\twalk\t0.643001\t49.984' ]
+    # -e below 1 - 0.643001 drops e0; -k alone ranks all, negatives last
     run idxquery -e 0.3 "$T/z.idx" "$T/qz.npy"
-    [ "$output" = $'1\t1\te1\twalk\t0.753553\t41.101' ]
+    [ "$output" = $'qz\t1\te1\twalk\t0.743001\t42.012' ]
     run idxquery -k 4 "$T/z.idx" "$T/qz.npy"
-    [ "${lines[2]}" = $'1\t3\te2\trun\t-0.653553\t130.810' ]
-    [ "${lines[3]}" = $'1\t4\te3\trun\t-0.753553\t138.899' ]
+    [ "${lines[2]}" = $'qz\t3\te2\trun\t-0.643001\t130.016' ]
+    [ "${lines[3]}" = $'qz\t4\te3\trun\t-0.743001\t137.988' ]
     # --sim overrides the record both ways; with first the default epsilon is 0.05
     run idxquery --sim first -k 1 "$T/z.idx" "$T/qz.npy"
-    [ "$output" = $'1\t1\te0\twalk\t0.600000\t53.130' ]
+    [ "$output" = $'qz\t1\te0\twalk\t0.600000\t53.130' ]
     run idxquery --sim first "$T/z.idx" "$T/qz.npy"
     expect_status 0 ""
-    "$UNIT/test_query" mkindex "$T/zf.idx" first 2 2 0 \
+    "$UNIT/test_query" mkindex "$T/zf.idx" first/summary 2 2 0 \
         e0 walk 0.6 0.8 1 0   e1 walk 0.6 -0.8 0 1   e2 run -0.6 0.8 -1 0   e3 run -0.6 -0.8 0 -1
     [ "$(idxquery --sim zcos "$T/zf.idx" "$T/qz.npy")" = "$(idxquery "$T/z.idx" "$T/qz.npy")" ]
     # a query needs both rows
     "$UNIT/test_query" npy "$T/q1.npy" 1 2 1 0
     run idxquery "$T/z.idx" "$T/q1.npy"
-    expect_error 1 "idxquery: $T/q1.npy: Query array 1 has 1 axis, but the similarity compares 2 axes per entry."
+    expect_error 1 "idxquery: $T/q1.npy: Query array 1 is 1 x 2, but the index holds 2 x 2 summary vectors (one motion each, not frames or map weights); make the query with the same pipeline and skeleton as the index."
     run idxquery --sim cosine "$T/z.idx" "$T/qz.npy"
     expect_status 2 "idxquery: --sim takes first, kwas, eros or zcos, not 'cosine'."
 }

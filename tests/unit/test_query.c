@@ -5,8 +5,9 @@
  *                              GROUP: first kwas eros zcos scan angle topk
  *                              ties list eval parse (prints "ok N")
  *   test_query npy OUT R C V...      write an R x C .npy matrix (OUT '-': stdout)
- *   test_query mkindex OUT SIM K N SH ENTRY...   write an index with the
- *                              builder; SH 1: entries carry shares; each
+ *   test_query mkindex OUT SIM[/KIND] K N SH ENTRY...   write an index with
+ *                              the builder (KIND axes or summary, default
+ *                              that of SIM); SH 1: entries carry shares; each
  *                              ENTRY is NAME LABEL, K*N values, K shares if SH
  *   test_query random IDX NPY COUNT N SEED [Q]  COUNT random unit vectors
  *                              of dimension N as an index IDX and as a
@@ -160,36 +161,56 @@ static struct index scan_index(void)
     return hand_index(2, 1, 5, SV, NULL);
 }
 
+/* Small deterministic generator for the randomised checks and the bench. */
+static uint64_t rng_state;
+static double rng_uniform(void)
+{
+    rng_state = rng_state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return ((rng_state >> 11) + 0.5) / 9007199254740992.0;
+}
+
+/* Cosine of the 2-D vectors (x0 / a, x1 / b) and (y0 / a, y1 / b): zcos's
+ * row cosine with column scales a and b and zero means. */
+static double cos_scaled(const double *x, const double *y, double a, double b)
+{
+    double u0 = x[0] / a, u1 = x[1] / b, w0 = y[0] / a, w1 = y[1] / b;
+    double nu = sqrt(u0 * u0 + u1 * u1), nw = sqrt(w0 * w0 + w1 * w1);
+    return nu > 0 && nw > 0 ? (u0 * w0 + u1 * w1) / (nu * nw) : 0.0;
+}
+
 /* zcos on a four-entry, two-row index of dimension 2 whose column means
- * are 0: row 0 is (+-0.6, +-0.8), column stds 0.6 and 0.8, so z(x) =
- * (x_1 / 0.6, x_2 / 0.8); row 1 is e1, e2, -e1, -e2, stds sqrt(0.5), so
- * z is a multiple of x and the cosines are the plain ones. */
+ * are 0: row 0 is (+-0.6, +-0.8), column stds 0.6 and 0.8, median 0.7, so
+ * the shrunk scales are a = sqrt(0.6^2 + 0.35^2), b = sqrt(0.8^2 + 0.35^2);
+ * row 1 is e1, e2, -e1, -e2, both stds sqrt(0.5), so its z is a multiple
+ * of x and the cosines are the plain ones. */
 static void check_zcos(void)
 {
     static const double v[] = {0.6, 0.8, 1, 0,     0.6, -0.8, 0, 1,
                                -0.6, 0.8, -1, 0,   -0.6, -0.8, 0, -1};
-    const double r2 = sqrt(0.5);
+    const double a = sqrt(0.36 + 0.35 * 0.35), b = sqrt(0.64 + 0.35 * 0.35);
     struct index ix = hand_index(2, 2, 4, v, NULL);
     struct query_sim s;
     CHECK(query_sim_init(&s, &ix, INDEX_SIM_ZCOS, &qd) == 0);
     CHECK(s.k == 2);
-    NEAR(s.inv_scale[0], 1 / 0.6);
-    NEAR(s.inv_scale[1], 1 / 0.8);
-    NEAR(s.znorm[0], sqrt(2.0));
-    /* z(e0) row 0 = (1, 1), z(e1) row 0 = (1, -1): cos 0 (plain: -0.28) */
-    NEAR(query_similarity(&s, v, 2, NULL, v + 4, 2, NULL), 0.0);
-    NEAR(query_similarity(&s, v, 2, NULL, v + 8, 2, NULL), -0.5);
-    NEAR(query_similarity(&s, v, 2, NULL, v + 12, 2, NULL), -0.5);
+    NEAR(s.inv_scale[0], 1 / a);
+    NEAR(s.inv_scale[1], 1 / b);
+    NEAR(s.inv_scale[2], 1 / sqrt(0.5 + 0.125));
+    NEAR(s.znorm[0], sqrt(0.36 / (a * a) + 0.64 / (b * b)));
+    NEAR(s.znorm[1], 1 / sqrt(0.625));
+    /* row 0 by the scales, row 1 plain */
+    NEAR(query_similarity(&s, v, 2, NULL, v + 4, 2, NULL), (cos_scaled(v, v + 4, a, b) + 0) / 2);
+    NEAR(query_similarity(&s, v, 2, NULL, v + 8, 2, NULL), (cos_scaled(v, v + 8, a, b) - 1) / 2);
+    NEAR(query_similarity(&s, v, 2, NULL, v + 12, 2, NULL), (cos_scaled(v, v + 12, a, b) + 0) / 2);
     NEAR(query_similarity(&s, v, 2, NULL, v, 2, NULL), 1.0);
     /* rows given with a stride (the packed copy path) */
     double wide[] = {0.6, 0.8, 9, 1, 0, 9};
-    NEAR(query_similarity(&s, v + 4, 2, NULL, wide, 3, NULL), 0.0);
-    /* a query: row 0 (1, 0) -> z (1/0.6, 0), unit (1, 0); row 1 (0.6, 0.8) */
+    NEAR(query_similarity(&s, v + 4, 2, NULL, wide, 3, NULL), query_similarity(&s, v + 4, 2, NULL, v, 2, NULL));
+    /* a query: row 0 (1, 0), row 1 (0.6, 0.8) */
     double q[] = {1, 0, 0.6, 0.8};
-    NEAR(query_similarity(&s, q, 2, NULL, v, 2, NULL), (r2 + 0.6) / 2);
-    NEAR(query_similarity(&s, q, 2, NULL, v + 4, 2, NULL), (r2 + 0.8) / 2);
-    NEAR(query_similarity(&s, q, 2, NULL, v + 8, 2, NULL), -(r2 + 0.6) / 2);
-    NEAR(query_similarity(&s, q, 2, NULL, v + 12, 2, NULL), -(r2 + 0.8) / 2);
+    NEAR(query_similarity(&s, q, 2, NULL, v, 2, NULL), (cos_scaled(q, v, a, b) + 0.6) / 2);
+    NEAR(query_similarity(&s, q, 2, NULL, v + 4, 2, NULL), (cos_scaled(q, v + 4, a, b) + 0.8) / 2);
+    NEAR(query_similarity(&s, q, 2, NULL, v + 8, 2, NULL), -(cos_scaled(q, v, a, b) + 0.6) / 2);
+    NEAR(query_similarity(&s, q, 2, NULL, v + 12, 2, NULL), -(cos_scaled(q, v + 4, a, b) + 0.8) / 2);
     /* the scan agrees bit for bit and ranks e1 e0 (eps 1: sim >= 0) */
     struct query qq = {q, 2, NULL};
     struct query_opts o = {1, 0, 1.0, 0, 0}, all = {0, 0, 0, 0, 0};
@@ -199,28 +220,81 @@ static void check_zcos(void)
     CHECK(r.count == 2 && r.m[0].sim == query_similarity(&s, q, 2, NULL, v + 4, 2, NULL));
     CHECK(query_scan(&s, &ix, &qq, &all, &r, NULL) == 0);
     CHECK(r.count == 4 && r.m[2].entry == 2 && r.m[3].entry == 3);
-    NEAR(query_angle_deg(r.m[3].sim), 180 - query_angle_deg((r2 + 0.8) / 2));
+    NEAR(query_angle_deg(r.m[3].sim), 180 - query_angle_deg(r.m[0].sim));
     /* a query row equal to the column means standardises to zero: cos 0 */
     double zq[] = {0, 0, 1, 0};
     NEAR(query_similarity(&s, zq, 2, NULL, v, 2, NULL), 0.5);
     query_result_free(&r);
     query_sim_free(&s);
 
-    /* a constant column is left out: the third column is always 0 */
+    /* a constant column (the third is always 0) is scaled by half the
+     * median deviation of the others, sqrt(0.5) / 2: it counts in the
+     * query's norm but cannot reorder the entries */
     static const double c3[] = {1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0};
     double q3[] = {0.6, 0, 0.8};
     struct index ix3 = hand_index(3, 1, 4, c3, NULL);
     CHECK(query_sim_init(&s, &ix3, INDEX_SIM_ZCOS, &qd) == 0);
-    CHECK(s.inv_scale[2] == 0.0);
-    NEAR(query_similarity(&s, q3, 3, NULL, c3, 3, NULL), 1.0);
+    NEAR(s.inv_scale[2], 2 / sqrt(0.5));
+    double z0 = 0.6 / sqrt(0.625), z2 = 0.8 * 2 / sqrt(0.5), c = z0 / sqrt(z0 * z0 + z2 * z2);
+    NEAR(query_similarity(&s, q3, 3, NULL, c3, 3, NULL), c);
     NEAR(query_similarity(&s, q3, 3, NULL, c3 + 3, 3, NULL), 0.0);
-    NEAR(query_similarity(&s, q3, 3, NULL, c3 + 6, 3, NULL), -1.0);
+    NEAR(query_similarity(&s, q3, 3, NULL, c3 + 6, 3, NULL), -c);
     query_sim_free(&s);
 
     /* one entry: nothing varies, every z is zero, every zcos 0 */
     struct index ix1 = hand_index(3, 1, 1, c3, NULL);
     CHECK(query_sim_init(&s, &ix1, INDEX_SIM_ZCOS, &qd) == 0);
     CHECK(query_similarity(&s, c3, 3, NULL, c3, 3, NULL) == 0.0);
+    query_sim_free(&s);
+
+    /* the robust scale: the median of the non-constant deviations */
+    double sd[] = {0.3, 0, 0.1, 1e-13, 0.2, 5}, tmp[6];
+    NEAR(zcos_median_scale(sd, 6, tmp), 0.25);
+    NEAR(zcos_median_scale(sd, 5, tmp), 0.2);
+    CHECK(zcos_median_scale(sd + 1, 1, tmp) == 0.0);
+}
+
+/* The hijack of issue 10: twelve entries of dimension 6 whose last column
+ * barely varies (spread 1e-8, like a joint that never moves in the
+ * library).  Queries from outside equal an entry except in that column.
+ * With each column scaled by its own spread the column's z-score (about
+ * 10^6 here) swamps the rest and one entry becomes every query's top hit;
+ * shrunk towards the median spread, each query finds the entry it comes
+ * from. */
+static void check_zcos_hijack(void)
+{
+    enum { N = 12, D = 6 };
+    double v[N * D], q[D];
+    rng_state = 7;
+    for (int i = 0; i < N; i++) {
+        double *x = v + i * D;
+        for (int c = 0; c < D - 1; c++)
+            x[c] = rng_uniform() - 0.5;
+        x[D - 1] = 0.3 + 1e-8 * (rng_uniform() - 0.5);
+    }
+    struct index ix = hand_index(D, 1, N, v, NULL);
+    struct query_sim s;
+    struct query_opts top1 = {0, 0, 0, 0, 1};
+    struct query_result r = {NULL, 0, 0};
+    CHECK(query_sim_init(&s, &ix, INDEX_SIM_ZCOS, &qd) == 0);
+    /* the near-constant column's weight is at most 2 / median, not 1e8 */
+    CHECK(s.inv_scale[D - 1] < 100);
+    int own = 0;
+    uint64_t first = N;
+    int same = 1;
+    for (int i = 0; i < N; i++) {
+        memcpy(q, v + i * D, sizeof q);
+        q[D - 1] += 0.05;
+        struct query qq = {q, 1, NULL};
+        CHECK(query_scan(&s, &ix, &qq, &top1, &r, NULL) == 0);
+        own += r.count == 1 && r.m[0].entry == (uint64_t)i;
+        if (first == N)
+            first = r.m[0].entry;
+        same &= r.m[0].entry == first;
+    }
+    CHECK(own == N);
+    CHECK(!same);
+    query_result_free(&r);
     query_sim_free(&s);
 }
 
@@ -298,13 +372,6 @@ static void check_topk(void)
     CHECK(!strcmp(scan5(oe), "0"));
 }
 
-/* Small deterministic generator for the randomised checks and the bench. */
-static uint64_t rng_state;
-static double rng_uniform(void)
-{
-    rng_state = rng_state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return ((rng_state >> 11) + 0.5) / 9007199254740992.0;
-}
 
 /* Ties and the heap: many equal similarities; the top K must equal the
  * first K of the full sort (higher sim first, then entry order), for
@@ -358,12 +425,24 @@ static void put_npy(FILE *fp, size_t r, size_t c, const double *v)
 }
 
 /* Read a stream built by build() as queries; returns the rc. */
+static int read_list_kind(const char *buf, size_t len, uint32_t dim, uint32_t axes,
+                          uint32_t need, enum index_kind kind, struct query_list *ql,
+                          struct diag *d)
+{
+    struct input in;
+    input_open_memory(&in, buf, len, "mem");
+    int rc = query_list_read(ql, &in, dim, axes, need, kind, d);
+    input_close(&in);
+    return rc;
+}
+
+/* read_list_kind for an index of principal axes. */
 static int read_list(const char *buf, size_t len, uint32_t dim, uint32_t axes, uint32_t need,
                      struct query_list *ql, struct diag *d)
 {
     struct input in;
     input_open_memory(&in, buf, len, "mem");
-    int rc = query_list_read(ql, &in, dim, axes, need, d);
+    int rc = query_list_read(ql, &in, dim, axes, need, INDEX_KIND_AXES, d);
     input_close(&in);
     return rc;
 }
@@ -375,7 +454,7 @@ static void check_list(void)
     size_t len;
     struct query_list ql;
     struct diag d = {0, ""};
-    double m3[] = {3, 4, 0, 0, 0, 2, 1, 0, 0};
+    double m3[] = {3, 4, 0, 0, 0, 2, 4, -3, 0};     /* orthogonal rows: axes */
     double sh[] = {0.7, 0.2, 0.1}, neg[] = {0.5, -0.1};
 
     /* one axis per entry: every row a query, normalised */
@@ -451,6 +530,53 @@ static void check_list(void)
     CHECK(read_list("", 0, 3, 1, 1, &ql, &d) < 0);
     CHECK(strstr(d.msg, "The query input is empty") != NULL);
     query_list_free(&ql);
+
+    /* kinds: an axes index wants orthogonal rows, so a frames-like
+     * matrix (rows not orthogonal) is refused, and so are far more rows
+     * than any motion's axes */
+    double frames[] = {1, 2, 3, 1, 2, 4, 1, 3, 3};
+    fp = open_memstream(&buf, &len);
+    put_npy(fp, 3, 3, frames);
+    fclose(fp);
+    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
+    CHECK(strstr(d.msg, "Query array 1 is 3 x 3 and its rows are not orthogonal") != NULL);
+    CHECK(strstr(d.msg, "same pipeline and skeleton as the index") != NULL);
+    query_list_free(&ql);
+    /* a summary index of 2 rows takes exactly 2 rows, not orthogonal */
+    CHECK(read_list_kind(buf, len, 3, 2, 2, INDEX_KIND_SUMMARY, &ql, &d) < 0);
+    CHECK(strstr(d.msg, "Query array 1 is 3 x 3, but the index holds 2 x 3 summary vectors") != NULL);
+    query_list_free(&ql);
+    free(buf);
+    fp = open_memstream(&buf, &len);
+    put_npy(fp, 2, 3, frames);
+    put_npy(fp, 2, 3, m3);
+    fclose(fp);
+    CHECK(read_list_kind(buf, len, 3, 2, 2, INDEX_KIND_SUMMARY, &ql, &d) < 0);
+    CHECK(strstr(d.msg, "Query array 2 has orthogonal rows, principal axes (pcavec), but the index "
+                        "holds summary rows") != NULL);
+    query_list_free(&ql);
+    free(buf);
+    /* a one-row summary index: one 1 x n query per array, not every row */
+    fp = open_memstream(&buf, &len);
+    put_npy(fp, 1, 3, frames);
+    put_npy(fp, 1, 3, m3);
+    fclose(fp);
+    CHECK(read_list_kind(buf, len, 3, 1, 1, INDEX_KIND_SUMMARY, &ql, &d) == 0);
+    CHECK(ql.count == 2 && ql.q[0].naxes == 1);
+    query_list_free(&ql);
+    free(buf);
+    /* 300 rows: frames, whatever they hold */
+    double *big = calloc(300 * 3, sizeof *big);
+    for (int i = 0; i < 300; i++)
+        big[3 * i + i % 3] = 1;
+    fp = open_memstream(&buf, &len);
+    put_npy(fp, 300, 3, big);
+    fclose(fp);
+    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
+    CHECK(strstr(d.msg, "Query array 1 is 300 x 3: far more rows than an index entry has (1)") != NULL);
+    query_list_free(&ql);
+    free(buf);
+    free(big);
 }
 
 /* Leave-one-out on six 2-D entries whose rankings are known by hand:
@@ -474,7 +600,7 @@ static void check_eval(void)
      * a: P = (1 + 1 + 0) / 3, R = (1/2 + 1/2 + 0) / 3;
      * b: P = (1/2 + 1/2) / 2, R = 1. */
     double eps[] = {0.02, 0};
-    struct eval_opts o = {INDEX_SIM_FIRST, eps, 2, 2};
+    struct eval_opts o = {INDEX_SIM_FIRST, eps, 2, 2, 5, NULL, NULL};
     struct eval_result r;
     struct diag d = {0, ""};
     CHECK(eval_run(&ix, lab, &o, &r, &d) == 0);
@@ -617,6 +743,11 @@ static int cmd_mkindex(int argc, char **argv)
     double axes[256], shares[16];
     if (!b || k * n > 256 || k > 16 || (argc - 7) % per)
         return 2;
+    char *slash = strchr(argv[3], '/');
+    if (slash) {
+        *slash = '\0';
+        index_builder_set_kind(b, (enum index_kind)index_kind_parse(slash + 1));
+    }
     index_builder_set_sim(b, (enum index_sim)index_sim_parse(argv[3]));
     for (int a = 7; a < argc; a += (int)per) {
         for (size_t j = 0; j < (size_t)k * n; j++)
@@ -690,6 +821,7 @@ int main(int argc, char **argv)
             {"first", check_first}, {"kwas", check_kwas}, {"eros", check_eros}, {"zcos", check_zcos},
             {"scan", check_scan}, {"angle", check_angle}, {"topk", check_topk},
             {"ties", check_ties}, {"list", check_list}, {"eval", check_eval},
+            {"zcos-hijack", check_zcos_hijack},
             {"parse", check_parse},
         };
         for (size_t i = 0; i < sizeof groups / sizeof groups[0]; i++) {
