@@ -370,7 +370,7 @@ static void show(const char *path, int list)
                "kind\t%s%s\n",
                (unsigned long long)ix.count, ix.axes, ix.dim, index_sim_name(ix.sim),
                ix.has_shares ? "yes" : "no", ix.mapped ? "no" : "yes", index_kind_name(ix.kind),
-               ix.kind_recorded ? "" : " (not recorded: format 1.0)");
+               ix.kind_recorded ? "" : " (not recorded: format 1)");
     }
     index_close(&st.ix);
     if (fflush(stdout) != 0 || ferror(stdout))

@@ -22,8 +22,8 @@
 #include "io.h"
 
 #define MAGIC "MOCAPIDX"
-#define VERSION_MAJOR 1u
-#define VERSION_MINOR 1u      /* 1.1 records the kind of vector; 1.0 opens */
+#define VERSION_MAJOR 2u      /* 2.0 records the kind of vector; 1.x opens */
+#define VERSION_MINOR 0u
 #define HEADER_SIZE 144u
 #define ENTRY_SIZE 24u
 #define FLAG_SHARES 1u
@@ -141,7 +141,7 @@ struct header {
 #define H_SIM 32
 #define H_FLAGS 36
 #define H_SECTIONS 40   /* NSEC x (offset u64, size u64, crc u32, zero u32) */
-#define H_KIND 136      /* reserved (zero) in format 1.0 */
+#define H_KIND 136      /* reserved (zero) in format 1 */
 #define H_CRC 140
 
 /* Encode a header into its 144 bytes, CRC included (for the writer). */
@@ -180,16 +180,16 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
         return diag_set(d, 0, "This is not a mocapidx index: it does not start with \"MOCAPIDX\".");
     h->major = (uint32_t)p[H_MAJOR] | (uint32_t)p[H_MAJOR + 1] << 8;
     h->minor = (uint32_t)p[H_MINOR] | (uint32_t)p[H_MINOR + 1] << 8;
-    if (h->major != VERSION_MAJOR)
-        return diag_set(d, 0, "The index has format version %u.%u; this program reads version %u.x only.",
-                        h->major, h->minor, VERSION_MAJOR);
+    if (h->major != 1 && h->major != VERSION_MAJOR)
+        return diag_set(d, 0, "The index has format version %u.%u; this program reads versions 1.x "
+                        "and %u.x.", h->major, h->minor, VERSION_MAJOR);
     uint32_t want = get32(p + H_CRC), got = crc_of(p, H_CRC);
     if (CRC_MISMATCH(got, want))
         return diag_set(d, 0, "The header is corrupt: its CRC-32 is %08x, the header says %08x.",
                         got, want);
     uint32_t hsize = get32(p + H_SIZE);
     if (hsize != HEADER_SIZE)
-        return diag_set(d, 0, "The header says it is %u bytes long; version 1 headers are %u.",
+        return diag_set(d, 0, "The header says it is %u bytes long; version 1 and 2 headers are %u.",
                         hsize, HEADER_SIZE);
     h->dim = get32(p + H_DIM);
     h->axes = get32(p + H_AXES);
@@ -197,9 +197,9 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
     h->sim = get32(p + H_SIM);
     h->flags = get32(p + H_FLAGS);
     h->kind = get32(p + H_KIND);
-    if (h->minor == 0 && h->kind != 0)
+    if (h->major == 1 && h->kind != 0)
         return diag_set(d, 0, "The header's reserved field is not zero.");
-    if (h->minor > 0 && h->kind != INDEX_KIND_AXES && h->kind != INDEX_KIND_SUMMARY)
+    if (h->major > 1 && h->kind != INDEX_KIND_AXES && h->kind != INDEX_KIND_SUMMARY)
         return diag_set(d, 0, "The header records an unknown kind of vector %u; 1 (axes) and "
                         "2 (summary) are known.", h->kind);
     if (h->flags & ~FLAG_SHARES)

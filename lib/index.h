@@ -35,9 +35,9 @@ enum index_sim {
 #define INDEX_SIM_COUNT 5
 
 /* What kind of vector the entries are (recorded in the header since
- * format 1.1; mocapidx-index(5)). */
+ * format 2.0; mocapidx-index(5)). */
 enum index_kind {
-    INDEX_KIND_UNKNOWN = 0,     /* format 1.0: not recorded */
+    INDEX_KIND_UNKNOWN = 0,     /* format 1: not recorded */
     INDEX_KIND_AXES = 1,        /* principal axes (pcavec): orthonormal rows */
     INDEX_KIND_SUMMARY = 2,     /* summary rows (pcavec --summary) */
 };
@@ -54,7 +54,7 @@ struct index {
     uint64_t count;             /* entries */
     enum index_sim sim;         /* recorded similarity */
     enum index_kind kind;       /* recorded kind, or index_kind_default(sim) */
-    int kind_recorded;          /* 0 for a format 1.0 index */
+    int kind_recorded;          /* 0 for a format 1 index */
     int has_shares;             /* entries carry variance shares */
     const double *vectors;      /* count * axes * dim */
     const double *shares;       /* count * axes variance shares (0 when !has_shares) */

@@ -134,10 +134,10 @@ list() {
     expect_status 2 "Unknown kind 'rows' for --kind; use axes or summary."
     run idxbuild --info --kind axes a.idx
     expect_status 2 "--info takes one INDEX and no other option."
-    # an index of format 1.0 (no kind recorded) opens as the kind of its similarity
+    # an index of format 1 (no kind recorded) opens as the kind of its similarity
     run idxbuild --info "$BATS_TEST_DIRNAME/data/index/three.idx"
     expect_status 0
-    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1.0)')" ]
+    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1)')" ]
 }
 
 @test "idxbuild: vectors are stored normalised to unit length" {
@@ -483,7 +483,7 @@ list() {
         expect_error 1 "$3"
         [[ "$output" == "idxbuild: bad.idx: "* ]]
     }
-    check major 2 "The index has format version 2.1; this program reads version 1.x only."
+    check major 3 "The index has format version 3.0; this program reads versions 1.x and 2.x."
     check count 4 "The header says the index holds 4 entries (k = 1, n = 3), so the entries section should be 96 bytes, but it is 72."
     check count 2 "so the entries section should be 48 bytes, but it is 72."
     check count 0 "The header says the index holds 0 entries; the limit is 1 to 4294967296."
@@ -494,19 +494,19 @@ list() {
     check sim 3 "The header records an unknown similarity 3."
     check flags 1 "so the shares section should be 24 bytes, but it is 0."
     check flags 4 "The header has unknown flags 0x4."
-    check hsize 128 "The header says it is 128 bytes long; version 1 headers are 144."
+    check hsize 128 "The header says it is 128 bytes long; version 1 and 2 headers are 144."
     check reserved 7 "The header records an unknown kind of vector 7; 1 (axes) and 2 (summary) are known."
     check reserved 0 "The header records an unknown kind of vector 0; 1 (axes) and 2 (summary) are known."
-    # format 1.0: the field was reserved (zero); the kind is then not recorded
+    # format 1: the field was reserved (zero); the kind is then not recorded
     cp good.idx old.idx
-    "$T" set old.idx minor 0
+    "$T" set old.idx major 1
     "$T" set old.idx reserved 5
     run idxbuild --info old.idx
     expect_error 1 "idxbuild: old.idx: The header's reserved field is not zero."
     "$T" set old.idx reserved 0
     run idxbuild --info old.idx
     expect_status 0
-    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1.0)')" ]
+    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1)')" ]
     check entries.off 100 "The entries section starts at byte 100, inside what comes before it (which ends at byte 144)."
     check entries.off 148 "The entries section starts at byte 148, which is not a multiple of 8."
     check vectors.off 248 "The vectors section starts at byte 248, which is not a multiple of 64."

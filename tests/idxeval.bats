@@ -284,3 +284,32 @@ mk_queries() {
     run idxeval --sim zcos2 "$BATS_TEST_TMPDIR/z.idx"
     expect_status 2 "idxeval: --sim takes first, kwas, eros or zcos, not 'zcos2'."
 }
+
+# The CMU development set held out (examples/evaluate.sh's split: by
+# subject for walk and run, by take within the one-subject classes) with
+# the recommended pipeline: no entry may be the top hit of more than a
+# third of the queries, and the figures are printed.
+@test "idxeval --queries: the recommended pipeline on the CMU set held out, no hub" {
+    need_cmu
+    not_under_valgrind
+    EX=$BATS_TEST_DIRNAME/../examples
+    # the configuration is examples/pipeline's stages
+    grep -q 'bvh2ang" --no-root-rotation --repr 6d ' "$EX/pipeline"
+    grep -q 'somtrain" --normalize=none ' "$EX/pipeline"
+    grep -q 'pcavec" --summary=mean,std ' "$EX/pipeline"
+    printf 'recommended\t--no-root-rotation --repr 6d\t--normalize=none\t--summary=mean,std\t-s zcos\t-\n' > "$T/c.tsv"
+    run "$EX/evaluate.sh" -d "$CMU" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/c.tsv"
+    expect_status 0
+    row=$(grep '^| recommended |' <<<"$output")
+    echo "$row" >&3
+    IFS='|' read -r _ _ _ _ _ _ _ p5 map hub _ <<<"$row"
+    # the queries are the motions of even subjects (even takes of the
+    # one-subject classes); the index holds the others
+    [ "$(cut -f1 "$T/w/recommended/held-queries.tsv" | sed 's|.*/||' | tr '\n' ' ' | cut -c1-24)" = "01_02.vec 01_04.vec 01_0" ]
+    [ "$(wc -l < "$T/w/recommended/held-queries.tsv")" -eq 44 ]
+    awk -v p="$p5" -v m="$map" 'BEGIN { exit !(p + 0 > 0 && m + 0 > 0) }'
+    share=${hub%% (*}
+    awk -v s="$share" 'BEGIN { exit !(s + 0 <= 1 / 3) }'
+    # the same figure from idxeval's hubness line
+    [ "$(awk -F'\t' '$1 == "hubness" { printf "%.3f", $6 }' "$T/w/recommended/held-out.tsv")" = "$(tr -d ' ' <<<"$share")" ]
+}

@@ -169,7 +169,7 @@ mk_kwas() {
     expect_error 1 "Query array 1 has orthogonal rows, principal axes (pcavec), but the index holds summary rows (pcavec --summary)"
     # an index of format 1.0 records no kind: zcos means summary rows
     run idxbuild --info "$BATS_TEST_DIRNAME/data/index/three.idx"
-    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1.0)')" ]
+    [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1)')" ]
 }
 
 @test "unit: a near-constant column cannot make one entry everybody's top hit" { run "$UNIT/test_query" check zcos-hijack; expect_status 0 ok; }
