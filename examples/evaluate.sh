@@ -11,9 +11,10 @@
 # stay in the index as distractors).  It prints one markdown table row per
 # configuration: macro-F1 at the best epsilon, mAP, and precision/recall of
 # walk, run and dance at their best-F1 epsilon (the paper's Table 2); then,
-# held out, precision at 5, mAP and hubness (the largest share of queries
-# with one and the same top hit, and that entry) of queries from outside
-# the index (idxeval --queries).
+# held out, precision at 5 and mAP (means over the scored queries, idxeval's
+# "all" row) and hubness (the largest share of queries with one and the same
+# top hit, and that entry) of queries from outside the index (idxeval
+# --queries, every held-out label with at least 2 motions in the index).
 #
 # The held-out split, from the CMU names SUBJECT_TAKE: a class whose
 # motions all come from one subject is split by take (odd takes in the

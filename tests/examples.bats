@@ -38,8 +38,8 @@ build_examples() {
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" query
     expect_status 0 "== query 08_03 (walk)"
     [[ "$output" == *$'query\trank\tname\tlabel\tcos\tangle_deg'* ]]
-    # Five matches for each of the three queries.
-    [ "$(printf '%s\n' "$output" | grep -cE $'^[0-9]+\t[1-5]\t')" -eq 15 ]
+    # Five matches for each of the three queries, each named by its file.
+    [ "$(printf '%s\n' "$output" | grep -cE $'^[0-9]+_[0-9]+\t[1-5]\t')" -eq 15 ]
 }
 
 @test "examples: a motion without a label line is an error, no index" {
