@@ -91,8 +91,7 @@ static void show_progress(void *arg, uint64_t done, uint64_t total)
         return;
     p->last = now;
     p->shown = 1;
-    fprintf(stderr, "\r%s: %3.0f%% of %llu %s", cli_program, 100.0 * (double)done / (double)total,
-            (unsigned long long)total, total == done ? "" : "steps");
+    fprintf(stderr, "\r%s: %3.0f%% done", cli_program, 100.0 * (double)done / (double)total);
 }
 
 /* Open the index at path (NULL: standard input) or exit with its error. */

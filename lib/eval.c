@@ -168,8 +168,9 @@ static double *pair_matrix(const struct index *ix, const struct query_sim *s,
             t[tri(i, j, n)] = query_similarity(
                 s, a, s->dim, as, ix->vectors + j * stride, s->dim,
                 s->entry_shares ? s->entry_shares + j * s->share_stride : NULL);
+        /* progress in pairs; the queries that follow count n - 1 each */
         if (o->progress)
-            o->progress(o->progress_arg, (i + 1) * n - (i + 1) * (i + 2) / 2, pairs);
+            o->progress(o->progress_arg, (i + 1) * n - (i + 1) * (i + 2) / 2, pairs + n * (n - 1));
     }
     return t;
 }
@@ -365,6 +366,9 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
                 row[len++].entry = j;
             }
             qsort(row, len, sizeof *row, cmp_ranked);
+            if (o->progress)
+                o->progress(o->progress_arg, n * (n - 1) / 2 + (i + 1) * (n - 1),
+                            n * (n - 1) / 2 + n * (n - 1));
         }
         top[row[0].entry]++;
         if (qcls[i] < 0)

@@ -159,6 +159,14 @@ mk_queries() {
         run script -qec "idxeval -o '$T/out.tsv' '$T/six.idx'" /dev/null
         expect_status 0
         [ -z "$(tr -d '\r\n' <<<"$output")" ]
+        # whatever goes to the terminal, the output is the same
+        "$UNIT/test_query" random "$T/big.idx" "$T/big.npy" 1500 20 3
+        idxeval -o "$T/plain.tsv" "$T/big.idx"
+        run script -qec "idxeval -o '$T/tty.tsv' '$T/big.idx'" /dev/null
+        expect_status 0
+        cmp "$T/plain.tsv" "$T/tty.tsv"
+        # a progress line, when there is one, is erased at the end
+        [[ "$output" != *"% done" ]]
     fi
 }
 
