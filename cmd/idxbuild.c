@@ -496,8 +496,8 @@ int main(int argc, char **argv)
     struct output out;
     if (output_open(&out, out_path, &d) < 0)
         cli_fail(out_path, &d);
-    struct stat st;
-    if (append && stat(out_path, &st) == 0)
+    struct stat sb;
+    if (append && stat(out_path, &sb) == 0)
         add_index_file(b, out_path, replace, sim >= 0, &sim_from, &bk);
     else if (append && errno != ENOENT)
         cli_die(out_path, 0, "Cannot read the index to append to: %s.", strerror(errno));

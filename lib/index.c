@@ -711,6 +711,7 @@ void index_builder_set_sim(struct index_builder *b, enum index_sim sim)
     b->sim = sim;
 }
 
+/* Record the kind of vector the entries are (idxbuild --kind). */
 void index_builder_set_kind(struct index_builder *b, enum index_kind kind)
 {
     b->kind = kind;

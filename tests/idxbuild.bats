@@ -130,6 +130,11 @@ list() {
     [ "$(idxbuild --info m.idx | grep -E '^(kind|sim)' | tr '\t\n' ': ')" = "sim:zcos kind:summary " ]
     run idxbuild -a -o s.idx ax.vec
     expect_error 1 "idxbuild: ax.vec: The 2 rows are orthogonal: they are principal axes"
+    # an index that records zcos over axes (only a hand-made one can) is refused
+    "$UNIT/test_query" mkindex za.idx zcos/axes 1 2 0 a x 1 0
+    run idxbuild -o x.idx za.idx
+    expect_error 1 "idxbuild: za.idx: The index records similarity zcos, which compares summary rows, but this build holds principal axes (the kind of za.idx); choose first, kwas or eros with -s."
+    idxbuild -s first -o x.idx za.idx
     run idxbuild --kind rows -o x.idx ax.vec
     expect_status 2 "Unknown kind 'rows' for --kind; use axes or summary."
     run idxbuild --info --kind axes a.idx

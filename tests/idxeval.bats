@@ -159,7 +159,9 @@ mk_queries() {
         run script -qec "idxeval -o '$T/out.tsv' '$T/six.idx'" /dev/null
         expect_status 0
         [ -z "$(tr -d '\r\n' <<<"$output")" ]
-        # whatever goes to the terminal, the output is the same
+        # whatever goes to the terminal, the output is the same (1500
+        # entries: too slow under valgrind)
+        [ -z "${MOCAPIDX_VALGRIND:-}" ] || return 0
         "$UNIT/test_query" random "$T/big.idx" "$T/big.npy" 1500 20 3
         idxeval -o "$T/plain.tsv" "$T/big.idx"
         run script -qec "idxeval -o '$T/tty.tsv' '$T/big.idx'" /dev/null
