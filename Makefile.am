@@ -21,14 +21,15 @@ lib_libmocapidx_a_SOURCES = \
 	lib/som.c lib/som.h lib/som_init.c lib/som_kernels.h \
 	lib/pca.c lib/pca.h \
 	lib/crc32.c lib/crc32.h \
-	lib/index.c lib/index.h \
+	lib/index.c lib/index.h lib/index_format.h lib/index_read.c \
+	lib/index_write.c lib/strmap.c lib/strmap.h \
 	lib/query.c lib/query.h \
 	lib/eval.c lib/eval.h
 
 # ---------------------------------------------------------------- program support
 # What only programs need (they print and exit): see HACKING.md.
 noinst_LIBRARIES += prog/libprog.a
-prog_libprog_a_SOURCES = prog/cli.c prog/cli.h prog/cli_io.c
+prog_libprog_a_SOURCES = prog/cli.c prog/cli.h prog/cli_io.c prog/cli_index.c
 
 LDADD = prog/libprog.a lib/libmocapidx.a
 
@@ -47,9 +48,9 @@ txt2mat_SOURCES = cmd/txt2mat.c
 # configure (MAN_DATE, PACKAGE_VERSION in configure.ac); the rest are
 # distributed as they are (phase 2 of issue 15 converts them).
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
-	man/mocapidx-npy.5 man/mocapidx.7
+	man/idxbuild.1 man/idxquery.1 man/idxeval.1 \
+	man/mocapidx-npy.5 man/mocapidx-index.5 man/mocapidx.7
 man_MANS = $(GEN_MANS)
-dist_man_MANS = man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
 $(GEN_MANS): %: %.in Makefile
 	@mkdir -p man
 	$(AM_V_GEN)sed -e 's|@MAN_DATE[@]|$(MAN_DATE)|g' \

@@ -316,8 +316,8 @@ static void add_index_file(struct index_builder *b, const char *path, int replac
 {
     struct index *ix = &st.ix;
     struct diag d = {0, ""};
-    if (index_open(ix, path, &d) < 0)
-        cli_fail(path, &d);
+    cli_index_open(ix, path);
+    path = cli_input_name(path);
     if (!sim_given) {
         if (!*sim_from) {
             index_builder_set_sim(b, ix->sim);
@@ -348,13 +348,24 @@ static int is_directory(const char *path)
     return stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
 }
 
+/* Standard input can be read once: as one index operand ('-', on the
+ * command line or in a list) or as the list of -f -; a second use is a
+ * usage error (list_stdin: the number of -f - given). */
+static void check_stdin(const struct sources *s, int list_stdin)
+{
+    int n = list_stdin;
+    for (size_t i = 0; i < s->n; i++)
+        n += strcmp(s->v[i].path, "-") == 0;
+    if (n > 1)
+        cli_usage_error("Standard input can be read only once; give '-' once, as an index or "
+                        "as the list of -f.");
+}
+
 /* --list and --info: print what an index holds. */
 static void show(const char *path, int list)
 {
     struct index ix;
-    struct diag d = {0, ""};
-    if (index_open(&st.ix, path, &d) < 0)
-        cli_fail(path, &d);
+    cli_index_open(&st.ix, path);
     ix = st.ix;
     if (list) {
         for (uint64_t i = 0; i < ix.count; i++) {
@@ -369,7 +380,7 @@ static void show(const char *path, int list)
         printf("entries\t%llu\naxes\t%u\ndim\t%u\nsim\t%s\nshares\t%s\ncompressed\t%s\n"
                "kind\t%s%s\n",
                (unsigned long long)ix.count, ix.axes, ix.dim, index_sim_name(ix.sim),
-               ix.has_shares ? "yes" : "no", ix.mapped ? "no" : "yes", index_kind_name(ix.kind),
+               ix.has_shares ? "yes" : "no", ix.compressed ? "yes" : "no", index_kind_name(ix.kind),
                ix.kind_recorded ? "" : " (not recorded: format 1)");
     }
     index_close(&st.ix);
@@ -396,7 +407,7 @@ int main(int argc, char **argv)
         {NULL, 0, NULL, 0},
     };
     const char *out_path = NULL, *label = DEFAULT_LABEL, *optarg_sim = NULL;
-    int gzip = 0, append = 0, replace = 0, sim = -1, kind = -1, mode = 0, c;
+    int gzip = 0, append = 0, replace = 0, sim = -1, kind = -1, mode = 0, list_stdin = 0, c;
     struct sources *srcs = &st.srcs;
 
     cli_init(argc, argv);
@@ -405,9 +416,6 @@ int main(int argc, char **argv)
     while ((c = getopt_long(argc, argv, "-o:l:f:as:k:zh", longopts, NULL)) != -1) {
         switch (c) {
         case 1:
-            if (strcmp(optarg, "-") == 0)
-                cli_usage_error("Cannot read a vector file from standard input: an entry is "
-                                "named after its file.");
             if (is_directory(optarg))
                 add_dir(srcs, optarg, label);
             else
@@ -422,6 +430,7 @@ int main(int argc, char **argv)
             label = optarg;
             break;
         case 'f':
+            list_stdin += strcmp(optarg, "-") == 0;
             read_list(srcs, optarg, &st.list_labels, &st.nlist_labels);
             break;
         case 'a':
@@ -432,8 +441,7 @@ int main(int argc, char **argv)
             break;
         case 's':
             optarg_sim = optarg;
-            if ((sim = index_sim_parse(optarg)) < 0)
-                cli_usage_error("Unknown similarity '%s' for -s; use first, kwas, eros or zcos.", optarg);
+            sim = cli_parse_sim(optarg);
             break;
         case 'k':
             if ((kind = index_kind_parse(optarg)) < 0)
@@ -473,6 +481,7 @@ int main(int argc, char **argv)
         cli_usage_error("The index must be a file (-o INDEX), not standard output.");
     if (srcs->n == 0)
         cli_usage_error("No input files; give vector files or indexes to build from.");
+    check_stdin(srcs, list_stdin);
 
     if (sim == INDEX_SIM_ZCOS && kind == INDEX_KIND_AXES)
         cli_usage_error("-s zcos compares summary rows by their signed, standardised values; "
@@ -502,7 +511,7 @@ int main(int argc, char **argv)
     else if (append && errno != ENOENT)
         cli_die(out_path, 0, "Cannot read the index to append to: %s.", strerror(errno));
     for (size_t i = 0; i < srcs->n; i++) {
-        if (file_kind(srcs->v[i].path) == KIND_INDEX)
+        if (strcmp(srcs->v[i].path, "-") == 0 || file_kind(srcs->v[i].path) == KIND_INDEX)
             add_index_file(b, srcs->v[i].path, replace, sim >= 0, &sim_from, &bk);
         else
             add_vector_file(b, &srcs->v[i], replace, &bk);

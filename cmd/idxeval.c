@@ -15,13 +15,22 @@
 #include "eval.h"
 #include "index.h"
 #include "io.h"
-#include "query.h"
 
 #define DEFAULT_SWEEP "0:1:0.005"
 
 #define DEFAULT_AT_K 5
 
-enum { OPT_SIM = 256, OPT_MIN_CLASS, OPT_SWEEP, OPT_VERSION };
+enum { OPT_SIM = 256, OPT_MIN_CLASS, OPT_SWEEP };
+
+/* Everything the command line says. */
+struct options {
+    const char *in_path, *out_path, *queries_path;
+    double *eps;                /* the epsilons of --epsilon (malloc'ed) */
+    size_t neps;
+    long min_class, at_k;
+    int sim;                    /* -1: the one the index records */
+    int sweep;                  /* --sweep: the whole sweep, not the summary */
+};
 
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
 static void usage(int status)
@@ -37,7 +46,8 @@ static void usage(int status)
            "Relevant answers are the entries with the query's label.\n"
            "\n"
            "  -q, --queries=QIDX    held out: the entries of the index QIDX (built by\n"
-           "                        idxbuild from the same pipeline) are the queries\n"
+           "                        idxbuild from the same pipeline; '-': standard\n"
+           "                        input) are the queries\n"
            "  -e, --epsilon=SWEEP   FROM:TO:STEP or a comma list of epsilons in [0, 1]\n"
            "                        (default %s); an entry is retrieved when\n"
            "                        1 - similarity <= epsilon\n"
@@ -48,17 +58,68 @@ static void usage(int status)
            "      --min-class=N     evaluate only labels with at least N entries in\n"
            "                        INDEX (default 2; the others still compete as answers)\n"
            "  -o, --output=FILE     write to FILE instead of standard output\n"
-           "  -h, --help            display this help and exit\n"
-           "      --version         output version information and exit\n"
+           CLI_COMMON_HELP("         ")
            "\n"
            "Output (TSV): per class its best-F1 epsilon with precision, recall and F1,\n"
            "precision at K and mAP; 'macro' and 'all' rows; then the hubness line: the\n"
            "entry that is the top hit of the most queries and their share.  With\n"
            "--sweep: 'sweep', 'best' and 'map' sections, then the hubness line.\n"
            "Entries labelled '-' never query.  A progress line goes to a terminal's\n"
-           "standard error when the work takes long.  See idxeval(1).\n",
+           "standard error when the work takes long.  See idxeval(1).\n"
+           "\n"
+           CLI_EXIT_STATUS_HELP,
            cli_program, DEFAULT_SWEEP, DEFAULT_AT_K);
     exit(0);
+}
+
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
+{
+    static const struct option longopts[] = {
+        {"epsilon", required_argument, NULL, 'e'},
+        {"queries", required_argument, NULL, 'q'},
+        {"at", required_argument, NULL, 'k'},
+        {"sweep", no_argument, NULL, OPT_SWEEP},
+        {"sim", required_argument, NULL, OPT_SIM},
+        {"min-class", required_argument, NULL, OPT_MIN_CLASS},
+        CLI_FILTER_LONGOPTS,
+        {NULL, 0, NULL, 0},
+    };
+    const char *sweep = DEFAULT_SWEEP;
+    struct diag d = {0, ""};
+    int c;
+    *o = (struct options){ .min_class = 2, .at_k = DEFAULT_AT_K, .sim = -1 };
+    while ((c = getopt_long(argc, argv, "e:q:k:o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'e':
+            sweep = optarg;
+            break;
+        case OPT_SIM:
+            o->sim = cli_parse_sim(optarg);
+            break;
+        case 'q':
+            o->queries_path = optarg;
+            break;
+        case 'k':
+            o->at_k = cli_parse_long("-k", optarg, 1, 2147483647L);
+            break;
+        case OPT_SWEEP:
+            o->sweep = 1;
+            break;
+        case OPT_MIN_CLASS:
+            o->min_class = cli_parse_long("--min-class", optarg, 2, 2147483647L);
+            break;
+        CLI_FILTER_CASES(usage, o->out_path);
+        }
+    }
+    if (argc - optind > 1)
+        cli_usage_error("Too many operands: '%s'; give at most one INDEX.", argv[optind + 1]);
+    o->in_path = optind < argc ? argv[optind] : NULL;
+    if (eval_parse_eps(sweep, &o->eps, &o->neps, &d) < 0)
+        cli_usage_error("%s", d.msg);
+    if (o->queries_path && strcmp(o->queries_path, "-") == 0 &&
+        (!o->in_path || strcmp(o->in_path, "-") == 0))
+        cli_usage_error("INDEX and QUERIES cannot both be standard input.");
 }
 
 /* The progress line: shown on a terminal's standard error once the work
@@ -94,111 +155,44 @@ static void show_progress(void *arg, uint64_t done, uint64_t total)
     fprintf(stderr, "\r%s: %3.0f%% done", cli_program, 100.0 * (double)done / (double)total);
 }
 
-/* Open the index at path (NULL: standard input) or exit with its error. */
-static void open_index(struct index *ix, void **buf, const char *path)
+/* Evaluate ix (leave-one-out, or against the queries qix when not NULL)
+ * into r, with the progress line on a terminal; exit with the error. */
+static void evaluate(const struct options *o, const struct index *ix, const struct index *qix,
+                     struct eval_result *r)
 {
     struct diag d = {0, ""};
-    if (query_open_index(ix, path, buf, &d) < 0)
-        cli_fail(cli_input_name(path), &d);
+    struct progress prog = {{0, 0}, {0, 0}, 0};
+    clock_gettime(CLOCK_MONOTONIC, &prog.start);
+    struct eval_opts eo = {o->sim >= 0 ? (enum index_sim)o->sim : ix->sim, o->eps, o->neps,
+                           (uint64_t)o->min_class, (uint64_t)o->at_k,
+                           isatty(STDERR_FILENO) ? show_progress : NULL, &prog};
+    int rc = qix ? eval_run_held_out(ix, qix, &eo, r, &d) : eval_run(ix, NULL, &eo, r, &d);
+    show_progress(&prog, 1, 1);
+    if (rc < 0)
+        cli_fail(cli_input_name(o->in_path), &d);
 }
 
 /* Options, index, evaluation, output. */
 int main(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        {"epsilon", required_argument, NULL, 'e'},
-        {"queries", required_argument, NULL, 'q'},
-        {"at", required_argument, NULL, 'k'},
-        {"sweep", no_argument, NULL, OPT_SWEEP},
-        {"sim", required_argument, NULL, OPT_SIM},
-        {"min-class", required_argument, NULL, OPT_MIN_CLASS},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, OPT_VERSION},
-        {NULL, 0, NULL, 0},
-    };
-    const char *sweep = DEFAULT_SWEEP, *outpath = NULL, *qpath = NULL;
-    long min_class = 2, at_k = DEFAULT_AT_K;
-    int sim = -1, full = 0, c;
-    struct diag d = {0, ""};
+    struct options o;
+    struct index ix, qix;
+    struct eval_result r;
+    struct output out;
 
     cli_init(argc, argv);
-    while ((c = getopt_long(argc, argv, "e:q:k:o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'e':
-            sweep = optarg;
-            break;
-        case OPT_SIM:
-            sim = index_sim_parse(optarg);
-            if (sim < 0)
-                cli_usage_error("--sim takes first, kwas, eros or zcos, not '%s'.", optarg);
-            break;
-        case 'q':
-            qpath = optarg;
-            break;
-        case 'k':
-            at_k = cli_parse_long("-k", optarg, 1, 2147483647L);
-            break;
-        case OPT_SWEEP:
-            full = 1;
-            break;
-        case OPT_MIN_CLASS:
-            min_class = cli_parse_long("--min-class", optarg, 2, 2147483647L);
-            break;
-        case 'o':
-            outpath = optarg;
-            break;
-        case 'h':
-            usage(0);
-            break;
-        case OPT_VERSION:
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
-        }
-    }
-    if (argc - optind > 1)
-        cli_usage_error("extra operand '%s'.", argv[optind + 1]);
-    double *eps;
-    size_t neps;
-    if (eval_parse_eps(sweep, &eps, &neps, &d) < 0)
-        cli_usage_error("%s", d.msg);
-
-    const char *ixpath = optind < argc ? argv[optind] : NULL;
-    if (qpath && strcmp(qpath, "-") == 0 && (!ixpath || strcmp(ixpath, "-") == 0))
-        cli_usage_error("INDEX and QUERIES cannot both be standard input.");
-    struct index ix, qix;
-    void *ixbuf, *qbuf = NULL;
-    open_index(&ix, &ixbuf, ixpath);
-    if (qpath)
-        open_index(&qix, &qbuf, qpath);
-    struct progress prog = {{0, 0}, {0, 0}, 0};
-    clock_gettime(CLOCK_MONOTONIC, &prog.start);
-    struct eval_opts o = {sim >= 0 ? (enum index_sim)sim : ix.sim, eps, neps,
-                          (uint64_t)min_class, (uint64_t)at_k,
-                          isatty(STDERR_FILENO) ? show_progress : NULL, &prog};
-    struct eval_result r;
-    int rc = qpath ? eval_run_held_out(&ix, &qix, &o, &r, &d) : eval_run(&ix, NULL, &o, &r, &d);
-    show_progress(&prog, 1, 1);
-    if (rc < 0)
-        cli_fail(cli_input_name(ixpath), &d);
-
-    struct output out;
-    if (output_open(&out, outpath, &d) < 0)
-        cli_fail(outpath, &d);
-    if (full)
-        eval_write_sweep(out.fp, &r, &ix);
-    else
-        eval_write_summary(out.fp, &r, &ix);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(outpath ? outpath : "(standard output)", &d);
+    parse_command_line(argc, argv, &o);
+    cli_index_open(&ix, o.in_path);
+    if (o.queries_path)
+        cli_index_open(&qix, o.queries_path);
+    evaluate(&o, &ix, o.queries_path ? &qix : NULL, &r);
+    cli_output_open(&out, o.out_path);
+    (o.sweep ? eval_write_sweep : eval_write_summary)(out.fp, &r, &ix);
+    cli_output_commit(&out, cli_output_name(o.out_path));
     eval_result_free(&r);
-    if (qpath) {
+    if (o.queries_path)
         index_close(&qix);
-        free(qbuf);
-    }
     index_close(&ix);
-    free(ixbuf);
-    free(eps);
+    free(o.eps);
     return 0;
 }

@@ -143,9 +143,7 @@ int main(int argc, char **argv)
             header = 1;
             break;
         case OPT_SIM:
-            sim = index_sim_parse(optarg);
-            if (sim < 0)
-                cli_usage_error("--sim takes first, kwas, eros or zcos, not '%s'.", optarg);
+            sim = cli_parse_sim(optarg);
             break;
         case 'o':
             outpath = optarg;
@@ -164,7 +162,7 @@ int main(int argc, char **argv)
     qo.by_angle = have_angle;
     qo.threshold = have_eps || have_angle || !qo.top_k;
     if (optind >= argc)
-        cli_usage_error("missing INDEX operand.");
+        cli_usage_error("No INDEX given; name the index to search (or '-').");
     const char *ixpath = argv[optind];
     int nq = argc - optind - 1, nstdin = nq == 0;
     for (int i = optind + 1; i < argc; i++)
@@ -175,9 +173,7 @@ int main(int argc, char **argv)
 
     struct diag d = {0, ""};
     struct index ix;
-    void *ixbuf;
-    if (query_open_index(&ix, ixpath, &ixbuf, &d) < 0)
-        cli_fail(cli_input_name(ixpath), &d);
+    cli_index_open(&ix, ixpath);
     enum index_sim s = sim >= 0 ? (enum index_sim)sim : ix.sim;
     if (!have_eps && s == INDEX_SIM_ZCOS)
         qo.eps = DEFAULT_EPS_ZCOS;
@@ -208,6 +204,5 @@ int main(int argc, char **argv)
     free(files);
     query_sim_free(&qs);
     index_close(&ix);
-    free(ixbuf);
     return 0;
 }

@@ -56,6 +56,7 @@ struct index {
     enum index_kind kind;       /* recorded kind, or index_kind_default(sim) */
     int kind_recorded;          /* 0 for a format 1 index */
     int has_shares;             /* entries carry variance shares */
+    int compressed;             /* the file (or standard input) was gzip */
     const double *vectors;      /* count * axes * dim */
     const double *shares;       /* count * axes variance shares (0 when !has_shares) */
     /* private */
@@ -67,8 +68,10 @@ struct index {
     int mapped;
 };
 
-/* Open and validate an index file (plain or gzip).  A wrong magic, version,
- * CRC, count, offset, string or vector norm is an error naming the section. */
+/* Open and validate an index file (plain or gzip), or standard input for
+ * path NULL or "-" (read whole into memory).  A wrong magic, version, CRC,
+ * count, offset, string or vector norm is an error naming the section.
+ * Whatever was opened, index_close releases it. */
 int index_open(struct index *ix, const char *path, struct diag *d);
 
 /* Validate an index image already in memory (the fuzz harness; index_open

@@ -6,6 +6,7 @@
 #include <string.h>
 #include "query.h"
 #include "npy.h"
+#include "stats.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -90,8 +91,9 @@ double zcos_median_scale(const double *sd, size_t n, double *tmp)
 }
 
 /* zcos statistics of ix into s: per row position j and column c the mean
- * and 1/std over all entries (two passes, in entry order, so reproducible
- * and without the cancellation of a one-pass variance), the deviations
+ * and 1/std over all entries (stats_columns: two passes, in entry order,
+ * so reproducible and without the cancellation of a one-pass variance;
+ * a constant column's mean is its value), the deviations
  * shrunk towards each row's median deviation, then every entry's
  * standardised row norms. */
 static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d)
@@ -106,23 +108,10 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
     if (!s->center || !s->inv_scale || !s->scratch || !s->znorm)
         return diag_set(d, 0, "Out of memory for the column statistics of %llu entries.",
                         (unsigned long long)ix->count);
-    double cnt = (double)ix->count;
-    for (uint64_t e = 0; e < ix->count; e++) {
-        const double *v = ix->vectors + e * s->stride;
-        for (size_t i = 0; i < kn; i++)
-            s->center[i] += v[i];
-    }
-    for (size_t i = 0; i < kn; i++)
-        s->center[i] /= cnt;
-    for (uint64_t e = 0; e < ix->count; e++) {
-        const double *v = ix->vectors + e * s->stride;
-        for (size_t i = 0; i < kn; i++) {
-            double dv = v[i] - s->center[i];
-            s->inv_scale[i] += dv * dv;
-        }
-    }
-    for (size_t i = 0; i < kn; i++)
-        s->inv_scale[i] = sqrt(s->inv_scale[i] / cnt);
+    /* The entries as a count x (k * dim) matrix (stride == k * dim for
+     * zcos, which compares every axis): its column means and deviations. */
+    struct matrix all = {(size_t)ix->count, kn, (double *)(uintptr_t)ix->vectors};
+    stats_columns(&all, s->center, s->inv_scale);
     /* Shrink each row's column variances towards the row's typical one:
      * s'^2 = s^2 + (m/2)^2 (query.h), m the median of the row's
      * non-constant column deviations.  The scratch holds the sorted copy. */
@@ -578,51 +567,4 @@ void query_list_free(struct query_list *ql)
     free(ql->mats);
     free(ql->q);
     memset(ql, 0, sizeof *ql);
-}
-
-/* Open an index from a file or, for NULL or "-", from standard input read
- * whole into an aligned buffer (the vector block stays aligned). */
-int query_open_index(struct index *ix, const char *path, void **buf, struct diag *d)
-{
-    *buf = NULL;
-    if (path && strcmp(path, "-") != 0)
-        return index_open(ix, path, d);
-    struct input in;
-    if (input_open(&in, NULL, d) < 0)
-        return -1;
-    size_t len = 0, cap = 0;
-    unsigned char *data = NULL;
-    for (;;) {
-        if (len == cap) {
-            size_t ncap = cap ? 2 * cap : (size_t)1 << 16;
-            void *nd;
-            if (ncap < cap || posix_memalign(&nd, 64, ncap) != 0) {
-                free(data);
-                input_close(&in);
-                return diag_set(d, 0, "Out of memory reading an index of more than %zu bytes.", len);
-            }
-            if (len)
-                memcpy(nd, data, len);
-            free(data);
-            data = nd;
-            cap = ncap;
-        }
-        size_t want = cap - len;
-        ssize_t got = input_read(&in, data + len, want, d);
-        if (got < 0) {
-            free(data);
-            input_close(&in);
-            return -1;
-        }
-        len += (size_t)got;
-        if ((size_t)got < want)
-            break;              /* input_read is short only at the end */
-    }
-    input_close(&in);
-    if (index_open_memory(ix, data, len, d) < 0) {
-        free(data);
-        return -1;
-    }
-    *buf = data;
-    return 0;
 }

@@ -147,9 +147,4 @@ int query_list_read(struct query_list *ql, struct input *in, uint32_t dim, uint3
 
 void query_list_free(struct query_list *ql);
 
-/* Open an index for idxquery and idxeval: a file through index_open, or
- * standard input (path NULL or "-", plain or gzip) read whole into a
- * 64-byte aligned buffer returned in *buf (free it after index_close). */
-int query_open_index(struct index *ix, const char *path, void **buf, struct diag *d);
-
 #endif

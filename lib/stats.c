@@ -41,13 +41,44 @@ void stats_column_range(const struct matrix *x, size_t j, double *lo, double *hi
     *hi = mx;
 }
 
-/* Means (and standard deviations) of every column, for pcavec --summary
- * and the linear SOM initialisation. */
+/* Means (and standard deviations) of every column, for pcavec --summary,
+ * the linear SOM initialisation and zcos's column statistics.  With sd,
+ * the passes run row by row (cache-friendly over a large index) and sd
+ * holds the constant-column flags until the second pass; each column is
+ * still summed in row order, so the values are bit for bit those of
+ * stats_column_mean and stats_column_sd. */
 void stats_columns(const struct matrix *x, double *mean, double *sd)
 {
-    for (size_t j = 0; j < x->cols; j++) {
-        mean[j] = stats_column_mean(x, j);
-        if (sd)
-            sd[j] = stats_column_sd(x, j, mean[j]);
+    size_t n = x->cols;
+    if (!sd) {
+        for (size_t j = 0; j < n; j++)
+            mean[j] = stats_column_mean(x, j);
+        return;
     }
+    const double *first = MATRIX_ROW(x, 0);
+    for (size_t j = 0; j < n; j++) {
+        mean[j] = 0;
+        sd[j] = 1;              /* constant so far */
+    }
+    for (size_t i = 0; i < x->rows; i++) {
+        const double *r = MATRIX_ROW(x, i);
+        for (size_t j = 0; j < n; j++) {
+            mean[j] += r[j];
+            if (r[j] != first[j])
+                sd[j] = 0;
+        }
+    }
+    for (size_t j = 0; j < n; j++) {
+        mean[j] = (sd[j] != 0 ? first[j] : mean[j] / (double)x->rows) + 0.0;
+        sd[j] = 0;
+    }
+    for (size_t i = 0; i < x->rows; i++) {
+        const double *r = MATRIX_ROW(x, i);
+        for (size_t j = 0; j < n; j++) {
+            double dv = r[j] - mean[j];
+            sd[j] += dv * dv;
+        }
+    }
+    for (size_t j = 0; j < n; j++)
+        sd[j] = sqrt(sd[j] / (double)x->rows);
 }

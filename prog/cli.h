@@ -159,4 +159,16 @@ noreturn void cli_fail_array(const char *name, long index, const struct diag *d)
 noreturn void cli_die_array(const char *name, long index, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* ---------------------------------------------------------- cli_index.c */
+
+struct index;
+
+/* The --sim (-s) argument of idxbuild, idxquery and idxeval: an enum
+ * index_sim, or a usage error quoting it (exit 2). */
+int cli_parse_sim(const char *arg);
+
+/* Open an index file, or standard input for NULL or "-", or fail naming
+ * it (exit 1); close it with index_close. */
+void cli_index_open(struct index *ix, const char *path);
+
 #endif

@@ -1,5 +1,5 @@
 #!/usr/bin/env bats
-# idxbuild and the index file format (lib/index.c, through tests/unit/test_index).
+# idxbuild and the index file format (lib/index*.c, through tests/unit/test_index).
 load common
 
 setup() {
@@ -20,6 +20,25 @@ list() {
 }
 
 # ------------------------------------------------------------ options
+
+@test "idxbuild: '-' reads an index from standard input, to merge, --list or --info" {
+    idxbuild -o a.idx -l walk walk01.vec walk02.vec
+    idxbuild -o b.idx -l run run01.npy
+    idxbuild -o ab.idx a.idx b.idx
+    idxbuild -o piped.idx - b.idx < a.idx
+    cmp ab.idx piped.idx
+    gzip -c a.idx | idxbuild -o gz.idx - b.idx
+    cmp ab.idx gz.idx
+    [ "$(idxbuild --list - < ab.idx)" = "$(list ab.idx)" ]
+    [ "$(idxbuild --info - < a.idx)" = "$(idxbuild --info a.idx)" ]
+    [ "$(gzip -c a.idx | idxbuild --info - | grep compressed)" = "$(printf 'compressed\tyes')" ]
+    # a vector file on standard input is not an index: an entry needs a file name
+    run idxbuild -o x.idx - < walk01.vec
+    expect_error 1 'idxbuild: (standard input): This is not a mocapidx index: it does not start with "MOCAPIDX".'
+    [ ! -e x.idx ]
+    run idxbuild --list - < /dev/null
+    expect_status 1 "idxbuild: (standard input): "
+}
 
 @test "idxbuild: --help documents every option and exits 0" {
     run idxbuild --help
@@ -42,10 +61,13 @@ list() {
     expect_status 2 "No input files"
     run idxbuild -o - walk01.vec
     expect_status 2 "must be a file (-o INDEX), not standard output"
-    run idxbuild -o db.idx -
-    expect_status 2 "Cannot read a vector file from standard input"
+    run idxbuild -o db.idx - - < /dev/null
+    expect_status 2 "Standard input can be read only once; give '-' once, as an index or as the list of -f."
+    printf 'walk01.vec\twalk\n' > list.tsv
+    run idxbuild -o db.idx -f - - < list.tsv
+    expect_status 2 "Standard input can be read only once"
     run idxbuild -o db.idx -s cosine walk01.vec
-    expect_status 2 "Unknown similarity 'cosine' for -s; use first, kwas, eros or zcos."
+    expect_status 2 "Unknown similarity 'cosine' for --sim; use first, kwas, eros or zcos."
     run idxbuild -o db.idx -l '' walk01.vec
     expect_status 2 "The label given to -l is empty."
     run idxbuild --bogus

@@ -275,7 +275,7 @@ mk_queries() {
     run idxeval --min-class 1 "$T/six.idx"
     expect_status 2 "idxeval: --min-class must be between 2 and"
     run idxeval "$T/six.idx" extra
-    expect_status 2 "idxeval: extra operand 'extra'."
+    expect_status 2 "idxeval: Too many operands: 'extra'; give at most one INDEX."
 }
 
 @test "idxeval: an index recorded zcos is evaluated by zcos, negative similarities ranked last" {
@@ -292,7 +292,7 @@ mk_queries() {
     run idxeval --sweep --sim first -e 0,1 "$BATS_TEST_TMPDIR/z.idx"
     [[ "$output" != *$'map\tmacro\t4\t1.000000'* ]]
     run idxeval --sim zcos2 "$BATS_TEST_TMPDIR/z.idx"
-    expect_status 2 "idxeval: --sim takes first, kwas, eros or zcos, not 'zcos2'."
+    expect_status 2 "idxeval: Unknown similarity 'zcos2' for --sim; use first, kwas, eros or zcos."
 }
 
 # The CMU development set held out (examples/evaluate.sh's split: by

@@ -310,11 +310,11 @@ mk_kwas() {
     run idxquery -e 2 "$T/five.idx" "$T/q.npy"
     expect_status 2 "idxquery: -e must be between 0 and 1, not '2'."
     run idxquery --sim cosine "$T/five.idx" "$T/q.npy"
-    expect_status 2 "--sim takes first, kwas, eros or zcos, not 'cosine'."
+    expect_status 2 "Unknown similarity 'cosine' for --sim; use first, kwas, eros or zcos."
     run idxquery -e 0.1 -a 10 "$T/five.idx"
     expect_status 2 "-e and -a both set a match limit"
     run idxquery
-    expect_status 2 "idxquery: missing INDEX operand."
+    expect_status 2 "idxquery: No INDEX given; name the index to search (or '-')."
     run idxquery - -
     expect_status 2 "INDEX and QUERY cannot both be standard input."
     run idxquery -
@@ -363,7 +363,7 @@ mk_zcos() {
     run idxquery "$T/z.idx" "$T/q1.npy"
     expect_error 1 "idxquery: $T/q1.npy: Query array 1 is 1 x 2, but the index holds 2 x 2 summary vectors (one motion each, not frames or map weights); make the query with the same pipeline and skeleton as the index."
     run idxquery --sim cosine "$T/z.idx" "$T/qz.npy"
-    expect_status 2 "idxquery: --sim takes first, kwas, eros or zcos, not 'cosine'."
+    expect_status 2 "idxquery: Unknown similarity 'cosine' for --sim; use first, kwas, eros or zcos."
 }
 
 @test "examples/pipeline: vectors of bundled motions, an index by zcos, queries ranked with no flags" {

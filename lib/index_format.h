@@ -1,0 +1,109 @@
+/* index_format.h - private to the index files (index.c, index_read.c,
+ * index_write.c): the on-disk layout that reading and writing share.
+ *
+ * Layout (mocapidx-index(5) has the full table): a 144-byte header, then
+ * the entries section (24 bytes per entry), the shares section (doubles),
+ * the vectors section (doubles, 64-byte aligned) and the strings section
+ * (NUL-terminated names and labels).  Every integer and double is little-
+ * endian; every section carries a zlib CRC-32 in the header, and the header
+ * carries its own.
+ */
+#ifndef MOCAPIDX_INDEX_FORMAT_H
+#define MOCAPIDX_INDEX_FORMAT_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "crc32.h"
+#include "diag.h"
+#include "index.h"
+
+#define MAGIC "MOCAPIDX"
+#define VERSION_MAJOR 2u      /* 2.0 records the kind of vector; 1.x opens */
+#define VERSION_MINOR 0u
+#define HEADER_SIZE 144u
+#define ENTRY_SIZE 24u
+#define FLAG_SHARES 1u
+#define NORM_TOLERANCE 1e-6
+
+/* Similarity names by enum value (index_sim_parse, index_sim_name, the
+ * header check); NULL marks a reserved value.  Defined in index.c. */
+extern const char *const index_sim_names[INDEX_SIM_COUNT];
+
+enum { SEC_ENTRIES, SEC_SHARES, SEC_VECTORS, SEC_STRINGS, NSEC };
+/* Section names for messages and their alignments (index.c). */
+extern const char *const index_section_name[NSEC];
+extern const uint64_t index_section_align[NSEC];
+
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+#define HOST_BIG_ENDIAN 1
+#else
+#define HOST_BIG_ENDIAN 0
+#endif
+
+/* Little-endian field access for the header and entries (any host). */
+static inline uint32_t get32(const unsigned char *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+/* A 64-bit little-endian field. */
+static inline uint64_t get64(const unsigned char *p)
+{
+    return (uint64_t)get32(p) | (uint64_t)get32(p + 4) << 32;
+}
+
+/* Store a 32-bit field little-endian (the writer). */
+static inline void put32(unsigned char *p, uint32_t v)
+{
+    for (int i = 0; i < 4; i++)
+        p[i] = (unsigned char)(v >> (8 * i));
+}
+
+/* Store a 64-bit field little-endian. */
+static inline void put64(unsigned char *p, uint64_t v)
+{
+    put32(p, (uint32_t)v);
+    put32(p + 4, (uint32_t)(v >> 32));
+}
+
+/* zlib's CRC-32 of a buffer of any size (lib/crc32.c: the same value,
+ * computed by carry-less multiplication where the CPU has it). */
+static inline uint32_t crc_of(const void *data, uint64_t len)
+{
+    return crc32_fast(0, data, len);
+}
+
+struct section {
+    uint64_t off, size;
+    uint32_t crc;
+};
+
+/* The header decoded (index_read.c) or to encode (index_write.c). */
+struct header {
+    uint32_t major, minor, dim, axes, sim, flags, kind;
+    uint64_t count;
+    struct section sec[NSEC];
+};
+
+/* Where header fields sit: offsets within the 144 bytes. */
+#define H_MAGIC 0
+#define H_MAJOR 8
+#define H_MINOR 10
+#define H_SIZE 12
+#define H_DIM 16
+#define H_AXES 20
+#define H_COUNT 24
+#define H_SIM 32
+#define H_FLAGS 36
+#define H_SECTIONS 40   /* NSEC x (offset u64, size u64, crc u32, zero u32) */
+#define H_KIND 136      /* reserved (zero) in format 1 */
+#define H_CRC 140
+
+/* Check a name or label: printable, 1..INDEX_MAX_STRING bytes, no tab or
+ * newline (they would break TSV output).  what is "name" or "label";
+ * entry names the entry for the message, or NULL.  For the reader (each
+ * string of a file) and the builder (each entry added); in index.c. */
+int index_check_string(const char *s, size_t len, const char *what, const char *entry,
+                       struct diag *d);
+
+#endif

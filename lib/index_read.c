@@ -1,0 +1,488 @@
+/* index_read.c - opening an index: header and section validation, the
+ * mmap of a plain file, the inflation of a gzip one, standard input read
+ * whole, and the CRC of the large vector block on two cores (index.h). */
+#include <errno.h>
+#include <pthread.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <zlib.h>
+#include "index.h"
+#include "index_format.h"
+#include "io.h"
+
+
+/* A fuzzer cannot forge CRCs, so a fuzzing build (tests/fuzz, make fuzz)
+ * computes them but does not insist on them: the checks behind the CRCs
+ * (bounds, counts, strings, norms) are what it must reach.  Never defined
+ * in a normal build. */
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+#define CRC_MISMATCH(got, want) ((got) != (want) && 0)
+#else
+#define CRC_MISMATCH(got, want) ((got) != (want))
+#endif
+
+/* One half of a block's CRC, computed on another core. */
+struct crc_job {
+    const unsigned char *data;
+    uint64_t len;
+    uint32_t crc;
+};
+
+/* The thread: the CRC of its half. */
+static void *crc_worker(void *arg)
+{
+    struct crc_job *job = arg;
+    job->crc = crc_of(job->data, job->len);
+    return NULL;
+}
+
+/* CRC-32 of a block, on two cores when it is large and there are two:
+ * the vector block of a 100,000-entry index is 74 MB, and checking it is
+ * most of what opening the index costs.  The halves' CRCs are joined with
+ * zlib's crc32_combine, so the result is the plain CRC-32 of the block. */
+static uint32_t crc_of_block(const void *data, uint64_t len)
+{
+    if (len < ((uint64_t)8 << 20) || sysconf(_SC_NPROCESSORS_ONLN) < 2)
+        return crc_of(data, len);
+    uint64_t half = len / 2;
+    struct crc_job job = {data, half, 0};
+    pthread_t thread;
+    if (pthread_create(&thread, NULL, crc_worker, &job) != 0)
+        return crc_of(data, len);
+    uint32_t second = crc_of((const unsigned char *)data + half, len - half);
+    pthread_join(thread, NULL);
+    return (uint32_t)crc32_combine(job.crc, second, (z_off_t)(len - half));
+}
+
+/* Decode and check the header bytes alone: magic, version, CRC, limits,
+ * section sizes against the counts, order and alignment.  On success *total
+ * is the file size the header implies (the end of the last section).  Used
+ * by index_open_memory and, before anything is inflated, by the gzip path. */
+static int header_decode(struct header *h, const unsigned char *p, uint64_t *total,
+                         struct diag *d)
+{
+    if (memcmp(p + H_MAGIC, MAGIC, 8) != 0)
+        return diag_set(d, 0, "This is not a mocapidx index: it does not start with \"MOCAPIDX\".");
+    h->major = (uint32_t)p[H_MAJOR] | (uint32_t)p[H_MAJOR + 1] << 8;
+    h->minor = (uint32_t)p[H_MINOR] | (uint32_t)p[H_MINOR + 1] << 8;
+    if (h->major != 1 && h->major != VERSION_MAJOR)
+        return diag_set(d, 0, "The index has format version %u.%u; this program reads versions 1.x "
+                        "and %u.x.", h->major, h->minor, VERSION_MAJOR);
+    uint32_t want = get32(p + H_CRC), got = crc_of(p, H_CRC);
+    if (CRC_MISMATCH(got, want))
+        return diag_set(d, 0, "The header is corrupt: its CRC-32 is %08x, the header says %08x.",
+                        got, want);
+    uint32_t hsize = get32(p + H_SIZE);
+    if (hsize != HEADER_SIZE)
+        return diag_set(d, 0, "The header says it is %u bytes long; version 1 and 2 headers are %u.",
+                        hsize, HEADER_SIZE);
+    h->dim = get32(p + H_DIM);
+    h->axes = get32(p + H_AXES);
+    h->count = get64(p + H_COUNT);
+    h->sim = get32(p + H_SIM);
+    h->flags = get32(p + H_FLAGS);
+    h->kind = get32(p + H_KIND);
+    if (h->major == 1 && h->kind != 0)
+        return diag_set(d, 0, "The header's reserved field is not zero.");
+    if (h->major > 1 && h->kind != INDEX_KIND_AXES && h->kind != INDEX_KIND_SUMMARY)
+        return diag_set(d, 0, "The header records an unknown kind of vector %u; 1 (axes) and "
+                        "2 (summary) are known.", h->kind);
+    if (h->flags & ~FLAG_SHARES)
+        return diag_set(d, 0, "The header has unknown flags 0x%x.", h->flags & ~FLAG_SHARES);
+    if (h->dim < 1 || h->dim > INDEX_MAX_DIM)
+        return diag_set(d, 0, "The header says the vectors have %u values; the limit is 1 to %u.",
+                        h->dim, INDEX_MAX_DIM);
+    if (h->axes < 1 || h->axes > INDEX_MAX_AXES)
+        return diag_set(d, 0, "The header says each entry has %u axes; the limit is 1 to %u.",
+                        h->axes, INDEX_MAX_AXES);
+    if (h->count < 1 || h->count > INDEX_MAX_ENTRIES)
+        return diag_set(d, 0, "The header says the index holds %llu entries; the limit is 1 to %llu.",
+                        (unsigned long long)h->count, (unsigned long long)INDEX_MAX_ENTRIES);
+    if (h->sim >= INDEX_SIM_COUNT || !index_sim_names[h->sim])
+        return diag_set(d, 0, "The header records an unknown similarity %u.", h->sim);
+    for (int s = 0; s < NSEC; s++) {
+        const unsigned char *q = p + H_SECTIONS + 24 * s;
+        h->sec[s].off = get64(q);
+        h->sec[s].size = get64(q + 8);
+        h->sec[s].crc = get32(q + 16);
+        if (get32(q + 20) != 0)
+            return diag_set(d, 0, "The %s section's reserved field is not zero.", index_section_name[s]);
+    }
+    /* Sizes the counts imply (no overflow: count <= 2^32, axes <= 2^6,
+     * dim <= 2^16, so count * axes * dim * 8 < 2^57). */
+    uint64_t expect[NSEC] = {
+        h->count * ENTRY_SIZE,
+        (h->flags & FLAG_SHARES) ? h->count * h->axes * 8 : 0,
+        h->count * h->axes * h->dim * 8,
+        0,
+    };
+    for (int s = 0; s < SEC_STRINGS; s++)
+        if (h->sec[s].size != expect[s])
+            return diag_set(d, 0, "The header says the index holds %llu entries (k = %u, n = %u), "
+                            "so the %s section should be %llu bytes, but it is %llu.",
+                            (unsigned long long)h->count, h->axes, h->dim, index_section_name[s],
+                            (unsigned long long)expect[s], (unsigned long long)h->sec[s].size);
+    uint64_t max_strings = h->count * 2 * (INDEX_MAX_STRING + 1);
+    if (h->sec[SEC_STRINGS].size < 4 || h->sec[SEC_STRINGS].size > max_strings)
+        return diag_set(d, 0, "The strings section is %llu bytes; %llu entries need 4 to %llu.",
+                        (unsigned long long)h->sec[SEC_STRINGS].size, (unsigned long long)h->count,
+                        (unsigned long long)max_strings);
+    uint64_t end = HEADER_SIZE;
+    for (int s = 0; s < NSEC; s++) {
+        uint64_t off = h->sec[s].off, size = h->sec[s].size;
+        if (off < end)
+            return diag_set(d, 0, "The %s section starts at byte %llu, inside what comes before it "
+                            "(which ends at byte %llu).", index_section_name[s],
+                            (unsigned long long)off, (unsigned long long)end);
+        if (off % index_section_align[s] != 0)
+            return diag_set(d, 0, "The %s section starts at byte %llu, which is not a multiple of %llu.",
+                            index_section_name[s], (unsigned long long)off,
+                            (unsigned long long)index_section_align[s]);
+        if (off > ((uint64_t)1 << 62) || off - end >= 64)
+            return diag_set(d, 0, "The %s section starts at byte %llu, %llu bytes after the "
+                            "previous one ends; at most 63 bytes of padding are allowed.",
+                            index_section_name[s], (unsigned long long)off,
+                            (unsigned long long)(off - end));
+        end = off + size;   /* off < 2^62, size < 2^58: no overflow */
+    }
+    *total = end;
+    return 0;
+}
+
+/* Check one string reference of entry i against the strings section. */
+static int check_ref(const struct index *ix, uint64_t i, uint64_t off, uint32_t len,
+                     const char *what, struct diag *d)
+{
+    /* Entries are numbered from 1 in messages; formatted only on error,
+     * since this runs for every entry of every index opened. */
+    unsigned long long entry = (unsigned long long)i + 1;
+    if (len > INDEX_MAX_STRING)
+        return diag_set(d, 0, "The entries section is invalid: entry %llu's %s is %u bytes long; "
+                        "the limit is %u.", entry, what, len, INDEX_MAX_STRING);
+    if (off >= ix->strings_size || len >= ix->strings_size - off)
+        return diag_set(d, 0, "The entries section is invalid: entry %llu's %s (offset %llu, "
+                        "length %u) lies outside the strings section (%llu bytes).", entry, what,
+                        (unsigned long long)off, len, (unsigned long long)ix->strings_size);
+    const char *s = ix->strings + off;
+    if (s[len] != '\0' || memchr(s, '\0', len))
+        return diag_set(d, 0, "The strings section is invalid: entry %llu's %s at offset %llu is "
+                        "not a %u-byte NUL-terminated string.", entry, what,
+                        (unsigned long long)off, len);
+    if (index_check_string(s, len, what, NULL, d) < 0) {
+        char num[32], msg[sizeof d->msg];
+        snprintf(num, sizeof num, "%llu", entry);
+        index_check_string(s, len, what, num, d);     /* again, for the message naming the entry */
+        snprintf(msg, sizeof msg, "%s", d->msg);
+        msg[0] = 't';   /* "The ..." continues the sentence */
+        return diag_set(d, 0, "The strings section is invalid: %s", msg);
+    }
+    return 0;
+}
+
+/* Sum of squares of n doubles, four partial sums at a time: the norm check
+ * runs over every vector of an index each time one is opened. */
+static double sum_squares(const double *v, uint32_t n)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    uint32_t j = 0;
+    for (; j + 4 <= n; j += 4) {
+        s0 += v[j] * v[j];
+        s1 += v[j + 1] * v[j + 1];
+        s2 += v[j + 2] * v[j + 2];
+        s3 += v[j + 3] * v[j + 3];
+    }
+    for (; j < n; j++)
+        s0 += v[j] * v[j];
+    return (s0 + s1) + (s2 + s3);
+}
+
+/* Validate an index image: everything index.h promises. */
+int index_open_memory(struct index *ix, const void *data, size_t len, struct diag *d)
+{
+    const unsigned char *p = data;
+    struct header h;
+    uint64_t total;
+    memset(ix, 0, sizeof *ix);
+    if (HOST_BIG_ENDIAN)
+        return diag_set(d, 0, "Indexes are little-endian and are mapped in place; this big-endian "
+                        "host cannot read them.");
+    if (len < HEADER_SIZE) {
+        if (memcmp(p, MAGIC, len < 8 ? len : 8) != 0)
+            return diag_set(d, 0, "This is not a mocapidx index: it does not start with \"MOCAPIDX\".");
+        return diag_set(d, 0, "The index is truncated: it is %zu bytes long, the header alone is %u.",
+                        len, HEADER_SIZE);
+    }
+    if (header_decode(&h, p, &total, d) < 0)
+        return -1;
+    for (int s = 0; s < NSEC; s++)
+        if (h.sec[s].off + h.sec[s].size > len)
+            return diag_set(d, 0, "The index is truncated: the %s section ends at byte %llu, "
+                            "but the file has %zu bytes.", index_section_name[s],
+                            (unsigned long long)(h.sec[s].off + h.sec[s].size), len);
+    if (total < len)
+        return diag_set(d, 0, "The index has %llu bytes of junk after its last section.",
+                        (unsigned long long)(len - total));
+    if ((uintptr_t)(p + h.sec[SEC_VECTORS].off) % sizeof(double) != 0)
+        return diag_set(d, 0, "The index image is not aligned in memory for its vectors.");
+    for (int s = 0; s < NSEC; s++) {
+        uint32_t crc = crc_of_block(p + h.sec[s].off, h.sec[s].size);
+        if (CRC_MISMATCH(crc, h.sec[s].crc))
+            return diag_set(d, 0, "The %s section is corrupt: its CRC-32 is %08x, the header says %08x.",
+                            index_section_name[s], crc, h.sec[s].crc);
+    }
+    ix->dim = h.dim;
+    ix->axes = h.axes;
+    ix->count = h.count;
+    ix->sim = (enum index_sim)h.sim;
+    ix->kind_recorded = h.kind != INDEX_KIND_UNKNOWN;
+    ix->kind = ix->kind_recorded ? (enum index_kind)h.kind : index_kind_default(ix->sim);
+    ix->has_shares = (h.flags & FLAG_SHARES) != 0;
+    ix->entries = p + h.sec[SEC_ENTRIES].off;
+    ix->strings = (const char *)p + h.sec[SEC_STRINGS].off;
+    ix->strings_size = h.sec[SEC_STRINGS].size;
+    ix->vectors = (const double *)(const void *)(p + h.sec[SEC_VECTORS].off);
+    ix->shares = ix->has_shares ? (const double *)(const void *)(p + h.sec[SEC_SHARES].off) : NULL;
+
+    for (uint64_t i = 0; i < h.count; i++) {
+        const unsigned char *e = ix->entries + i * ENTRY_SIZE;
+        if (check_ref(ix, i, get64(e), get32(e + 16), "name", d) < 0 ||
+            check_ref(ix, i, get64(e + 8), get32(e + 20), "label", d) < 0)
+            return -1;
+    }
+    if (ix->has_shares)
+        for (uint64_t i = 0; i < h.count * h.axes; i++) {
+            double s = ix->shares[i];
+            if (!(s >= 0.0 && s <= 1.0))
+                return diag_set(d, 0, "The shares section is invalid: entry %s's axis %llu has "
+                                "variance share %g, outside [0, 1].", index_name(ix, i / h.axes),
+                                (unsigned long long)(i % h.axes) + 1, s);
+        }
+    for (uint64_t i = 0; i < h.count * h.axes; i++) {
+        double norm = sqrt(sum_squares(ix->vectors + i * h.dim, h.dim));
+        if (!(fabs(norm - 1.0) <= NORM_TOLERANCE))
+            return diag_set(d, 0, "The vectors section is invalid: entry %s's axis %llu has "
+                            "length %.9g, not 1.", index_name(ix, i / h.axes),
+                            (unsigned long long)(i % h.axes) + 1, norm);
+    }
+    return 0;
+}
+
+/* Inflate a gzip-compressed index into a 64-byte aligned buffer.  The
+ * header is read and checked first; the buffer then grows as data arrives,
+ * never beyond the size the header implies. */
+static int inflate_file(const char *path, unsigned char **out, size_t *out_len, struct diag *d)
+{
+    struct input in;
+    unsigned char hdr[HEADER_SIZE];
+    struct header h;
+    uint64_t total;
+    unsigned char *buf = NULL;
+    int rc = -1;
+    if (input_open(&in, path, d) < 0)
+        return -1;
+    ssize_t got = input_read(&in, hdr, HEADER_SIZE, d);
+    if (got < 0)
+        goto done;
+    if ((size_t)got < HEADER_SIZE) {
+        if (memcmp(hdr, MAGIC, got < 8 ? (size_t)got : 8) != 0)
+            diag_set(d, 0, "This is not a mocapidx index: it does not start with \"MOCAPIDX\".");
+        else
+            diag_set(d, 0, "The index is truncated: it inflates to %zd bytes, the header alone is %u.",
+                     got, HEADER_SIZE);
+        goto done;
+    }
+    if (header_decode(&h, hdr, &total, d) < 0)
+        goto done;
+    if (total > SIZE_MAX / 2) {
+        diag_set(d, 0, "The index claims %llu bytes, more than this host can address.",
+                 (unsigned long long)total);
+        goto done;
+    }
+    size_t cap = total < (1u << 20) ? (size_t)total : (1u << 20), len = HEADER_SIZE;
+    buf = malloc(cap);
+    if (!buf) {
+        diag_set(d, 0, "Out of memory for the index.");
+        goto done;
+    }
+    memcpy(buf, hdr, HEADER_SIZE);
+    while (len < total) {
+        if (len == cap) {
+            size_t ncap = cap * 2 < total ? cap * 2 : (size_t)total;
+            unsigned char *nb = realloc(buf, ncap);
+            if (!nb) {
+                diag_set(d, 0, "Out of memory for the index (%zu bytes).", ncap);
+                goto done;
+            }
+            buf = nb;
+            cap = ncap;
+        }
+        got = input_read(&in, buf + len, cap - len, d);
+        if (got < 0)
+            goto done;
+        len += (size_t)got;
+        if ((size_t)got < cap - (len - (size_t)got))
+            break;  /* the data ends before the claimed size: reported below */
+    }
+    if (len == total) {
+        int eof = input_at_eof(&in, d);
+        if (eof < 0)
+            goto done;
+        if (!eof) {
+            diag_set(d, 0, "The index has junk after its last section.");
+            goto done;
+        }
+    }
+    /* Vectors want 64-byte alignment; realloc gives only malloc's. */
+    void *aligned;
+    if (posix_memalign(&aligned, 64, len ? len : 1) != 0) {
+        diag_set(d, 0, "Out of memory for the index (%zu bytes).", len);
+        goto done;
+    }
+    memcpy(aligned, buf, len);
+    *out = aligned;
+    *out_len = len;
+    rc = 0;
+done:
+    free(buf);
+    input_close(&in);
+    return rc;
+}
+
+/* Read standard input (plain or gzip) whole into a 64-byte aligned buffer
+ * that grows as data arrives, and validate it: index_open's way for "-",
+ * since a pipe can be neither mapped nor read twice. */
+static int open_stdin(struct index *ix, struct diag *d)
+{
+    struct input in;
+    if (input_open(&in, NULL, d) < 0)
+        return -1;
+    size_t len = 0, cap = 0;
+    unsigned char *data = NULL;
+    for (;;) {
+        if (len == cap) {
+            size_t ncap = cap ? 2 * cap : (size_t)1 << 16;
+            void *nd;
+            if (ncap < cap || posix_memalign(&nd, 64, ncap) != 0) {
+                free(data);
+                input_close(&in);
+                return diag_set(d, 0, "Out of memory reading an index of more than %zu bytes.", len);
+            }
+            if (len)
+                memcpy(nd, data, len);
+            free(data);
+            data = nd;
+            cap = ncap;
+        }
+        size_t want = cap - len;
+        ssize_t got = input_read(&in, data + len, want, d);
+        if (got < 0) {
+            free(data);
+            input_close(&in);
+            return -1;
+        }
+        len += (size_t)got;
+        if ((size_t)got < want)
+            break;              /* input_read is short only at the end */
+    }
+    int gzip = in.z != NULL;
+    input_close(&in);
+    if (index_open_memory(ix, data, len, d) < 0) {
+        free(data);
+        return -1;
+    }
+    ix->compressed = gzip;
+    ix->base = data;
+    ix->base_len = len;
+    ix->mapped = 0;
+    return 0;
+}
+
+/* Open an index: map a plain file, inflate a gzip one, read standard input
+ * (path NULL or "-") whole; then validate.  index_close releases any of
+ * them. */
+int index_open(struct index *ix, const char *path, struct diag *d)
+{
+    unsigned char magic[2] = {0, 0};
+    memset(ix, 0, sizeof *ix);
+    if (!path || strcmp(path, "-") == 0)
+        return open_stdin(ix, d);
+    int fd = open(path, O_RDONLY);
+    if (fd < 0)
+        return diag_set(d, 0, "Cannot open the index: %s.", strerror(errno));
+    struct stat st;
+    if (fstat(fd, &st) != 0) {
+        int e = errno;
+        close(fd);
+        return diag_set(d, 0, "Cannot read the index: %s.", strerror(e));
+    }
+    if (!S_ISREG(st.st_mode)) {
+        close(fd);
+        return diag_set(d, 0, "Cannot read the index: it is not a regular file.");
+    }
+    ssize_t got = pread(fd, magic, 2, 0);
+    if (got == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
+        close(fd);
+        unsigned char *buf;
+        size_t len;
+        if (inflate_file(path, &buf, &len, d) < 0)
+            return -1;
+        if (index_open_memory(ix, buf, len, d) < 0) {
+            free(buf);
+            return -1;
+        }
+        ix->base = buf;
+        ix->base_len = len;
+        ix->mapped = 0;
+        ix->compressed = 1;
+        return 0;
+    }
+    if ((uint64_t)st.st_size < HEADER_SIZE) {
+        unsigned char hdr[HEADER_SIZE];
+        got = pread(fd, hdr, (size_t)st.st_size, 0);
+        close(fd);
+        return index_open_memory(ix, hdr, got > 0 ? (size_t)got : 0, d);
+    }
+    size_t len = (size_t)st.st_size;
+    void *map = mmap(NULL, len, PROT_READ, MAP_PRIVATE, fd, 0);
+    int e = errno;
+    close(fd);
+    if (map == MAP_FAILED)
+        return diag_set(d, 0, "Cannot map the index into memory: %s.", strerror(e));
+    if (index_open_memory(ix, map, len, d) < 0) {
+        munmap(map, len);
+        return -1;
+    }
+    ix->base = map;
+    ix->base_len = len;
+    ix->mapped = 1;
+    return 0;
+}
+
+/* Release what index_open mapped or inflated. */
+void index_close(struct index *ix)
+{
+    if (ix->base) {
+        if (ix->mapped)
+            munmap(ix->base, ix->base_len);
+        else
+            free(ix->base);
+    }
+    memset(ix, 0, sizeof *ix);
+}
+
+/* Entry i's name: a string the open validated. */
+const char *index_name(const struct index *ix, uint64_t i)
+{
+    return ix->strings + get64(ix->entries + i * ENTRY_SIZE);
+}
+
+/* Entry i's label. */
+const char *index_label(const struct index *ix, uint64_t i)
+{
+    return ix->strings + get64(ix->entries + i * ENTRY_SIZE + 8);
+}

@@ -1,0 +1,431 @@
+/* index_write.c - building an index: the builder that collects and checks
+ * entries, and the writer that lays them out, plain or through deflate
+ * (index.h). */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <zlib.h>
+#include "index.h"
+#include "index_format.h"
+#include "strmap.h"
+
+/* Encode a header into its 144 bytes, CRC included (for the writer). */
+static void header_encode(const struct header *h, unsigned char *p)
+{
+    memset(p, 0, HEADER_SIZE);
+    memcpy(p + H_MAGIC, MAGIC, 8);
+    p[H_MAJOR] = (unsigned char)h->major;
+    p[H_MAJOR + 1] = (unsigned char)(h->major >> 8);
+    p[H_MINOR] = (unsigned char)h->minor;
+    p[H_MINOR + 1] = (unsigned char)(h->minor >> 8);
+    put32(p + H_SIZE, HEADER_SIZE);
+    put32(p + H_DIM, h->dim);
+    put32(p + H_AXES, h->axes);
+    put64(p + H_COUNT, h->count);
+    put32(p + H_SIM, h->sim);
+    put32(p + H_FLAGS, h->flags);
+    put32(p + H_KIND, h->kind);
+    for (int s = 0; s < NSEC; s++) {
+        unsigned char *q = p + H_SECTIONS + 24 * s;
+        put64(q, h->sec[s].off);
+        put64(q + 8, h->sec[s].size);
+        put32(q + 16, h->sec[s].crc);
+    }
+    put32(p + H_CRC, crc_of(p, H_CRC));
+}
+
+/* ------------------------------------------------------------ builder */
+
+struct index_builder {
+    uint32_t dim, axes;         /* fixed by the first entry */
+    int shares_mode;            /* -1 undecided, 0 none, 1 every entry */
+    enum index_sim sim;
+    enum index_kind kind;       /* INDEX_KIND_UNKNOWN: the default of sim */
+    uint64_t count, cap;
+    char **names, **labels;
+    const char **sources;       /* per entry, interned in source_list */
+    double *vectors;            /* count * axes * dim */
+    double *shares;             /* count * axes when shares_mode == 1 */
+    struct strmap by_name;
+    char **source_list;
+    size_t nsources;
+    const char *source;         /* source of entries added next */
+};
+
+/* A new, empty builder (similarity "first"); NULL when out of memory. */
+struct index_builder *index_builder_new(void)
+{
+    struct index_builder *b = calloc(1, sizeof *b);
+    if (b)
+        b->shares_mode = -1;
+    return b;
+}
+
+/* Free a builder and everything it copied. */
+void index_builder_free(struct index_builder *b)
+{
+    if (!b)
+        return;
+    for (uint64_t i = 0; i < b->count; i++) {
+        free(b->names[i]);
+        free(b->labels[i]);
+    }
+    for (size_t i = 0; i < b->nsources; i++)
+        free(b->source_list[i]);
+    free(b->names);
+    free(b->labels);
+    free(b->sources);
+    free(b->vectors);
+    free(b->shares);
+    free(b->source_list);
+    strmap_free(&b->by_name);
+    free(b);
+}
+
+/* Name the file entries added next come from, for messages that name both
+ * files of a conflict (NULL: no name). */
+int index_builder_set_source(struct index_builder *b, const char *source)
+{
+    if (!source) {
+        b->source = NULL;
+        return 0;
+    }
+    char **nl = realloc(b->source_list, (b->nsources + 1) * sizeof *nl);
+    if (!nl)
+        return -1;
+    b->source_list = nl;
+    if (!(nl[b->nsources] = strdup(source)))
+        return -1;
+    b->source = nl[b->nsources++];
+    return 0;
+}
+
+/* Record the similarity queries default to (idxbuild -s). */
+void index_builder_set_sim(struct index_builder *b, enum index_sim sim)
+{
+    b->sim = sim;
+}
+
+/* Record the kind of vector the entries are (idxbuild --kind). */
+void index_builder_set_kind(struct index_builder *b, enum index_kind kind)
+{
+    b->kind = kind;
+}
+
+/* The similarity recorded so far. */
+enum index_sim index_builder_sim(const struct index_builder *b)
+{
+    return b->sim;
+}
+
+/* The number of entries added so far. */
+uint64_t index_builder_count(const struct index_builder *b)
+{
+    return b->count;
+}
+
+/* " from FILE" for messages, or nothing when the source is unknown. */
+static const char *from(const char *source, char *buf, size_t size)
+{
+    if (!source)
+        return "";
+    snprintf(buf, size, " from %s", source);
+    return buf;
+}
+
+/* Make room for one more entry. */
+static int builder_grow(struct index_builder *b, struct diag *d)
+{
+    if (b->count < b->cap)
+        return 0;
+    uint64_t ncap = b->cap ? b->cap * 2 : 16;
+    size_t per = (size_t)b->axes * b->dim;
+    if (ncap > INDEX_MAX_ENTRIES)
+        ncap = INDEX_MAX_ENTRIES;
+    if (b->count >= ncap || ncap > SIZE_MAX / sizeof(double) / per)
+        return diag_set(d, 0, "The index cannot hold more than %llu entries.",
+                        (unsigned long long)b->count);
+    char **nn = realloc(b->names, ncap * sizeof *nn);
+    if (nn)
+        b->names = nn;
+    char **nl = realloc(b->labels, ncap * sizeof *nl);
+    if (nl)
+        b->labels = nl;
+    const char **ns = realloc(b->sources, ncap * sizeof *ns);
+    if (ns)
+        b->sources = ns;
+    double *nv = realloc(b->vectors, ncap * per * sizeof *nv);
+    if (nv)
+        b->vectors = nv;
+    int shares_ok = 1;
+    if (b->shares_mode == 1) {
+        double *nsh = realloc(b->shares, ncap * b->axes * sizeof *nsh);
+        if (nsh)
+            b->shares = nsh;
+        shares_ok = nsh != NULL;
+    }
+    if (!nn || !nl || !ns || !nv || !shares_ok)
+        return diag_set(d, 0, "Out of memory for %llu index entries.", (unsigned long long)ncap);
+    b->cap = ncap;
+    return 0;
+}
+
+/* Add one entry; normalise is 0 for axes taken from an index, which are
+ * unit already and are copied bit for bit, so merges reproduce bytes. */
+static int builder_add(struct index_builder *b, const char *name, const char *label,
+                       const double *axes, const double *shares, uint32_t k, uint32_t n,
+                       int replace, int normalise, struct diag *d)
+{
+    char fa[256], fb[256];
+    if (index_check_string(name, strlen(name), "name", NULL, d) < 0 ||
+        index_check_string(label, strlen(label), "label", name, d) < 0)
+        return -1;
+    if (k < 1 || k > INDEX_MAX_AXES)
+        return diag_set(d, 0, "Entry %s has %u axes; the limit is 1 to %u.", name, k, INDEX_MAX_AXES);
+    if (n < 1 || n > INDEX_MAX_DIM)
+        return diag_set(d, 0, "Entry %s has vectors of %u values; the limit is 1 to %u.", name, n,
+                        INDEX_MAX_DIM);
+    if (b->count > 0 && (k != b->axes || n != b->dim))
+        return diag_set(d, 0, "Entry %s has %u x %u axes (k x n), but entry %s%s has %u x %u; "
+                        "an index holds one size: its vectors must come from the same "
+                        "pipeline and skeleton.", name, k, n, b->names[0],
+                        from(b->sources[0], fa, sizeof fa), b->axes, b->dim);
+    if (b->count > 0 && (shares != NULL) != (b->shares_mode == 1))
+        return diag_set(d, 0, "Entry %s %s variance shares, but entry %s%s %s; give every entry "
+                        "shares (pcavec -s) or none.", name, shares ? "has" : "has no",
+                        b->names[0], from(b->sources[0], fa, sizeof fa),
+                        b->shares_mode == 1 ? "has" : "has none");
+    for (uint32_t j = 0; shares && j < k; j++)
+        if (!(shares[j] >= 0.0 && shares[j] <= 1.0))
+            return diag_set(d, 0, "Entry %s's axis %u has variance share %g, outside [0, 1].",
+                            name, j + 1, shares[j]);
+    /* Normalise into a scratch copy first so a bad axis changes nothing. */
+    for (uint32_t j = 0; j < k; j++) {
+        double ss = 0.0;
+        for (uint32_t c = 0; c < n; c++) {
+            double v = axes[(size_t)j * n + c];
+            if (!isfinite(v))
+                return diag_set(d, 0, "Entry %s's axis %u holds %g.", name, j + 1, v);
+            ss += v * v;
+        }
+        if (ss == 0.0)
+            return diag_set(d, 0, "Entry %s's axis %u is a zero vector; it has no direction.",
+                            name, j + 1);
+    }
+    uint64_t slot;
+    int exists = strmap_get(&b->by_name, name, &slot);
+    if (exists && !replace)
+        return diag_set(d, 0, "The name %s%s is already taken by the entry%s; rename a file or "
+                        "use --replace.", name, from(b->source, fb, sizeof fb),
+                        from(b->sources[slot], fa, sizeof fa));
+    char *lab = strdup(label);
+    char *nam = exists ? NULL : strdup(name);
+    if (!lab || (!exists && !nam)) {
+        free(lab);
+        free(nam);
+        return diag_set(d, 0, "Out of memory.");
+    }
+    if (b->count == 0) {
+        b->axes = k;
+        b->dim = n;
+        b->shares_mode = shares != NULL;
+    }
+    if (!exists) {
+        if (builder_grow(b, d) < 0 ||
+            (strmap_put(&b->by_name, nam, b->count) < 0 && diag_set(d, 0, "Out of memory."))) {
+            free(lab);
+            free(nam);
+            if (b->count == 0)
+                b->shares_mode = -1;
+            return -1;
+        }
+        slot = b->count++;
+        b->names[slot] = nam;
+    } else {
+        free(b->labels[slot]);
+    }
+    b->labels[slot] = lab;
+    b->sources[slot] = b->source;
+    double *dst = b->vectors + (size_t)slot * k * n;
+    for (uint32_t j = 0; j < k; j++) {
+        const double *src = axes + (size_t)j * n;
+        double ss = 0.0;
+        for (uint32_t c = 0; c < n; c++)
+            ss += src[c] * src[c];
+        double norm = normalise ? sqrt(ss) : 1.0;   /* divide: correctly rounded */
+        for (uint32_t c = 0; c < n; c++)
+            dst[(size_t)j * n + c] = src[c] / norm;
+    }
+    if (shares)
+        memcpy(b->shares + (size_t)slot * k, shares, k * sizeof *shares);
+    return 0;
+}
+
+/* Add one entry, its axes normalised to unit length; see index.h. */
+int index_builder_add(struct index_builder *b, const char *name, const char *label,
+                      const double *axes, const double *shares, uint32_t k, uint32_t n,
+                      int replace, struct diag *d)
+{
+    return builder_add(b, name, label, axes, shares, k, n, replace, 1, d);
+}
+
+/* Add every entry of an opened index, in its order. */
+int index_builder_add_index(struct index_builder *b, const struct index *ix, int replace,
+                            struct diag *d)
+{
+    for (uint64_t i = 0; i < ix->count; i++)
+        if (builder_add(b, index_name(ix, i), index_label(ix, i), index_vector(ix, i),
+                        ix->has_shares ? ix->shares + i * ix->axes : NULL, ix->axes, ix->dim,
+                        replace, 0, d) < 0)
+            return -1;
+    return 0;
+}
+
+/* ------------------------------------------------------------ writer */
+
+/* Where the writer's bytes go: the file itself, or a deflate stream. */
+struct sink {
+    FILE *fp;
+    int gzip;
+    z_stream z;
+    uint64_t written;
+    unsigned char buf[1u << 16];
+};
+
+/* Pass len bytes on; -1 on a write error. */
+static int sink_write(struct sink *s, const void *data, uint64_t len, int finish)
+{
+    s->written += len;
+    if (!s->gzip)
+        return len && fwrite(data, 1, (size_t)len, s->fp) != (size_t)len ? -1 : 0;
+    const unsigned char *p = data;
+    do {
+        uInt n = len > (1u << 30) ? (1u << 30) : (uInt)len;
+        s->z.next_in = (unsigned char *)p;
+        s->z.avail_in = n;
+        p += n;
+        len -= n;
+        int flush = finish && len == 0 ? Z_FINISH : Z_NO_FLUSH;
+        int zr;
+        do {
+            s->z.next_out = s->buf;
+            s->z.avail_out = sizeof s->buf;
+            zr = deflate(&s->z, flush);
+            if (zr == Z_STREAM_ERROR)
+                return -1;
+            size_t out = sizeof s->buf - s->z.avail_out;
+            if (out && fwrite(s->buf, 1, out, s->fp) != out)
+                return -1;
+        } while (s->z.avail_out == 0 || (flush == Z_FINISH && zr != Z_STREAM_END));
+    } while (len > 0);
+    return 0;
+}
+
+/* Zero bytes up to the next multiple of align. */
+static int sink_pad(struct sink *s, uint64_t align)
+{
+    static const unsigned char zeros[64];
+    uint64_t pad = (align - s->written % align) % align;
+    return sink_write(s, zeros, pad, 0);
+}
+
+/* Write the index; see index.h.  Output bytes depend only on the entries,
+ * their order and the similarity (the gzip header has no time or name). */
+int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag *d)
+{
+    if (b->count == 0)
+        return diag_set(d, 0, "The index would be empty.");
+    if (HOST_BIG_ENDIAN)
+        return diag_set(d, 0, "Indexes are little-endian; this big-endian host cannot write them.");
+    int rc = -1;
+    unsigned char *entries = NULL;
+    char *strings = NULL;
+    struct strmap labels = {0, 0, NULL, NULL};
+    struct sink *s = calloc(1, sizeof *s);
+    uint64_t ssize = 0, scap = 0;
+
+    entries = malloc((size_t)b->count * ENTRY_SIZE);
+    if (!s || !entries)
+        goto oom;
+    /* String table: every name once, every distinct label once. */
+    for (uint64_t i = 0; i < b->count; i++) {
+        for (int which = 0; which < 2; which++) {
+            const char *str = which ? b->labels[i] : b->names[i];
+            uint64_t off;
+            size_t len = strlen(str);
+            if (!which || !strmap_get(&labels, str, &off)) {
+                if (ssize + len + 1 > scap) {
+                    uint64_t ncap = scap ? scap * 2 : 4096;
+                    while (ncap < ssize + len + 1)
+                        ncap *= 2;
+                    char *ns = realloc(strings, (size_t)ncap);
+                    if (!ns)
+                        goto oom;
+                    strings = ns;
+                    scap = ncap;
+                }
+                off = ssize;
+                memcpy(strings + ssize, str, len + 1);
+                ssize += len + 1;
+                if (which && strmap_put(&labels, b->labels[i], off) < 0)
+                    goto oom;
+            }
+            unsigned char *e = entries + i * ENTRY_SIZE;
+            put64(e + 8 * which, off);
+            put32(e + 16 + 4 * which, (uint32_t)len);
+        }
+    }
+    struct header h;
+    memset(&h, 0, sizeof h);
+    h.major = VERSION_MAJOR;
+    h.minor = VERSION_MINOR;
+    h.dim = b->dim;
+    h.axes = b->axes;
+    h.count = b->count;
+    h.sim = b->sim;
+    h.flags = b->shares_mode == 1 ? FLAG_SHARES : 0;
+    h.kind = b->kind != INDEX_KIND_UNKNOWN ? b->kind : index_kind_default(b->sim);
+    const void *data[NSEC] = {entries, b->shares, b->vectors, strings};
+    uint64_t size[NSEC] = {
+        b->count * ENTRY_SIZE,
+        b->shares_mode == 1 ? b->count * b->axes * 8 : 0,
+        b->count * b->axes * b->dim * 8,
+        ssize,
+    };
+    uint64_t off = HEADER_SIZE;
+    for (int i = 0; i < NSEC; i++) {
+        off = (off + index_section_align[i] - 1) / index_section_align[i] * index_section_align[i];
+        h.sec[i].off = off;
+        h.sec[i].size = size[i];
+        h.sec[i].crc = crc_of(data[i], size[i]);
+        off += size[i];
+    }
+    unsigned char hdr[HEADER_SIZE];
+    header_encode(&h, hdr);
+
+    s->fp = fp;
+    s->gzip = gzip;
+    if (gzip && deflateInit2(&s->z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+        goto oom;
+    int bad = sink_write(s, hdr, HEADER_SIZE, 0) < 0;
+    for (int i = 0; i < NSEC && !bad; i++)
+        bad = sink_pad(s, index_section_align[i]) < 0 ||
+              sink_write(s, data[i], size[i], i == NSEC - 1) < 0;
+    if (gzip)
+        deflateEnd(&s->z);
+    if (bad || ferror(fp)) {
+        diag_set(d, 0, "Cannot write the index: %s.", strerror(errno ? errno : EIO));
+        goto done;
+    }
+    rc = 0;
+    goto done;
+oom:
+    diag_set(d, 0, "Out of memory while writing the index.");
+done:
+    strmap_free(&labels);
+    free(entries);
+    free(strings);
+    free(s);
+    return rc;
+}
