@@ -108,9 +108,7 @@ PROGRAMS="bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat"
 }
 
 @test "cli: every number --help gives as a default is the default the man page gives" {
-    # Programs whose pages are generated from man/*.in (the idx* pages
-    # follow in phase 2 of issue 15).
-    for p in bvh2ang somtrain pcavec mat2txt txt2mat; do
+    for p in $PROGRAMS; do
         local page
         page=$(sed -e 's/\\-/-/g' -e 's/\\f[BIRP]//g' -e 's/\\(em//g' "$(man_page "$p.1")")
         "$p" --help | PAGE=$page awk -v prog="$p" '
@@ -145,7 +143,6 @@ PROGRAMS="bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat"
 @test "cli: every man page has its sections in one order, and configure's date and version" {
     local order="NAME SYNOPSIS DESCRIPTION OPTIONS EXIT_STATUS LIMITS NOTES EXAMPLES SEE_ALSO"
     for m in $(all_man_pages); do
-        case $m in "$MOCAPIDX_SRCDIR"/man/*) continue ;; esac   # not generated: phase 2
         local got last=-1 s i
         got=$(sed -n 's/^\.SH "\{0,1\}\([^"]*\)"\{0,1\}$/\1/p' "$m" | tr ' ' _)
         for s in $got; do
