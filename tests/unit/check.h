@@ -1,5 +1,5 @@
 /* check.h - what the unit drivers under tests/unit (and the fuzz replay
- * driver) share: CHECK, which reports a failed condition with its place on
+ * driver) share: CHECK (and CHECK_EXPR), which reports a failed condition with its place on
  * standard error and counts it in `failures`, and slurp, which reads a
  * whole file into memory.  Tests only. */
 #ifndef MOCAPIDX_CHECK_H
@@ -8,13 +8,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-/* Failed checks so far; a driver exits non-zero when it is not 0. */
+/* Failed checks so far; a driver exits non-zero when it is not 0.  All
+ * checks made so far, for a driver that reports the count. */
 static int failures __attribute__((unused));
+static int checks __attribute__((unused));
 
 /* Check cond; when false, print "FAIL: FILE:LINE: " and the printf-style
  * message on stderr and count it. */
 #define CHECK(cond, ...)                                                   \
     do {                                                                   \
+        checks++;                                                          \
         if (!(cond)) {                                                     \
             fprintf(stderr, "FAIL: %s:%d: ", __FILE__, __LINE__);          \
             fprintf(stderr, __VA_ARGS__);                                  \
@@ -22,6 +25,9 @@ static int failures __attribute__((unused));
             failures++;                                                    \
         }                                                                  \
     } while (0)
+
+/* CHECK with the condition's own text as the message. */
+#define CHECK_EXPR(cond) CHECK(cond, "check failed: %s", #cond)
 
 /* Read the whole file path into a malloc'ed buffer (free it), its size in
  * *len; NULL when it cannot be opened or read.  Out of memory exits 2. */

@@ -1,4 +1,4 @@
-/* test_index.c - drives lib/index.c for tests/idxbuild.bats.
+/* test_index.c - drives the index library (lib/index*.c) for tests/idxbuild.bats.
  *
  *   test_index selftest            build, write, reopen, compare (plain, gzip, memory)
  *   test_index vec OUT ROWS [SHARES]   write a .npy vector file: ROWS like
@@ -27,38 +27,18 @@
 #include <zlib.h>
 #include "index.h"
 #include "npy.h"
+#include "check.h"
 
-static int failures;
 
-#define CHECK(cond)                                                         \
-    do {                                                                    \
-        if (!(cond)) {                                                      \
-            fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-            failures++;                                                     \
-        }                                                                   \
-    } while (0)
-
-/* Read a whole file into memory (malloc'd, so 16-byte aligned). */
-static unsigned char *slurp(const char *path, size_t *len)
+/* The whole file path (check.h's slurp), or exit 2 naming it. */
+static unsigned char *read_whole(const char *path, size_t *len)
 {
-    FILE *fp = fopen(path, "rb");
-    if (!fp) {
+    unsigned char *p = slurp(path, len);
+    if (!p) {
         perror(path);
         exit(2);
     }
-    size_t cap = 1 << 16, n = 0;
-    unsigned char *buf = malloc(cap);
-    size_t got;
-    while (buf && (got = fread(buf + n, 1, cap - n, fp)) > 0) {
-        n += got;
-        if (n == cap)
-            buf = realloc(buf, cap *= 2);
-    }
-    fclose(fp);
-    if (!buf)
-        exit(2);
-    *len = n;
-    return buf;
+    return p;
 }
 
 /* Write len bytes to path. */
@@ -157,57 +137,57 @@ static void selftest(const char *dir)
     double a1[6] = {3, 0, 4, 0, 1, 0}, a2[6] = {0, 2, 0, 1, 1, 1}, a3[6] = {1, 1, 1, 1, 1, -1};
     double s1[2] = {0.7, 0.2}, s2[2] = {0.5, 0.5}, s3[2] = {1, 0};
     index_builder_set_source(b, "one.vec");
-    CHECK(index_builder_add(b, "walk01", "walk", a1, s1, 2, 3, 0, &d) == 0);
-    CHECK(index_builder_add(b, "run01", "run", a2, s2, 2, 3, 0, &d) == 0);
-    CHECK(index_builder_add(b, "walk02", "walk", a3, s3, 2, 3, 0, &d) == 0);
+    CHECK_EXPR(index_builder_add(b, "walk01", "walk", a1, s1, 2, 3, 0, &d) == 0);
+    CHECK_EXPR(index_builder_add(b, "run01", "run", a2, s2, 2, 3, 0, &d) == 0);
+    CHECK_EXPR(index_builder_add(b, "walk02", "walk", a3, s3, 2, 3, 0, &d) == 0);
     /* replace keeps the position, takes the new label and vectors */
-    CHECK(index_builder_add(b, "run01", "jog", a3, s3, 2, 3, 1, &d) == 0);
-    CHECK(index_builder_count(b) == 3);
+    CHECK_EXPR(index_builder_add(b, "run01", "jog", a3, s3, 2, 3, 1, &d) == 0);
+    CHECK_EXPR(index_builder_count(b) == 3);
     index_builder_set_sim(b, INDEX_SIM_EROS);
     for (int gz = 0; gz < 2; gz++) {
         snprintf(path, sizeof path, "%s/self%d.idx", dir, gz);
         FILE *fp = fopen(path, "wb");
-        CHECK(fp && index_builder_write(b, fp, gz, &d) == 0);
+        CHECK_EXPR(fp && index_builder_write(b, fp, gz, &d) == 0);
         fclose(fp);
         struct index ix;
         int rc = index_open(&ix, path, &d);
         if (rc < 0)
             fprintf(stderr, "open: %s\n", d.msg);
-        CHECK(rc == 0);
+        CHECK_EXPR(rc == 0);
         if (rc < 0)
             continue;
-        CHECK(ix.count == 3 && ix.dim == 3 && ix.axes == 2 && ix.sim == INDEX_SIM_EROS);
-        CHECK(ix.has_shares && ix.shares[0] == 0.7 && ix.shares[1] == 0.2);
-        CHECK(ix.shares[2] == 1 && ix.shares[3] == 0);   /* replaced */
-        CHECK(strcmp(index_name(&ix, 0), "walk01") == 0 && strcmp(index_label(&ix, 0), "walk") == 0);
-        CHECK(strcmp(index_name(&ix, 1), "run01") == 0 && strcmp(index_label(&ix, 1), "jog") == 0);
-        CHECK(strcmp(index_name(&ix, 2), "walk02") == 0 && strcmp(index_label(&ix, 2), "walk") == 0);
+        CHECK_EXPR(ix.count == 3 && ix.dim == 3 && ix.axes == 2 && ix.sim == INDEX_SIM_EROS);
+        CHECK_EXPR(ix.has_shares && ix.shares[0] == 0.7 && ix.shares[1] == 0.2);
+        CHECK_EXPR(ix.shares[2] == 1 && ix.shares[3] == 0);   /* replaced */
+        CHECK_EXPR(strcmp(index_name(&ix, 0), "walk01") == 0 && strcmp(index_label(&ix, 0), "walk") == 0);
+        CHECK_EXPR(strcmp(index_name(&ix, 1), "run01") == 0 && strcmp(index_label(&ix, 1), "jog") == 0);
+        CHECK_EXPR(strcmp(index_name(&ix, 2), "walk02") == 0 && strcmp(index_label(&ix, 2), "walk") == 0);
         /* labels are stored once: walk01 and walk02 share the string */
-        CHECK(index_label(&ix, 0) == index_label(&ix, 2));
+        CHECK_EXPR(index_label(&ix, 0) == index_label(&ix, 2));
         const double *v = index_vector(&ix, 0);
-        CHECK(fabs(v[0] - 0.6) < 1e-15 && v[1] == 0 && fabs(v[2] - 0.8) < 1e-15);
-        CHECK(v[3] == 0 && v[4] == 1 && v[5] == 0);
-        CHECK(fabs(index_vector(&ix, 1)[0] - 1 / sqrt(3)) < 1e-15);
-        CHECK(fabs(index_vector(&ix, 1)[5] + 1 / sqrt(3)) < 1e-15);
-        CHECK(((uintptr_t)ix.vectors % 64) == 0);
-        CHECK(ix.mapped == !gz);
+        CHECK_EXPR(fabs(v[0] - 0.6) < 1e-15 && v[1] == 0 && fabs(v[2] - 0.8) < 1e-15);
+        CHECK_EXPR(v[3] == 0 && v[4] == 1 && v[5] == 0);
+        CHECK_EXPR(fabs(index_vector(&ix, 1)[0] - 1 / sqrt(3)) < 1e-15);
+        CHECK_EXPR(fabs(index_vector(&ix, 1)[5] + 1 / sqrt(3)) < 1e-15);
+        CHECK_EXPR(((uintptr_t)ix.vectors % 64) == 0);
+        CHECK_EXPR(ix.mapped == !gz);
         /* a merge of the index into a new builder reproduces the same bytes */
         struct index_builder *c = index_builder_new();
-        CHECK(index_builder_add_index(c, &ix, 0, &d) == 0);
+        CHECK_EXPR(index_builder_add_index(c, &ix, 0, &d) == 0);
         index_builder_set_sim(c, INDEX_SIM_EROS);
         char again[4200];
         snprintf(again, sizeof again, "%s.again", path);
         fp = fopen(again, "wb");
-        CHECK(fp && index_builder_write(c, fp, gz, &d) == 0);
+        CHECK_EXPR(fp && index_builder_write(c, fp, gz, &d) == 0);
         fclose(fp);
         size_t l1, l2;
-        unsigned char *b1 = slurp(path, &l1), *b2 = slurp(again, &l2);
-        CHECK(l1 == l2 && memcmp(b1, b2, l1) == 0);
+        unsigned char *b1 = read_whole(path, &l1), *b2 = read_whole(again, &l2);
+        CHECK_EXPR(l1 == l2 && memcmp(b1, b2, l1) == 0);
         if (!gz) {
             struct index mx;
-            CHECK(index_open_memory(&mx, b1, l1, &d) == 0 && mx.count == 3);
+            CHECK_EXPR(index_open_memory(&mx, b1, l1, &d) == 0 && mx.count == 3);
             index_close(&mx);   /* does not free b1 */
-            CHECK(b1[0] == 'M');
+            CHECK_EXPR(b1[0] == 'M');
         }
         free(b1);
         free(b2);
@@ -215,17 +195,17 @@ static void selftest(const char *dir)
         index_close(&ix);
     }
     index_builder_free(b);
-    CHECK(index_sim_parse("first") == INDEX_SIM_FIRST && index_sim_parse("kwas") == INDEX_SIM_KWAS &&
+    CHECK_EXPR(index_sim_parse("first") == INDEX_SIM_FIRST && index_sim_parse("kwas") == INDEX_SIM_KWAS &&
           index_sim_parse("eros") == INDEX_SIM_EROS && index_sim_parse("cos") == -1);
-    CHECK(strcmp(index_sim_name(INDEX_SIM_KWAS), "kwas") == 0);
-    CHECK(index_is_magic("MOCAPIDX", 8) && !index_is_magic("MOCAPID", 7) &&
+    CHECK_EXPR(strcmp(index_sim_name(INDEX_SIM_KWAS), "kwas") == 0);
+    CHECK_EXPR(index_is_magic("MOCAPIDX", 8) && !index_is_magic("MOCAPID", 7) &&
           !index_is_magic("\x93NUMPY\1\0", 8));
 }
 
 /* A call that must fail: print its message for the bats file to check. */
 #define FAILS(call)                                                         \
     do {                                                                    \
-        CHECK((call) < 0);                                                  \
+        CHECK_EXPR((call) < 0);                                                  \
         printf("%s\n", d.msg);                                              \
     } while (0)
 
@@ -237,7 +217,7 @@ static void builder_errors(void)
     double zero[3] = {0, 0, 0}, ok[3] = {1, 2, 2}, ok4[4] = {1, 0, 0, 0}, nan3[3] = {1, NAN, 0};
     double sh[1] = {0.5}, badsh[1] = {1.5};
     struct diag empty;
-    CHECK(index_builder_write(b, stdout, 0, &empty) < 0);
+    CHECK_EXPR(index_builder_write(b, stdout, 0, &empty) < 0);
     printf("%s\n", empty.msg);
     FAILS(index_builder_add(b, "z", "l", zero, NULL, 1, 3, 0, &d));
     FAILS(index_builder_add(b, "n", "l", nan3, NULL, 1, 3, 0, &d));
@@ -247,14 +227,14 @@ static void builder_errors(void)
     FAILS(index_builder_add(b, "a", "l", ok, badsh, 1, 3, 0, &d));
     FAILS(index_builder_add(b, "a", "l", ok, NULL, 0, 3, 0, &d));
     FAILS(index_builder_add(b, "a", "l", ok, NULL, 1, 0, 0, &d));
-    CHECK(index_builder_count(b) == 0);
+    CHECK_EXPR(index_builder_count(b) == 0);
     index_builder_set_source(b, "a.vec");
-    CHECK(index_builder_add(b, "a", "l", ok, sh, 1, 3, 0, &d) == 0);
+    CHECK_EXPR(index_builder_add(b, "a", "l", ok, sh, 1, 3, 0, &d) == 0);
     index_builder_set_source(b, "b.vec");
     FAILS(index_builder_add(b, "b", "l", ok4, sh, 1, 4, 0, &d));
     FAILS(index_builder_add(b, "b", "l", ok, NULL, 1, 3, 0, &d));
     FAILS(index_builder_add(b, "a", "l", ok, sh, 1, 3, 0, &d));
-    CHECK(index_builder_count(b) == 1);
+    CHECK_EXPR(index_builder_count(b) == 1);
     index_builder_free(b);
 }
 
@@ -316,7 +296,7 @@ int main(int argc, char **argv)
         unsigned char *buf = NULL;
         int rc;
         if (strcmp(argv[1], "memory") == 0) {
-            buf = slurp(argv[2], &len);
+            buf = read_whole(argv[2], &len);
             rc = index_open_memory(&ix, buf, len, &d);
         } else {
             rc = index_open(&ix, argv[2], &d);
@@ -342,7 +322,7 @@ int main(int argc, char **argv)
     }
     if (argc == 4 && strcmp(argv[1], "flip") == 0) {
         size_t len;
-        unsigned char *p = slurp(argv[2], &len);
+        unsigned char *p = read_whole(argv[2], &len);
         size_t at;
         if (strcmp(argv[3], "header") == 0) {
             at = 17;    /* inside the dimension */
@@ -362,7 +342,7 @@ int main(int argc, char **argv)
     }
     if (argc == 5 && strcmp(argv[1], "set") == 0) {
         size_t len;
-        unsigned char *p = slurp(argv[2], &len);
+        unsigned char *p = read_whole(argv[2], &len);
         const char *field = argv[3];
         uint64_t value = strtoull(argv[4], NULL, 0);
         const char *dot = strchr(field, '.');
@@ -393,7 +373,7 @@ int main(int argc, char **argv)
     }
     if ((argc == 4 || argc == 6) && (strcmp(argv[1], "reseal") == 0 || strcmp(argv[1], "poke") == 0)) {
         size_t len;
-        unsigned char *p = slurp(argv[2], &len);
+        unsigned char *p = read_whole(argv[2], &len);
         size_t f = section_field(argv[3]);
         uint64_t off = le64(p + f), size = le64(p + f + 8);
         if (argc == 6) {

@@ -24,20 +24,12 @@
 #include "io.h"
 #include "npy.h"
 #include "query.h"
+#include "check.h"
 
-static int failures, checks;
 static struct diag qd;         /* for calls that cannot fail here */
 
-#define CHECK(cond)                                                         \
-    do {                                                                    \
-        checks++;                                                           \
-        if (!(cond)) {                                                      \
-            fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-            failures++;                                                     \
-        }                                                                   \
-    } while (0)
 
-#define NEAR(a, b) CHECK(fabs((a) - (b)) < 1e-12)
+#define NEAR(a, b) CHECK_EXPR(fabs((a) - (b)) < 1e-12)
 
 /* An index assembled by hand from arrays (the public fields query.c
  * scans); names and labels are not needed by the scan. */
@@ -64,13 +56,13 @@ static void check_first(void)
     double q[] = {1, 0, 0, 0, 1, 0};
     struct index ix = hand_index(3, 2, 2, v, NULL);
     struct query_sim s;
-    CHECK(query_sim_init(&s, &ix, INDEX_SIM_FIRST, &qd) == 0);
-    CHECK(s.k == 1);
+    CHECK_EXPR(query_sim_init(&s, &ix, INDEX_SIM_FIRST, &qd) == 0);
+    CHECK_EXPR(s.k == 1);
     NEAR(query_similarity(&s, q, 3, NULL, v, 3, NULL), 0.6);
     NEAR(query_similarity(&s, q, 3, NULL, v + 6, 3, NULL), 0.6);
     /* rounding past 1 is clamped */
     double a[] = {1.0000000000000002, 0, 0};
-    CHECK(query_similarity(&s, a, 3, NULL, a, 3, NULL) == 1.0);
+    CHECK_EXPR(query_similarity(&s, a, 3, NULL, a, 3, NULL) == 1.0);
 }
 
 /* The two-axis pair of the kwas and eros checks: q = e1, e2; v with
@@ -92,8 +84,8 @@ static void check_kwas(void)
     double qs[] = {0.6, 0.2}, vs[] = {0.4, 0.1};
     struct index ix = hand_index(3, 2, 1, KV, vs);
     struct query_sim s;
-    CHECK(query_sim_init(&s, &ix, INDEX_SIM_KWAS, &qd) == 0);
-    CHECK(s.k == 2);
+    CHECK_EXPR(query_sim_init(&s, &ix, INDEX_SIM_KWAS, &qd) == 0);
+    CHECK_EXPR(s.k == 2);
     /* qs -> (0.75, 0.25), vs -> (0.8, 0.2): w = (0.775, 0.225) */
     NEAR(query_similarity(&s, KQ, 3, qs, KV, 3, vs), 0.775 * 0.8 + 0.225 * 0.5);
     /* no query shares: q counts as (0.5, 0.5): w = (0.65, 0.35) */
@@ -103,7 +95,7 @@ static void check_kwas(void)
     /* none at all: the mean |cos| */
     NEAR(query_similarity(&s, KQ, 3, NULL, KV, 3, NULL), 0.65);
     /* symmetric, and 1 for a motion against itself */
-    CHECK(query_similarity(&s, KQ, 3, qs, KV, 3, vs) == query_similarity(&s, KV, 3, vs, KQ, 3, qs));
+    CHECK_EXPR(query_similarity(&s, KQ, 3, qs, KV, 3, vs) == query_similarity(&s, KV, 3, vs, KQ, 3, qs));
     NEAR(query_similarity(&s, KV, 3, vs, KV, 3, vs), 1.0);
     /* shares summing to zero count as equal shares */
     double z[] = {0, 0};
@@ -112,8 +104,8 @@ static void check_kwas(void)
     struct query q = {KQ, 2, qs};
     struct query_opts o = {0, 0, 0, 0, 0};
     struct query_result r = {NULL, 0, 0};
-    CHECK(query_scan(&s, &ix, &q, &o, &r, NULL) == 0);
-    CHECK(r.count == 1);
+    CHECK_EXPR(query_scan(&s, &ix, &q, &o, &r, NULL) == 0);
+    CHECK_EXPR(r.count == 1);
     NEAR(r.m[0].sim, 0.775 * 0.8 + 0.225 * 0.5);
     query_result_free(&r);
 }
@@ -129,7 +121,7 @@ static void check_eros(void)
     double vs[] = {0.4, 0.1, 0.3, 0.3};          /* (0.8, 0.2) and (0.5, 0.5) */
     struct index ix = hand_index(3, 2, 2, v, vs);
     struct query_sim s;
-    CHECK(query_sim_init(&s, &ix, INDEX_SIM_EROS, &qd) == 0);
+    CHECK_EXPR(query_sim_init(&s, &ix, INDEX_SIM_EROS, &qd) == 0);
     NEAR(s.weights[0], 0.65);
     NEAR(s.weights[1], 0.35);
     double qs[] = {0.9, 0.01};
@@ -137,13 +129,13 @@ static void check_eros(void)
     NEAR(query_similarity(&s, KQ, 3, NULL, v, 3, NULL), 0.65 * 0.8 + 0.35 * 0.5);
     /* without shares in the index: equal weights */
     struct index ix2 = hand_index(3, 2, 2, v, NULL);
-    CHECK(query_sim_init(&s, &ix2, INDEX_SIM_EROS, &qd) == 0);
+    CHECK_EXPR(query_sim_init(&s, &ix2, INDEX_SIM_EROS, &qd) == 0);
     NEAR(s.weights[0], 0.5);
     NEAR(query_similarity(&s, KQ, 3, qs, v, 3, NULL), 0.65);
     /* one axis per entry: every similarity is |cos| */
     struct index ix1 = hand_index(3, 1, 2, v, vs);
-    CHECK(query_sim_init(&s, &ix1, INDEX_SIM_EROS, &qd) == 0);
-    CHECK(s.k == 1);
+    CHECK_EXPR(query_sim_init(&s, &ix1, INDEX_SIM_EROS, &qd) == 0);
+    CHECK_EXPR(s.k == 1);
     NEAR(query_similarity(&s, KQ, 3, NULL, v, 3, NULL), 0.8);
 }
 
@@ -190,8 +182,8 @@ static void check_zcos(void)
     const double a = sqrt(0.36 + 0.35 * 0.35), b = sqrt(0.64 + 0.35 * 0.35);
     struct index ix = hand_index(2, 2, 4, v, NULL);
     struct query_sim s;
-    CHECK(query_sim_init(&s, &ix, INDEX_SIM_ZCOS, &qd) == 0);
-    CHECK(s.k == 2);
+    CHECK_EXPR(query_sim_init(&s, &ix, INDEX_SIM_ZCOS, &qd) == 0);
+    CHECK_EXPR(s.k == 2);
     NEAR(s.inv_scale[0], 1 / a);
     NEAR(s.inv_scale[1], 1 / b);
     NEAR(s.inv_scale[2], 1 / sqrt(0.5 + 0.125));
@@ -215,11 +207,11 @@ static void check_zcos(void)
     struct query qq = {q, 2, NULL};
     struct query_opts o = {1, 0, 1.0, 0, 0}, all = {0, 0, 0, 0, 0};
     struct query_result r = {NULL, 0, 0};
-    CHECK(query_scan(&s, &ix, &qq, &o, &r, NULL) == 0);
-    CHECK(r.count == 2 && r.m[0].entry == 1 && r.m[1].entry == 0);
-    CHECK(r.count == 2 && r.m[0].sim == query_similarity(&s, q, 2, NULL, v + 4, 2, NULL));
-    CHECK(query_scan(&s, &ix, &qq, &all, &r, NULL) == 0);
-    CHECK(r.count == 4 && r.m[2].entry == 2 && r.m[3].entry == 3);
+    CHECK_EXPR(query_scan(&s, &ix, &qq, &o, &r, NULL) == 0);
+    CHECK_EXPR(r.count == 2 && r.m[0].entry == 1 && r.m[1].entry == 0);
+    CHECK_EXPR(r.count == 2 && r.m[0].sim == query_similarity(&s, q, 2, NULL, v + 4, 2, NULL));
+    CHECK_EXPR(query_scan(&s, &ix, &qq, &all, &r, NULL) == 0);
+    CHECK_EXPR(r.count == 4 && r.m[2].entry == 2 && r.m[3].entry == 3);
     NEAR(query_angle_deg(r.m[3].sim), 180 - query_angle_deg(r.m[0].sim));
     /* a query row equal to the column means standardises to zero: cos 0 */
     double zq[] = {0, 0, 1, 0};
@@ -233,7 +225,7 @@ static void check_zcos(void)
     static const double c3[] = {1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0};
     double q3[] = {0.6, 0, 0.8};
     struct index ix3 = hand_index(3, 1, 4, c3, NULL);
-    CHECK(query_sim_init(&s, &ix3, INDEX_SIM_ZCOS, &qd) == 0);
+    CHECK_EXPR(query_sim_init(&s, &ix3, INDEX_SIM_ZCOS, &qd) == 0);
     NEAR(s.inv_scale[2], 2 / sqrt(0.5));
     double z0 = 0.6 / sqrt(0.625), z2 = 0.8 * 2 / sqrt(0.5), c = z0 / sqrt(z0 * z0 + z2 * z2);
     NEAR(query_similarity(&s, q3, 3, NULL, c3, 3, NULL), c);
@@ -243,15 +235,15 @@ static void check_zcos(void)
 
     /* one entry: nothing varies, every z is zero, every zcos 0 */
     struct index ix1 = hand_index(3, 1, 1, c3, NULL);
-    CHECK(query_sim_init(&s, &ix1, INDEX_SIM_ZCOS, &qd) == 0);
-    CHECK(query_similarity(&s, c3, 3, NULL, c3, 3, NULL) == 0.0);
+    CHECK_EXPR(query_sim_init(&s, &ix1, INDEX_SIM_ZCOS, &qd) == 0);
+    CHECK_EXPR(query_similarity(&s, c3, 3, NULL, c3, 3, NULL) == 0.0);
     query_sim_free(&s);
 
     /* the robust scale: the median of the non-constant deviations */
     double sd[] = {0.3, 0, 0.1, 1e-13, 0.2, 5}, tmp[6];
     NEAR(zcos_median_scale(sd, 6, tmp), 0.25);
     NEAR(zcos_median_scale(sd, 5, tmp), 0.2);
-    CHECK(zcos_median_scale(sd + 1, 1, tmp) == 0.0);
+    CHECK_EXPR(zcos_median_scale(sd + 1, 1, tmp) == 0.0);
 }
 
 /* The hijack of issue 10: twelve entries of dimension 6 whose last column
@@ -276,9 +268,9 @@ static void check_zcos_hijack(void)
     struct query_sim s;
     struct query_opts top1 = {0, 0, 0, 0, 1};
     struct query_result r = {NULL, 0, 0};
-    CHECK(query_sim_init(&s, &ix, INDEX_SIM_ZCOS, &qd) == 0);
+    CHECK_EXPR(query_sim_init(&s, &ix, INDEX_SIM_ZCOS, &qd) == 0);
     /* the near-constant column's weight is at most 2 / median, not 1e8 */
-    CHECK(s.inv_scale[D - 1] < 100);
+    CHECK_EXPR(s.inv_scale[D - 1] < 100);
     int own = 0;
     uint64_t first = N;
     int same = 1;
@@ -286,14 +278,14 @@ static void check_zcos_hijack(void)
         memcpy(q, v + i * D, sizeof q);
         q[D - 1] += 0.05;
         struct query qq = {q, 1, NULL};
-        CHECK(query_scan(&s, &ix, &qq, &top1, &r, NULL) == 0);
+        CHECK_EXPR(query_scan(&s, &ix, &qq, &top1, &r, NULL) == 0);
         own += r.count == 1 && r.m[0].entry == (uint64_t)i;
         if (first == N)
             first = r.m[0].entry;
         same &= r.m[0].entry == first;
     }
-    CHECK(own == N);
-    CHECK(!same);
+    CHECK_EXPR(own == N);
+    CHECK_EXPR(!same);
     query_result_free(&r);
     query_sim_free(&s);
 }
@@ -306,8 +298,8 @@ static const char *scan5(struct query_opts o)
     struct query_sim s;
     struct query q = {SQ, 1, NULL};
     struct query_result r = {NULL, 0, 0};
-    CHECK(query_sim_init(&s, &ix, INDEX_SIM_FIRST, &qd) == 0);
-    CHECK(query_scan(&s, &ix, &q, &o, &r, NULL) == 0);
+    CHECK_EXPR(query_sim_init(&s, &ix, INDEX_SIM_FIRST, &qd) == 0);
+    CHECK_EXPR(query_scan(&s, &ix, &q, &o, &r, NULL) == 0);
     buf[0] = '\0';
     for (size_t i = 0; i < r.count; i++)
         snprintf(buf + strlen(buf), sizeof buf - strlen(buf), "%s%llu", i ? " " : "",
@@ -321,55 +313,55 @@ static const char *scan5(struct query_opts o)
 static void check_scan(void)
 {
     struct query_opts o = {1, 0, 0.25, 0, 0};
-    CHECK(!strcmp(scan5(o), "0 1 3"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1 3"));
     o.eps = 0.2499999999;
-    CHECK(!strcmp(scan5(o), "0"));
+    CHECK_EXPR(!strcmp(scan5(o), "0"));
     o.eps = 0.5;
-    CHECK(!strcmp(scan5(o), "0 1 3 2"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1 3 2"));
     o.eps = 0;
-    CHECK(!strcmp(scan5(o), "0"));
+    CHECK_EXPR(!strcmp(scan5(o), "0"));
     o.eps = 1;
-    CHECK(!strcmp(scan5(o), "0 1 3 2 4"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1 3 2 4"));
     /* no threshold, no K: everything, best first */
     struct query_opts all = {0, 0, 0, 0, 0};
-    CHECK(!strcmp(scan5(all), "0 1 3 2 4"));
+    CHECK_EXPR(!strcmp(scan5(all), "0 1 3 2 4"));
 }
 
 /* Angle matching: acos(0.75) = 41.409622109270863 degrees, acos(0) = 90. */
 static void check_angle(void)
 {
     struct query_opts o = {1, 1, 0, 41.40962210927087, 0};
-    CHECK(!strcmp(scan5(o), "0 1 3"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1 3"));
     o.angle_deg = 41.4096221092708;
-    CHECK(!strcmp(scan5(o), "0"));
+    CHECK_EXPR(!strcmp(scan5(o), "0"));
     o.angle_deg = 90;
-    CHECK(!strcmp(scan5(o), "0 1 3 2 4"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1 3 2 4"));
     o.angle_deg = 89.9999;
-    CHECK(!strcmp(scan5(o), "0 1 3 2"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1 3 2"));
     o.angle_deg = 0;
-    CHECK(!strcmp(scan5(o), "0"));
+    CHECK_EXPR(!strcmp(scan5(o), "0"));
     NEAR(query_angle_deg(0.5), 60.0);
-    CHECK(query_angle_deg(1.0) == 0.0);
-    CHECK(query_angle_deg(0.0) == 90.0);
+    CHECK_EXPR(query_angle_deg(1.0) == 0.0);
+    CHECK_EXPR(query_angle_deg(0.0) == 90.0);
 }
 
 /* Top K alone and combined with a threshold. */
 static void check_topk(void)
 {
     struct query_opts o = {0, 0, 0, 0, 2};
-    CHECK(!strcmp(scan5(o), "0 1"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1"));
     o.top_k = 1;
-    CHECK(!strcmp(scan5(o), "0"));
+    CHECK_EXPR(!strcmp(scan5(o), "0"));
     o.top_k = 5;
-    CHECK(!strcmp(scan5(o), "0 1 3 2 4"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1 3 2 4"));
     o.top_k = 100;
-    CHECK(!strcmp(scan5(o), "0 1 3 2 4"));
+    CHECK_EXPR(!strcmp(scan5(o), "0 1 3 2 4"));
     struct query_opts oe = {1, 0, 0.25, 0, 2};
-    CHECK(!strcmp(scan5(oe), "0 1"));
+    CHECK_EXPR(!strcmp(scan5(oe), "0 1"));
     oe.top_k = 10;
-    CHECK(!strcmp(scan5(oe), "0 1 3"));
+    CHECK_EXPR(!strcmp(scan5(oe), "0 1 3"));
     oe.eps = 0.1;
-    CHECK(!strcmp(scan5(oe), "0"));
+    CHECK_EXPR(!strcmp(scan5(oe), "0"));
 }
 
 
@@ -390,27 +382,27 @@ static void check_ties(void)
     struct query_sim s;
     struct query q = {SQ, 1, NULL};
     struct query_result all = {NULL, 0, 0}, top = {NULL, 0, 0};
-    CHECK(query_sim_init(&s, &ix, INDEX_SIM_FIRST, &qd) == 0);
+    CHECK_EXPR(query_sim_init(&s, &ix, INDEX_SIM_FIRST, &qd) == 0);
     struct query_opts o = {0, 0, 0, 0, 0};
-    CHECK(query_scan(&s, &ix, &q, &o, &all, NULL) == 0);
-    CHECK(all.count == N);
+    CHECK_EXPR(query_scan(&s, &ix, &q, &o, &all, NULL) == 0);
+    CHECK_EXPR(all.count == N);
     int ordered = 1;
     for (size_t i = 1; i < all.count; i++)
         if (all.m[i - 1].sim < all.m[i].sim ||
             (all.m[i - 1].sim == all.m[i].sim && all.m[i - 1].entry >= all.m[i].entry))
             ordered = 0;
-    CHECK(ordered);
+    CHECK_EXPR(ordered);
     int same = 1;
     for (uint64_t k = 1; k <= N + 3; k += 7) {
         o.top_k = k;
-        CHECK(query_scan(&s, &ix, &q, &o, &top, NULL) == 0);
+        CHECK_EXPR(query_scan(&s, &ix, &q, &o, &top, NULL) == 0);
         if (top.count != (k < N ? k : N))
             same = 0;
         for (size_t i = 0; i < top.count; i++)
             if (top.m[i].entry != all.m[i].entry || top.m[i].sim != all.m[i].sim)
                 same = 0;
     }
-    CHECK(same);
+    CHECK_EXPR(same);
     query_result_free(&all);
     query_result_free(&top);
 }
@@ -462,12 +454,12 @@ static void check_list(void)
     put_npy(fp, 3, 3, m3);
     put_npy(fp, 1, 3, m3);
     fclose(fp);
-    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) == 0);
-    CHECK(ql.count == 4);
+    CHECK_EXPR(read_list(buf, len, 3, 1, 1, &ql, &d) == 0);
+    CHECK_EXPR(ql.count == 4);
     NEAR(ql.q[0].axes[0], 0.6);
     NEAR(ql.q[0].axes[1], 0.8);
     NEAR(ql.q[1].axes[2], 1.0);
-    CHECK(ql.q[2].naxes == 1 && ql.q[3].shares == NULL);
+    CHECK_EXPR(ql.q[2].naxes == 1 && ql.q[3].shares == NULL);
     query_list_free(&ql);
     free(buf);
 
@@ -478,20 +470,20 @@ static void check_list(void)
     put_npy(fp, 2, 3, m3);
     put_npy(fp, 1, 2, sh);          /* shares of the 2 x 3 */
     fclose(fp);
-    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) == 0);
-    CHECK(ql.count == 5);
-    CHECK(ql.q[4].shares != NULL && ql.q[4].naxes == 2);
+    CHECK_EXPR(read_list(buf, len, 3, 1, 1, &ql, &d) == 0);
+    CHECK_EXPR(ql.count == 5);
+    CHECK_EXPR(ql.q[4].shares != NULL && ql.q[4].naxes == 2);
     query_list_free(&ql);
     /* k = 2 and first: each matrix is one query, one axis needed */
-    CHECK(read_list(buf, len, 3, 2, 1, &ql, &d) == 0);
-    CHECK(ql.count == 3);
-    CHECK(ql.q[0].naxes == 3 && ql.q[0].shares == NULL);
-    CHECK(ql.q[1].naxes == 1 && ql.q[1].shares == NULL);
-    CHECK(ql.q[2].naxes == 2 && ql.q[2].shares[0] == 0.7);
+    CHECK_EXPR(read_list(buf, len, 3, 2, 1, &ql, &d) == 0);
+    CHECK_EXPR(ql.count == 3);
+    CHECK_EXPR(ql.q[0].naxes == 3 && ql.q[0].shares == NULL);
+    CHECK_EXPR(ql.q[1].naxes == 1 && ql.q[1].shares == NULL);
+    CHECK_EXPR(ql.q[2].naxes == 2 && ql.q[2].shares[0] == 0.7);
     query_list_free(&ql);
     /* k = 2 with kwas: the 1 x 3 motion has too few axes */
-    CHECK(read_list(buf, len, 3, 2, 2, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "Query array 2 has 1 axis, but the similarity compares 2") != NULL);
+    CHECK_EXPR(read_list(buf, len, 3, 2, 2, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "Query array 2 has 1 axis, but the similarity compares 2") != NULL);
     query_list_free(&ql);
     free(buf);
 
@@ -499,36 +491,36 @@ static void check_list(void)
     fp = open_memstream(&buf, &len);
     put_npy(fp, 1, 4, m3);
     fclose(fp);
-    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "Query array 1 is 1 x 4: a query must have 3 columns") != NULL);
+    CHECK_EXPR(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "Query array 1 is 1 x 4: a query must have 3 columns") != NULL);
     query_list_free(&ql);
     free(buf);
     fp = open_memstream(&buf, &len);
     put_npy(fp, 2, 3, m3 + 3);
     put_npy(fp, 2, 2, m3);
     fclose(fp);
-    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "or be the 1 x 2 variance shares") != NULL);
+    CHECK_EXPR(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "or be the 1 x 2 variance shares") != NULL);
     query_list_free(&ql);
     free(buf);
     double zero[] = {1, 0, 0, 0, 0, 0};
     fp = open_memstream(&buf, &len);
     put_npy(fp, 2, 3, zero);
     fclose(fp);
-    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "row 2, is a zero vector") != NULL);
+    CHECK_EXPR(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "row 2, is a zero vector") != NULL);
     query_list_free(&ql);
     free(buf);
     fp = open_memstream(&buf, &len);
     put_npy(fp, 2, 3, m3);
     put_npy(fp, 1, 2, neg);
     fclose(fp);
-    CHECK(read_list(buf, len, 3, 2, 2, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "negative variance share, -0.1") != NULL);
+    CHECK_EXPR(read_list(buf, len, 3, 2, 2, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "negative variance share, -0.1") != NULL);
     query_list_free(&ql);
     free(buf);
-    CHECK(read_list("", 0, 3, 1, 1, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "The query input is empty") != NULL);
+    CHECK_EXPR(read_list("", 0, 3, 1, 1, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "The query input is empty") != NULL);
     query_list_free(&ql);
 
     /* kinds: an axes index wants orthogonal rows, so a frames-like
@@ -538,21 +530,21 @@ static void check_list(void)
     fp = open_memstream(&buf, &len);
     put_npy(fp, 3, 3, frames);
     fclose(fp);
-    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "Query array 1 is 3 x 3 and its rows are not orthogonal") != NULL);
-    CHECK(strstr(d.msg, "same pipeline and skeleton as the index") != NULL);
+    CHECK_EXPR(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "Query array 1 is 3 x 3 and its rows are not orthogonal") != NULL);
+    CHECK_EXPR(strstr(d.msg, "same pipeline and skeleton as the index") != NULL);
     query_list_free(&ql);
     /* a summary index of 2 rows takes exactly 2 rows, not orthogonal */
-    CHECK(read_list_kind(buf, len, 3, 2, 2, INDEX_KIND_SUMMARY, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "Query array 1 is 3 x 3, but the index holds 2 x 3 summary vectors") != NULL);
+    CHECK_EXPR(read_list_kind(buf, len, 3, 2, 2, INDEX_KIND_SUMMARY, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "Query array 1 is 3 x 3, but the index holds 2 x 3 summary vectors") != NULL);
     query_list_free(&ql);
     free(buf);
     fp = open_memstream(&buf, &len);
     put_npy(fp, 2, 3, frames);
     put_npy(fp, 2, 3, m3);
     fclose(fp);
-    CHECK(read_list_kind(buf, len, 3, 2, 2, INDEX_KIND_SUMMARY, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "Query array 2 has orthogonal rows, principal axes (pcavec), but the index "
+    CHECK_EXPR(read_list_kind(buf, len, 3, 2, 2, INDEX_KIND_SUMMARY, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "Query array 2 has orthogonal rows, principal axes (pcavec), but the index "
                         "holds summary rows") != NULL);
     query_list_free(&ql);
     free(buf);
@@ -561,8 +553,8 @@ static void check_list(void)
     put_npy(fp, 1, 3, frames);
     put_npy(fp, 1, 3, m3);
     fclose(fp);
-    CHECK(read_list_kind(buf, len, 3, 1, 1, INDEX_KIND_SUMMARY, &ql, &d) == 0);
-    CHECK(ql.count == 2 && ql.q[0].naxes == 1);
+    CHECK_EXPR(read_list_kind(buf, len, 3, 1, 1, INDEX_KIND_SUMMARY, &ql, &d) == 0);
+    CHECK_EXPR(ql.count == 2 && ql.q[0].naxes == 1);
     query_list_free(&ql);
     free(buf);
     /* 300 rows: frames, whatever they hold */
@@ -572,8 +564,8 @@ static void check_list(void)
     fp = open_memstream(&buf, &len);
     put_npy(fp, 300, 3, big);
     fclose(fp);
-    CHECK(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
-    CHECK(strstr(d.msg, "Query array 1 is 300 x 3: far more rows than an index entry has (1)") != NULL);
+    CHECK_EXPR(read_list(buf, len, 3, 1, 1, &ql, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "Query array 1 is 300 x 3: far more rows than an index entry has (1)") != NULL);
     query_list_free(&ql);
     free(buf);
     free(big);
@@ -603,9 +595,9 @@ static void check_eval(void)
     struct eval_opts o = {INDEX_SIM_FIRST, eps, 2, 2, 5, NULL, NULL};
     struct eval_result r;
     struct diag d = {0, ""};
-    CHECK(eval_run(&ix, lab, &o, &r, &d) == 0);
-    CHECK(r.nclasses == 2 && r.excluded_classes == 1 && r.queries == 5);
-    CHECK(!strcmp(r.c[0].label, "a") && !strcmp(r.c[1].label, "b"));
+    CHECK_EXPR(eval_run(&ix, lab, &o, &r, &d) == 0);
+    CHECK_EXPR(r.nclasses == 2 && r.excluded_classes == 1 && r.queries == 5);
+    CHECK_EXPR(!strcmp(r.c[0].label, "a") && !strcmp(r.c[1].label, "b"));
     NEAR(r.c[0].precision[0], 2.0 / 3);
     NEAR(r.c[0].recall[0], 1.0 / 3);
     NEAR(r.c[0].f1[0], 2 * (2.0 / 3) * (1.0 / 3) / (1.0));
@@ -617,7 +609,7 @@ static void check_eval(void)
     NEAR(r.c[1].recall[1], 0);
     NEAR(r.macro_p[0], (2.0 / 3 + 0.5) / 2);
     NEAR(r.macro_f1[0], (r.c[0].f1[0] + r.c[1].f1[0]) / 2);
-    CHECK(r.c[0].best == 0 && r.macro_best == 0);
+    CHECK_EXPR(r.c[0].best == 0 && r.macro_best == 0);
     /* Rankings (by angle difference):
      *   a1: a2(10) c1(45) a3(80) b2(85) b1(90)      AP = (1/1 + 2/3) / 2
      *   a2: a1(10) c1(35) a3(70) b2(75) b1(80)      AP = (1 + 2/3) / 2
@@ -630,7 +622,7 @@ static void check_eval(void)
     /* the b2 tie: cos(5deg) from 85-80 and 90-85 may differ in the last
      * bit; take whichever order the numbers give */
     struct query_sim s;
-    CHECK(query_sim_init(&s, &ix, INDEX_SIM_FIRST, &qd) == 0);
+    CHECK_EXPR(query_sim_init(&s, &ix, INDEX_SIM_FIRST, &qd) == 0);
     double s_a3 = query_similarity(&s, v + 4, 2, NULL, v + 8, 2, NULL);
     double s_b1 = query_similarity(&s, v + 6, 2, NULL, v + 8, 2, NULL);
     if (s_b1 > s_a3)
@@ -643,21 +635,21 @@ static void check_eval(void)
 
     /* min_class 3 keeps class a only; 4 keeps none: an error */
     o.min_class = 3;
-    CHECK(eval_run(&ix, lab, &o, &r, &d) == 0);
-    CHECK(r.nclasses == 1 && r.excluded_classes == 2);
+    CHECK_EXPR(eval_run(&ix, lab, &o, &r, &d) == 0);
+    CHECK_EXPR(r.nclasses == 1 && r.excluded_classes == 2);
     eval_result_free(&r);
     o.min_class = 4;
-    CHECK(eval_run(&ix, lab, &o, &r, &d) < 0);
-    CHECK(strstr(d.msg, "No label has at least 4 entries") != NULL);
+    CHECK_EXPR(eval_run(&ix, lab, &o, &r, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "No label has at least 4 entries") != NULL);
     /* unlabelled entries ("" or "-") never query */
     static const char *const lab2[] = {"a", "a", "-", "", "b", "b"};
     o.min_class = 2;
-    CHECK(eval_run(&ix, lab2, &o, &r, &d) == 0);
-    CHECK(r.nclasses == 2 && r.queries == 4 && r.excluded_classes == 0);
+    CHECK_EXPR(eval_run(&ix, lab2, &o, &r, &d) == 0);
+    CHECK_EXPR(r.nclasses == 2 && r.queries == 4 && r.excluded_classes == 0);
     eval_result_free(&r);
     struct index one = hand_index(2, 1, 1, v, NULL);
-    CHECK(eval_run(&one, lab, &o, &r, &d) < 0);
-    CHECK(strstr(d.msg, "leave-one-out needs at least 2") != NULL);
+    CHECK_EXPR(eval_run(&one, lab, &o, &r, &d) < 0);
+    CHECK_EXPR(strstr(d.msg, "leave-one-out needs at least 2") != NULL);
 }
 
 /* Epsilon sweeps and lists. */
@@ -666,17 +658,17 @@ static void check_parse(void)
     double *e;
     size_t n;
     struct diag d = {0, ""};
-    CHECK(eval_parse_eps("0:0.3:0.1", &e, &n, &d) == 0);
-    CHECK(n == 4 && e[0] == 0 && e[1] == 0.1 && e[2] == 0.2 && e[3] == 0.3);
+    CHECK_EXPR(eval_parse_eps("0:0.3:0.1", &e, &n, &d) == 0);
+    CHECK_EXPR(n == 4 && e[0] == 0 && e[1] == 0.1 && e[2] == 0.2 && e[3] == 0.3);
     free(e);
-    CHECK(eval_parse_eps("0.01:0.02:0.005", &e, &n, &d) == 0);
-    CHECK(n == 3 && e[2] == 0.02);
+    CHECK_EXPR(eval_parse_eps("0.01:0.02:0.005", &e, &n, &d) == 0);
+    CHECK_EXPR(n == 3 && e[2] == 0.02);
     free(e);
-    CHECK(eval_parse_eps("0.05", &e, &n, &d) == 0);
-    CHECK(n == 1 && e[0] == 0.05);
+    CHECK_EXPR(eval_parse_eps("0.05", &e, &n, &d) == 0);
+    CHECK_EXPR(n == 1 && e[0] == 0.05);
     free(e);
-    CHECK(eval_parse_eps("0.01,0.2,0.1", &e, &n, &d) == 0);
-    CHECK(n == 3 && e[1] == 0.2 && e[2] == 0.1);
+    CHECK_EXPR(eval_parse_eps("0.01,0.2,0.1", &e, &n, &d) == 0);
+    CHECK_EXPR(n == 3 && e[1] == 0.2 && e[2] == 0.1);
     free(e);
     static const char *const bad[][2] = {
         {"0.1:0.2", "FROM:TO:STEP"}, {"0.3:0.2:0.1", "TO is smaller"},
@@ -688,7 +680,7 @@ static void check_parse(void)
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         d.msg[0] = '\0';
         int rc = eval_parse_eps(bad[i][0], &e, &n, &d);
-        CHECK(rc < 0 && strstr(d.msg, bad[i][1]) != NULL);
+        CHECK_EXPR(rc < 0 && strstr(d.msg, bad[i][1]) != NULL);
         if (rc < 0 && !strstr(d.msg, bad[i][1]))
             fprintf(stderr, "  %s -> %s\n", bad[i][0], d.msg);
     }
