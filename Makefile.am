@@ -3,7 +3,7 @@
 ACLOCAL_AMFLAGS = -I m4
 
 AM_CPPFLAGS = -I$(srcdir)/lib -I$(srcdir)/prog -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE
-AM_CFLAGS = -std=c11 -Wall -Wextra
+AM_CFLAGS = -std=c11 -Wall -Wextra -Wshadow
 
 # ---------------------------------------------------------------- library
 # "cr": binutils warns that the default "cru" has a meaningless "u".

@@ -500,14 +500,14 @@ int main(int argc, char **argv)
     static const struct {
         const char *name;
         void (*fn)(void);
-    } checks[] = {
+    } groups[] = {
         {"schedule", check_schedule}, {"bmu", check_bmu}, {"online", check_online},
         {"batch", check_batch}, {"init", check_init}, {"linear", check_linear},
         {"normalize", check_normalize}, {"errors", check_errors},
     };
-    for (size_t i = 0; argc == 2 && i < sizeof checks / sizeof *checks; i++)
-        if (strcmp(argv[1], checks[i].name) == 0) {
-            checks[i].fn();
+    for (size_t i = 0; argc == 2 && i < sizeof groups / sizeof *groups; i++)
+        if (strcmp(argv[1], groups[i].name) == 0) {
+            groups[i].fn();
             if (failures)
                 return 1;
             puts("ok");
