@@ -40,5 +40,27 @@ AS_IF([test "x$BATS" = xno],
 AC_PATH_PROG([CLANG], [clang], [no])
 AM_CONDITIONAL([HAVE_CLANG], [test "x$CLANG" != xno])
 
+# libassimp (optional): anim2bvh reads FBX, glTF, Collada ... through it.
+# Found with pkg-config; --without-assimp leaves anim2bvh out.  The
+# m4_ifdef keeps configure working where pkg.m4 (pkg-config) is absent.
+AC_ARG_WITH([assimp],
+  [AS_HELP_STRING([--without-assimp], [do not build anim2bvh (FBX/glTF/Collada -> BVH)])],
+  [], [with_assimp=check])
+have_assimp=no
+AS_IF([test "x$with_assimp" != xno],
+  [m4_ifdef([PKG_CHECK_MODULES],
+     [PKG_CHECK_MODULES([ASSIMP], [assimp], [have_assimp=yes], [have_assimp=no])],
+     [AC_MSG_WARN([pkg-config's autoconf macros (pkg.m4) were missing when configure was made])])
+   AS_IF([test "x$have_assimp$with_assimp" = xnoyes],
+     [AC_MSG_ERROR([--with-assimp: libassimp not found with pkg-config: install the Debian packages libassimp-dev and pkg-config])])])
+AM_CONDITIONAL([HAVE_ASSIMP], [test "x$have_assimp" = xyes])
+AS_IF([test "x$have_assimp" = xyes],
+  [assimp_summary="yes (assimp $($PKG_CONFIG --modversion assimp 2>/dev/null))"],
+  [test "x$with_assimp" = xno],
+  [assimp_summary="no (--without-assimp): anim2bvh is not built and its tests skip"],
+  [assimp_summary="no (libassimp-dev and pkg-config not found): anim2bvh is not built and its tests skip"])
+
 AC_CONFIG_FILES([Makefile])
 AC_OUTPUT
+
+AS_ECHO(["mocapidx configured: anim2bvh (FBX, glTF, Collada through libassimp): $assimp_summary"])

@@ -1,0 +1,158 @@
+/* anim2bvh - one animation of an FBX, glTF, Collada ... file (read with
+ * libassimp) as BVH text, for the rest of the toolkit. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "anim.h"
+#include "cli.h"
+#include "io.h"
+
+struct options {
+    const char *animation;      /* -a: name or index, NULL for the first */
+    int list;                   /* --list */
+    double fps;                 /* --fps, 0 for the keys' own rate */
+    const char *output;         /* -o */
+    const char *input;          /* FILE, NULL or "-" for standard input */
+};
+
+/* Full help on stdout for --help (status 0), the hint otherwise. */
+static void usage(int status)
+{
+    if (status != 0) {
+        cli_try_help();
+        exit(status);
+    }
+    printf("Usage: %s [OPTION]... [FILE]\n"
+           "Write one animation of FILE (FBX, glTF/GLB, Collada, BVH and the other\n"
+           "formats libassimp reads; standard input when FILE is absent or '-') as BVH\n"
+           "text: the animated nodes and mesh bones with their ancestors as the\n"
+           "skeleton, rotations as Zrotation Yrotation Xrotation in degrees, position\n"
+           "channels on the root and on joints whose translation moves.\n"
+           "\n"
+           "  -a, --animation=NAME|INDEX  convert the animation of that name, else that\n"
+           "                          0-based index (default: the first)\n"
+           "  -l, --list              list the animations instead: index, duration in\n"
+           "                          seconds, frames and frame rate anim2bvh would\n"
+           "                          write, 'keys' or 'resampled', name (tab-separated)\n"
+           "      --fps=N             sample the animation at N frames per second\n"
+           "                          (0.001 to %g; default: the keys' own rate when they\n"
+           "                          lie on a uniform grid, else %g)\n"
+           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
+           "  -h, --help              show this help and exit\n"
+           "      --version           show the version and exit\n"
+           "\n"
+           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           cli_program, ANIM_MAX_FPS, ANIM_DEFAULT_FPS);
+    exit(0);
+}
+
+/* Fill o from the command line. */
+static void parse(int argc, char **argv, struct options *o)
+{
+    enum { OPT_FPS = 256, OPT_VERSION };
+    static const struct option longopts[] = {
+        {"animation", required_argument, NULL, 'a'},
+        {"list", no_argument, NULL, 'l'},
+        {"fps", required_argument, NULL, OPT_FPS},
+        {"output", required_argument, NULL, 'o'},
+        {"help", no_argument, NULL, 'h'},
+        {"version", no_argument, NULL, OPT_VERSION},
+        {NULL, 0, NULL, 0},
+    };
+    int c;
+    memset(o, 0, sizeof *o);
+    while ((c = getopt_long(argc, argv, "a:lo:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'a':
+            o->animation = optarg;
+            break;
+        case 'l':
+            o->list = 1;
+            break;
+        case OPT_FPS:
+            o->fps = cli_parse_double("--fps", optarg, 1e-3, ANIM_MAX_FPS);
+            break;
+        case 'o':
+            o->output = optarg;
+            break;
+        case 'h':
+            usage(0);
+            break;
+        case OPT_VERSION:
+            cli_version();
+        default:
+            usage(EXIT_USAGE);
+        }
+    }
+    o->input = cli_single_operand(argc, argv, optind);
+    if (o->list && o->animation)
+        cli_usage_error("--list lists every animation; it takes no -a.");
+}
+
+/* Print a name with control characters shown as '?'. */
+static void put_name(FILE *fp, const char *s)
+{
+    for (; *s; s++)
+        putc((unsigned char)*s < 0x20 || *s == 0x7f ? '?' : *s, fp);
+}
+
+/* --list: one line per animation. */
+static int list(FILE *fp, const struct anim_file *f, double fps, struct diag *d)
+{
+    for (size_t i = 0; i < anim_count(f); i++) {
+        struct anim_info in;
+        if (anim_describe(f, i, fps, &in, d) < 0)
+            return (int)i;
+        fprintf(fp, "%zu\t%.6g\t%zu\t%.6g\t%s\t", i, in.seconds, in.frames, in.fps,
+                in.on_grid ? "keys" : "resampled");
+        put_name(fp, in.name);
+        putc('\n', fp);
+    }
+    return -1;
+}
+
+/* Warn about what the BVH cannot hold. */
+static void warn(const char *name, unsigned w)
+{
+    if (w & ANIM_WARN_UNKNOWN_NODE)
+        cli_warn(name, 0, "A channel of the animation names no node of the scene; it is ignored.");
+    if (w & ANIM_WARN_SCALE_NONUNIFORM)
+        cli_warn(name, 0, "A node has a non-uniform scale; BVH offsets take its mean.");
+    if (w & ANIM_WARN_SCALE_ANIMATED)
+        cli_warn(name, 0, "A scale changes during the animation; BVH offsets keep the first frame's.");
+}
+
+int main(int argc, char **argv)
+{
+    struct options o;
+    struct anim_file f;
+    struct anim_bvh b;
+    struct output out;
+    struct diag d = {0, ""};
+    size_t index;
+
+    cli_init(argc, argv);
+    parse(argc, argv, &o);
+    const char *name = cli_input_name(o.input);
+    if (anim_load(&f, o.input, &d) < 0)
+        cli_fail(name, &d);
+    if (output_open(&out, o.output, &d) < 0)
+        cli_fail(o.output, &d);
+    if (o.list) {
+        int bad = list(out.fp, &f, o.fps, &d);
+        if (bad >= 0)
+            cli_die(name, 0, "Animation %d: %s", bad, d.msg);
+    } else {
+        if (anim_select(&f, o.animation, &index, &d) < 0 || anim_convert(&f, index, o.fps, &b, &d) < 0)
+            cli_fail(name, &d);
+        warn(name, b.warnings);
+        if (anim_write_bvh(out.fp, &b, &d) < 0)
+            cli_fail(o.output, &d);
+        anim_bvh_free(&b);
+    }
+    anim_close(&f);
+    if (output_commit(&out, &d) < 0)
+        cli_fail(o.output, &d);
+    return 0;
+}
