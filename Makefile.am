@@ -86,11 +86,33 @@ TESTS = \
 	tests/bvh2ang.bats \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
-	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
+	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
+	tests/anim2bvh.bats
 
 EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
 	tests/fuzz/regress tests/faults/failread.c \
 	README.md .ci/run
+
+# ---------------------------------------------------------------- anim2bvh
+# anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when
+# configure found assimp (pkg-config); its library code is compiled into
+# the program alone, so lib/libmocapidx.a never needs assimp.  Its tests
+# skip when it was not built.
+ANIM2BVH_SOURCES = cmd/anim2bvh.c lib/anim.c lib/anim.h lib/animint.h \
+	lib/animskel.c lib/animout.c lib/quat.c lib/quat.h
+if HAVE_ASSIMP
+bin_PROGRAMS += anim2bvh
+anim2bvh_SOURCES = $(ANIM2BVH_SOURCES)
+anim2bvh_CPPFLAGS = $(AM_CPPFLAGS) $(ASSIMP_CFLAGS)
+anim2bvh_LDADD = $(LDADD) $(ASSIMP_LIBS)
+man_MANS = man/anim2bvh.1
+endif
+# Suppressions for libassimp's own reports under make check-valgrind (the
+# file says which; LeakSanitizer's are in tests/valgrind/assimp.lsan, which
+# tests/anim2bvh.bats sets).
+VALGRIND_SUPPRESSIONS = --suppressions='$(abs_top_srcdir)/tests/valgrind/assimp.supp'
+EXTRA_DIST += $(ANIM2BVH_SOURCES) man/anim2bvh.1 tests/valgrind/assimp.supp \
+	tests/valgrind/assimp.lsan tests/bvhfk.py tests/gltfgen.py
 
 # ---------------------------------------------------------------- bench
 # Benchmarks, not tests: they print figures and never fail on a time.
@@ -199,13 +221,14 @@ clean-fuzz:
 # MOCAPIDX_VALGRIND=1 lets the slowest tests (whole CMU set) skip.
 VALGRIND_TESTS = tests/npy.bats tests/cli.bats tests/mat2txt.bats tests/txt2mat.bats \
 	tests/bvh2ang.bats tests/somtrain.bats tests/pcavec.bats \
-	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats
+	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
+	tests/anim2bvh.bats
 check-valgrind: all
 	@command -v valgrind >/dev/null || { echo "check-valgrind needs valgrind (Debian package valgrind)" >&2; exit 1; }
 	rm -rf valgrind-bin valgrind-logs && mkdir -p valgrind-bin valgrind-logs
 	@for p in $(bin_PROGRAMS); do \
 	  { echo '#!/bin/sh'; \
-	    echo "exec valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect --log-file='$(abs_top_builddir)/valgrind-logs/$$p.%p.log' '$(abs_top_builddir)/$$p' \"\$$@\""; \
+	    echo "exec valgrind -q $(VALGRIND_SUPPRESSIONS) --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect --log-file='$(abs_top_builddir)/valgrind-logs/$$p.%p.log' '$(abs_top_builddir)/$$p' \"\$$@\""; \
 	  } > valgrind-bin/$$p; chmod +x valgrind-bin/$$p; done
 	$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(VALGRIND_TESTS)' \
 	  VALGRIND_PATH='$(abs_top_builddir)/valgrind-bin:' MOCAPIDX_VALGRIND=1
