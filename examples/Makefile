@@ -55,13 +55,45 @@ $(OUT)/query/%.vec: $(QUERIES)/%.bvh.gz | $(OUT)/query
 $(OUT)/query/%.vec: $(QUERIES)/%.bvh | $(OUT)/query
 	$(BIN)bvh2ang $(BVH2ANG_FLAGS) $< | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $@
 
+# ---- Other formats, through anim2bvh (when it was built: configure found
+# libassimp).  NAME.fbx, NAME.glb, NAME.gltf or NAME.dae beside the BVH
+# files become $(OUT)/bvh/NAME.bvh (ANIM2BVH_FLAGS, e.g. --fps 30, passed
+# to anim2bvh), which goes on as a BVH motion; labels.tsv names them with
+# their extension, as it names BVH files.  A BVH file of the same NAME wins.
+ANIM2BVH_FLAGS ?=
+ANIM_EXTS := fbx glb gltf dae
+ifneq ($(shell command -v '$(BIN)anim2bvh' 2>/dev/null),)
+anim_names = $(sort $(basename $(notdir $(foreach e,$(ANIM_EXTS),$(wildcard $(1)/*.$(e))))))
+NAMES := $(sort $(NAMES) $(call anim_names,$(MOTIONS)))
+QNAMES := $(sort $(QNAMES) $(call anim_names,$(QUERIES)))
+VECS := $(NAMES:%=$(OUT)/vec/%.vec)
+QVECS := $(QNAMES:%=$(OUT)/query/%.vec)
+# The BVH pipeline's recipe: to_vector where the Makefile defines it.
+anim_vector = $(if $(value to_vector),$(call to_vector,$(1),$(2)),$(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2))
+define anim_rules
+$$(OUT)/bvh/%.bvh: $$(MOTIONS)/%.$(1) | $$(OUT)/bvh
+	$$(BIN)anim2bvh $$(ANIM2BVH_FLAGS) -o $$@ $$<
+$$(OUT)/bvh/query/%.bvh: $$(QUERIES)/%.$(1) | $$(OUT)/bvh/query
+	$$(BIN)anim2bvh $$(ANIM2BVH_FLAGS) -o $$@ $$<
+endef
+$(foreach e,$(ANIM_EXTS),$(eval $(call anim_rules,$(e))))
+$(OUT)/vec/%.vec: $(OUT)/bvh/%.bvh $(PIPELINE_STAMP) | $(OUT)/vec
+	$(call anim_vector,$<,$@)
+$(OUT)/query/%.vec: $(OUT)/bvh/query/%.bvh $(PIPELINE_STAMP) | $(OUT)/query
+	$(call anim_vector,$<,$@)
+$(OUT)/bvh $(OUT)/bvh/query:
+	mkdir -p $@
+.PRECIOUS: $(OUT)/bvh/%.bvh $(OUT)/bvh/query/%.bvh
+endif
+# ---- end of the other formats
+
 # The labelled list idxbuild reads: "VECFILE<TAB>LABEL" for every motion of
 # labels.tsv (a motion without a label line is an error, not a guess).
 $(OUT)/list.tsv: $(MOTIONS)/labels.tsv | $(OUT)
 	@echo "labels: $< -> $@"
 	@awk -F'\t' -v out='$(OUT)/vec' -v dir='$(MOTIONS)' ' \
 	  /^#/ || NF == 0 { next } \
-	  { f = $$1; sub(/\.bvh(\.gz)?$$/, "", f); label[f] = $$2 } \
+	  { f = $$1; sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f); label[f] = $$2 } \
 	  END { n = split("$(NAMES)", names, " "); bad = 0; \
 	        for (i = 1; i <= n; i++) { \
 	          if (!(names[i] in label)) { print "examples: " dir "/labels.tsv: no label for " names[i] > "/dev/stderr"; bad = 1 } \
@@ -74,7 +106,7 @@ $(INDEX): $(VECS) $(OUT)/list.tsv
 # Rank the index against each query motion (not in the index).
 query: $(INDEX) $(QVECS)
 	@for q in $(QNAMES); do \
-	  label=$$(awk -F'\t' -v q="$$q" '{ f = $$1; sub(/\.bvh(\.gz)?$$/, "", f) } f == q { print $$2 }' $(QUERIES)/labels.tsv 2>/dev/null); \
+	  label=$$(awk -F'\t' -v q="$$q" '{ f = $$1; sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f) } f == q { print $$2 }' $(QUERIES)/labels.tsv 2>/dev/null); \
 	  echo "== query $$q ($${label:-unlabelled}): best matches in $(INDEX)"; \
 	  $(BIN)idxquery $(IDXQUERY_FLAGS) $(INDEX) $(OUT)/query/$$q.vec || exit 1; \
 	done

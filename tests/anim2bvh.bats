@@ -353,3 +353,24 @@ bad_input() {
         grep -q -- "${opt//-/\\\\-}" "$man" || { echo "$opt is not in $man"; return 1; }
     done
 }
+
+# ------------------------------------------------------------ examples/Makefile
+
+@test "anim2bvh: examples/Makefile indexes a .glb motion beside BVH files and queries with one" {
+    need_assimp; need_cmu
+    local t=$BATS_TEST_TMPDIR
+    mkdir -p "$t/m" "$t/q"
+    cp "$MOCAPIDX_SRCDIR"/examples/motions/{02_01,05_03}.bvh.gz "$t/m/"
+    gzip -dc "$CMU/09_03.bvh.gz" > "$t/09_03.bvh"
+    assimp export "$t/09_03.bvh" "$t/m/09_03.glb" > /dev/null 2>&1
+    cp "$t/m/09_03.glb" "$t/q/again.glb"
+    printf '02_01.bvh.gz\twalk\n05_03.bvh.gz\tdance\n09_03.glb\trun\n' > "$t/m/labels.tsv"
+    printf 'again.glb\trun\n' > "$t/q/labels.tsv"
+    run make -s -f "$MOCAPIDX_SRCDIR/examples/Makefile" BIN="$MOCAPIDX_BUILDDIR/" \
+        MOTIONS="$t/m" QUERIES="$t/q" OUT="$t/out" query
+    expect_status 0 "== query again (run)"
+    [ -s "$t/out/bvh/09_03.bvh" ] && [ -s "$t/out/vec/09_03.vec" ] && [ -s "$t/out/query/again.vec" ]
+    # The index holds the three motions; the .glb query finds its own motion first.
+    [ "$(grep -c $'^1\t' <<< "$output")" -eq 3 ]
+    grep -q $'^1\t1\t09_03\trun\t' <<< "$output"
+}
