@@ -22,13 +22,20 @@ lib_libmocapidx_a_SOURCES = \
 	lib/crc32.c lib/crc32.h \
 	lib/index.c lib/index.h \
 	lib/query.c lib/query.h \
-	lib/eval.c lib/eval.h
+	lib/eval.c lib/eval.h \
+	lib/fk.c lib/fk.h \
+	lib/skeleton.c lib/skeleton.h \
+	lib/bodyroot.c lib/bodyroot.h \
+	lib/bodyframe.c lib/bodyframe.h \
+	lib/resample.c lib/resample.h \
+	lib/bvhpos.c lib/bvhpos.h
 
 LDADD = lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
+bin_PROGRAMS = bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
 bvh2ang_SOURCES = cmd/bvh2ang.c
+bvh2pos_SOURCES = cmd/bvh2pos.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
 idxbuild_SOURCES = cmd/idxbuild.c
@@ -38,7 +45,7 @@ mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
 
 dist_man_MANS = \
-	man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
+	man/bvh2ang.1 man/bvh2pos.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
 	man/idxquery.1 man/idxeval.1 man/mat2txt.1 man/txt2mat.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5
 

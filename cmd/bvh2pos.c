@@ -1,0 +1,204 @@
+/* bvh2pos - the joint positions of a BVH motion by forward kinematics, on
+ * the canonical 16-joint body or every joint, as a frames x (3 x joints)
+ * .npy matrix, or its column names. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "bodyframe.h"
+#include "bodyroot.h"
+#include "bvh.h"
+#include "bvhpos.h"
+#include "cli.h"
+#include "io.h"
+#include "npy.h"
+#include "skeleton.h"
+
+/* Full help on stdout for --help (status 0), the hint otherwise. */
+static void usage(int status)
+{
+    if (status != 0) {
+        cli_try_help();
+        exit(status);
+    }
+    printf("Usage: %s [OPTION]... [FILE]\n"
+           "Write the joint positions of the BVH motion FILE (standard input when FILE\n"
+           "is absent or '-'; gzip is read transparently), computed by forward\n"
+           "kinematics, as a .npy matrix: one row per frame, x y z per joint, y up.\n"
+           "\n"
+           "      --joints=SET        canonical (default: hips chest neck head lshoulder\n"
+           "                          lelbow lwrist rshoulder relbow rwrist lhip lknee\n"
+           "                          lankle rhip rknee rankle) or all (every joint in\n"
+           "                          file order)\n"
+           "  -m, --map=FILE          CANONICAL<TAB>JOINT lines that override the\n"
+           "                          built-in rules finding the canonical joints\n"
+           "      --frame=FRAME       body (default: origin at the hips and the floor,\n"
+           "                          heading removed) or world (the file's place)\n"
+           "      --up=AXIS           the file's up axis, y or z (default: detected)\n"
+           "      --scale=SCALE       body (default: divide by the body size, legs plus\n"
+           "                          spine along the bones) or none (the file's units)\n"
+           "      --fps=N             resample to N frames per second, by linear\n"
+           "                          interpolation of positions (default: the file's)\n"
+           "      --channels          print the column names (JOINT.x ...), one per line,\n"
+           "                          instead of the matrix\n"
+           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
+           "  -h, --help              show this help and exit\n"
+           "      --version           show the version and exit\n"
+           "\n"
+           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           cli_program);
+    exit(0);
+}
+
+struct options {
+    struct bvhpos_opts pos;
+    const char *map_path, *out_path, *in_path;
+    int channels;
+};
+
+enum { OPT_JOINTS = 256, OPT_FRAME, OPT_UP, OPT_SCALE, OPT_FPS, OPT_CHANNELS, OPT_VERSION };
+
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_options(int argc, char **argv, struct options *o)
+{
+    static const struct option longopts[] = {
+        {"joints", required_argument, NULL, OPT_JOINTS},
+        {"map", required_argument, NULL, 'm'},
+        {"frame", required_argument, NULL, OPT_FRAME},
+        {"up", required_argument, NULL, OPT_UP},
+        {"scale", required_argument, NULL, OPT_SCALE},
+        {"fps", required_argument, NULL, OPT_FPS},
+        {"channels", no_argument, NULL, OPT_CHANNELS},
+        {"output", required_argument, NULL, 'o'},
+        {"help", no_argument, NULL, 'h'},
+        {"version", no_argument, NULL, OPT_VERSION},
+        {NULL, 0, NULL, 0},
+    };
+    int c;
+    memset(o, 0, sizeof *o);
+    bvhpos_defaults(&o->pos);
+    while ((c = getopt_long(argc, argv, "m:o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case OPT_JOINTS:
+            if (strcmp(optarg, "canonical") && strcmp(optarg, "all"))
+                cli_usage_error("--joints takes canonical or all, not '%s'.", optarg);
+            o->pos.all_joints = strcmp(optarg, "all") == 0;
+            break;
+        case 'm':
+            o->map_path = optarg;
+            break;
+        case OPT_FRAME:
+            if (strcmp(optarg, "body") && strcmp(optarg, "world"))
+                cli_usage_error("--frame takes body or world, not '%s'.", optarg);
+            o->pos.frame = strcmp(optarg, "world") == 0 ? BVHPOS_WORLD : BVHPOS_BODY;
+            break;
+        case OPT_UP:
+            if (strcmp(optarg, "y") && strcmp(optarg, "z"))
+                cli_usage_error("--up takes y or z, not '%s'.", optarg);
+            o->pos.up = optarg[0] == 'z' ? BODY_UP_Z : BODY_UP_Y;
+            break;
+        case OPT_SCALE:
+            if (strcmp(optarg, "body") && strcmp(optarg, "none"))
+                cli_usage_error("--scale takes body or none, not '%s'.", optarg);
+            o->pos.scale_body = strcmp(optarg, "body") == 0;
+            break;
+        case OPT_FPS:
+            o->pos.fps = cli_parse_double("--fps", optarg, 1e-3, 1e6);
+            break;
+        case OPT_CHANNELS:
+            o->channels = 1;
+            break;
+        case 'o':
+            o->out_path = optarg;
+            break;
+        case 'h':
+            usage(0);
+            break;
+        case OPT_VERSION:
+            cli_version();
+        default:
+            usage(EXIT_USAGE);
+        }
+    }
+    o->in_path = cli_single_operand(argc, argv, optind);
+}
+
+/* Read the --map file into map (entries it gives; the rest stay -1). */
+static void read_map(const char *path, const struct bvh *b, skel_map map)
+{
+    struct input in;
+    struct diag d = {0, ""};
+    if (input_open(&in, path, &d) < 0 || skel_map_read(&in, b, map, &d) < 0)
+        cli_fail(cli_input_name(path), &d);
+    input_close(&in);
+}
+
+/* Read the frames, compute the positions (or fail with the mapping's
+ * message), and warn about frame lines after the Frames: count. */
+static void compute(struct input *in, struct bvh *b, const struct options *o, skel_map map,
+                    const char *name, struct matrix *out)
+{
+    struct diag d = {0, ""};
+    struct bvh_column *cols;
+    size_t ncols;
+    struct matrix motion;
+    unsigned missing;
+    if (bvh_all_columns(b, &cols, &ncols, &d) < 0 ||
+        bvh_read_motion(in, b, cols, ncols, 1, 0, &motion, &d) < 0)
+        cli_fail(name, &d);
+    free(cols);
+    if (bvhpos_compute(b, &motion, &o->pos, map, &missing, out, &d) < 0) {
+        char *msg = missing ? skel_missing_message(b, missing) : NULL;
+        if (msg)
+            cli_die(name, 0, "%s", msg);
+        cli_fail(name, &d);
+    }
+    matrix_free(&motion);
+    if (b->extra_lines == 1)
+        cli_warn(name, b->extra_first, "Frames: says %llu but 1 more frame line follows; "
+                 "it is ignored.", b->frames_declared);
+    else if (b->extra_lines > 1)
+        cli_warn(name, b->extra_first, "Frames: says %llu but %llu more frame lines follow "
+                 "(lines %ld-%ld); they are ignored.", b->frames_declared, b->extra_lines,
+                 b->extra_first, b->extra_last);
+}
+
+int main(int argc, char **argv)
+{
+    struct options o;
+    struct input in;
+    struct output out;
+    struct diag d = {0, ""};
+    struct bvh b;
+    skel_map map;
+
+    cli_init(argc, argv);
+    parse_options(argc, argv, &o);
+    const char *name = cli_input_name(o.in_path);
+    bvh_init(&b);
+    skel_map_clear(map);
+    if (input_open(&in, o.in_path, &d) < 0 || bvh_read_header(&in, &b, &d) < 0)
+        cli_fail(name, &d);
+    if (o.map_path)
+        read_map(o.map_path, &b, map);
+    struct matrix m = {0, 0, NULL};
+    char **names = NULL;
+    size_t nnames = 0;
+    if (o.channels ? bvhpos_column_names(&b, &o.pos, &names, &nnames, &d) < 0 : 0)
+        cli_fail(name, &d);
+    if (!o.channels)
+        compute(&in, &b, &o, map, name, &m);
+    input_close(&in);
+    if (output_open(&out, o.out_path, &d) < 0)
+        cli_fail(o.out_path, &d);
+    for (size_t i = 0; i < nnames; i++)
+        fprintf(out.fp, "%s\n", names[i]);
+    if (!o.channels)
+        npy_write(out.fp, &m);
+    if (output_commit(&out, &d) < 0)
+        cli_fail(o.out_path, &d);
+    bvh_free_names(names, nnames);
+    matrix_free(&m);
+    bvh_free(&b);
+    return 0;
+}

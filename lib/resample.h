@@ -1,0 +1,23 @@
+/* resample.h - a take at another frame rate.
+ *
+ * Output row k is the take at time k / fps seconds (input row i is at time
+ * i * frame_time), for every k with that time inside the take (up to the
+ * last input row's time, with 1e-9 of a frame of slack), each value
+ * linearly interpolated between the two input rows around it (the input row
+ * itself when the time falls on it).  Positions interpolate well linearly;
+ * angles would not, which is why bvh2pos resamples after forward
+ * kinematics.
+ */
+#ifndef MOCAPIDX_RESAMPLE_H
+#define MOCAPIDX_RESAMPLE_H
+
+#include "diag.h"
+#include "matrix.h"
+
+/* Resample in (rows at frame_time seconds apart) to fps rows per second
+ * into out (allocated here).  frame_time must be > 0 and fps > 0 (else an
+ * error saying so); no input row gives no output row. */
+int resample_linear(const struct matrix *in, double frame_time, double fps,
+                    struct matrix *out, struct diag *d);
+
+#endif
