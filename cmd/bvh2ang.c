@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "bodyroot.h"
 #include "bvh.h"
 #include "cli.h"
 #include "io.h"
@@ -26,7 +27,8 @@ static void usage(int status)
            "      --channels          print the column names (JOINT.Xrotation ...), one\n"
            "                          per line, instead of the matrix\n"
            "      --radians           angles in radians (default: degrees, as in BVH)\n"
-           "      --no-root-rotation  drop the root joint's rotation channels\n"
+           "      --no-root-rotation  drop the rotation channels of the body root (the\n"
+           "                          first joint whose positions change) and above\n"
            "  -x, --exclude=JOINT     drop JOINT's rotation channels (repeatable)\n"
            "      --stride=N          keep every Nth frame, starting at the first\n"
            "                          (default 1: every frame)\n"
@@ -100,9 +102,10 @@ static int sink_row(void *ctx, const double *row, struct diag *d)
  * parsed.  A failure exits through cli_fail, which removes a -o temporary
  * file; on standard output the rows before the bad line are written and
  * the reader then sees an array shorter than its header says. */
-static void stream_motion(struct input *in, struct bvh *b, const struct bvh_column *cols,
-                          size_t ncols, size_t stride, int strict, int repr, int radians,
-                          struct output *out, const char *name, const char *out_path)
+static void stream_motion(struct input *in, struct bvh *b, const struct matrix *all,
+                          const struct bvh_column *cols, size_t ncols, size_t stride, int strict,
+                          int repr, int radians, struct output *out, const char *name,
+                          const char *out_path)
 {
     struct diag d = {0, ""};
     struct sink s = {0};
@@ -121,7 +124,8 @@ static void stream_motion(struct input *in, struct bvh *b, const struct bvh_colu
         s.fp = out->fp;
         npy_write_header(out->fp, rows, s.conv.out_cols);   /* errors surface in output_commit */
     }
-    int rc = bvh_read_frames(in, b, cols, ncols, stride, strict, sink_row, &s, &d);
+    int rc = all->data ? bvh_replay_rows(all, cols, ncols, stride, sink_row, &s, &d)
+        : bvh_read_frames(in, b, cols, ncols, stride, strict, sink_row, &s, &d);
     if (rc == 0)
         rc = sink_flush(&s);
     if (rc < 0 && s.write_failed) {
@@ -219,7 +223,15 @@ int main(int argc, char **argv)
         cli_fail(name, &d);
     if (bvh_read_header(&in, &b, &d) < 0)
         cli_fail(name, &d);
-    if (bvh_rotation_columns(&b, no_root, exclude, nexclude, &cols, &ncols, &d) < 0)
+    struct matrix all = {0, 0, NULL};   /* the frames, when the body root needs them */
+    if (no_root && bvh_body_root_needs_motion(&b)) {
+        if (bvh_all_columns(&b, &cols, &ncols, &d) < 0 ||
+            bvh_read_motion(&in, &b, cols, ncols, 1, strict, &all, &d) < 0)
+            cli_fail(name, &d);
+        free(cols);
+        if (bvh_body_root_columns(&b, bvh_body_root(&b, &all), exclude, nexclude, &cols, &ncols, &d) < 0)
+            cli_fail(name, &d);
+    } else if (bvh_rotation_columns(&b, no_root, exclude, nexclude, &cols, &ncols, &d) < 0)
         cli_fail(name, &d);
     if (output_open(&out, out_path, &d) < 0)
         cli_fail(out_path, &d);
@@ -232,7 +244,7 @@ int main(int argc, char **argv)
             fprintf(out.fp, "%s\n", names[i]);
         bvh_free_names(names, nnames);
     } else {
-        stream_motion(&in, &b, cols, ncols, (size_t)stride, strict, repr, radians,
+        stream_motion(&in, &b, &all, cols, ncols, (size_t)stride, strict, repr, radians,
                       &out, name, out_path);
         if (b.extra_lines == 1)
             cli_warn(name, b.extra_first, "Frames: says %llu but 1 more frame line follows; "
@@ -246,6 +258,7 @@ int main(int argc, char **argv)
     if (output_commit(&out, &d) < 0)
         cli_fail(out_path, &d);
     free(cols);
+    matrix_free(&all);
     free(exclude);
     bvh_free(&b);
     return 0;

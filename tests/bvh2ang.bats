@@ -679,3 +679,44 @@ print("checked", len(args) // 2)
 EOF
     expect_status 0 "checked $k"
 }
+
+@test "bvh2ang: --no-root-rotation drops the body root (first joint whose positions move) and the static root above it" {
+    # static-root.bvh: a static joint_Root above Hips, every joint with six
+    # channels (Spine's positions are its constant offset), as Bandai's.
+    run as_text --no-root-rotation "$B/static-root.bvh"
+    expect_status 0
+    [ "$output" = "7 8 9
+17 18 19
+27 28 29" ]
+    run bvh2ang --channels --no-root-rotation "$B/static-root.bvh"
+    [ "$output" = "Spine.Zrotation
+Spine.Xrotation
+Spine.Yrotation" ]
+    run as_text --no-root-rotation --stride 2 "$B/static-root.bvh"
+    [ "$output" = "7 8 9
+27 28 29" ]
+    # Without the option nothing is dropped.
+    run as_text "$B/static-root.bvh"
+    [ "$(printf '%s\n' "$output" | sed -n 1p)" = "1 2 3 4 5 6 7 8 9" ]
+    # When only Spine's positions move, Spine is the body root: all go.
+    awk 'NR > 23 { $7 = 5; $8 = 90; $9 = 0; $15 = NR } { print }' "$B/static-root.bvh" > "$BATS_TEST_TMPDIR/spine.bvh"
+    run sh -c "bvh2ang --no-root-rotation '$BATS_TEST_TMPDIR/spine.bvh' | head -c 128"
+    [[ "$output" == *"'shape': (3, 0)"* ]]
+    # When no position changes, the body root is the ROOT: only its own go.
+    awk 'NR > 23 { $7 = 5; $8 = 90; $9 = 0 } { print }' "$B/static-root.bvh" > "$BATS_TEST_TMPDIR/still.bvh"
+    run as_text --no-root-rotation "$BATS_TEST_TMPDIR/still.bvh"
+    [ "$(printf '%s\n' "$output" | sed -n 1p)" = "4 5 6 7 8 9" ]
+}
+
+@test "bvh2ang: --no-root-rotation reading the whole take still reports a bad frame line and extra lines" {
+    { head -n 24 "$B/static-root.bvh"; echo "0 0 0 1 2 3"; } > "$BATS_TEST_TMPDIR/bad.bvh"
+    run bvh2ang --no-root-rotation -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/bad.bvh"
+    expect_error 1 "bad.bvh:25: Frame 2 has 6 numbers, expected 18."
+    [ ! -e "$BATS_TEST_TMPDIR/out.npy" ]
+    { cat "$B/static-root.bvh"; tail -n 1 "$B/static-root.bvh"; } > "$BATS_TEST_TMPDIR/extra.bvh"
+    run --separate-stderr bvh2ang --no-root-rotation "$BATS_TEST_TMPDIR/extra.bvh"
+    expect_status 0
+    [[ "$stderr" == *"warning: Frames: says 3 but 1 more frame line follows"* ]]
+    run bvh2ang --no-root-rotation --strict "$BATS_TEST_TMPDIR/extra.bvh"
+    expect_status 1
+}
