@@ -53,7 +53,7 @@ dist_man_MANS = \
 # C drivers that exercise library functions directly; the bats files run them.
 check_PROGRAMS = \
 	tests/unit/test_npy tests/unit/test_bvh tests/unit/test_som \
-	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc \
+	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc tests/unit/test_fk \
 	tests/fuzz/replay_npy tests/fuzz/replay_index tests/fuzz/replay_bvh
 tests_unit_test_npy_SOURCES = tests/unit/test_npy.c
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
@@ -62,6 +62,7 @@ tests_unit_test_pca_SOURCES = tests/unit/test_pca.c
 tests_unit_test_index_SOURCES = tests/unit/test_index.c
 tests_unit_test_query_SOURCES = tests/unit/test_query.c
 tests_unit_test_crc_SOURCES = tests/unit/test_crc.c
+tests_unit_test_fk_SOURCES = tests/unit/test_fk.c
 # The fuzz harnesses, driven by a plain main over files: every input a
 # fuzzer found is replayed by tests/fuzz.bats (under ASan in CI).
 tests_fuzz_replay_npy_SOURCES = tests/fuzz/fuzz_npy.c tests/fuzz/replay.c
@@ -90,12 +91,12 @@ AM_TESTS_ENVIRONMENT = \
 TESTS = \
 	tests/npy.bats tests/cli.bats \
 	tests/mat2txt.bats tests/txt2mat.bats \
-	tests/bvh2ang.bats \
+	tests/bvh2ang.bats tests/bvh2pos.bats \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
 
-EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
+EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py \
 	tests/fuzz/regress tests/faults/failread.c \
 	README.md .ci/run
 
@@ -205,7 +206,7 @@ clean-fuzz:
 # fails the test that ran it; the logs are kept in valgrind-logs/.
 # MOCAPIDX_VALGRIND=1 lets the slowest tests (whole CMU set) skip.
 VALGRIND_TESTS = tests/npy.bats tests/cli.bats tests/mat2txt.bats tests/txt2mat.bats \
-	tests/bvh2ang.bats tests/somtrain.bats tests/pcavec.bats \
+	tests/bvh2ang.bats tests/bvh2pos.bats tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats
 check-valgrind: all
 	@command -v valgrind >/dev/null || { echo "check-valgrind needs valgrind (Debian package valgrind)" >&2; exit 1; }

@@ -251,8 +251,8 @@ int skel_map_rules(const struct bvh *b, skel_map map, unsigned *missing, struct 
     fill(map, CANON_CHEST, common_ancestor(b, common_ancestor(b, map[CANON_LSHOULDER],
                                                              map[CANON_RSHOULDER]),
                                            map[CANON_NECK]));
-    fill(map, CANON_HIPS, common_ancestor(b, common_ancestor(b, map[CANON_LHIP], map[CANON_RHIP]),
-                                          map[CANON_CHEST]));
+    long legs = common_ancestor(b, map[CANON_LHIP], map[CANON_RHIP]);
+    fill(map, CANON_HIPS, map[CANON_CHEST] < 0 ? legs : common_ancestor(b, legs, map[CANON_CHEST]));
     unsigned miss = 0;
     for (int c = 0; c < CANON_JOINTS; c++)
         if (map[c] < 0)

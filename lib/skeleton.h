@@ -20,7 +20,8 @@
  *     skips links of zero length (a joint at its parent's place) and joints
  *     named with "twist" or "roll" (mid-bone helper joints);
  *   - chest is the nearest common ancestor of the two shoulders and the
- *     neck, hips that of the two hip joints and the chest.
+ *     neck, hips that of the two hip joints and the chest (of the two hip
+ *     joints alone when there is no chest).
  * So CMU's LeftShoulder (a clavicle, the parent of LeftArm) is never the
  * shoulder, while mocapbank's LeftShoulder (the parent of LeftElbow) is.
  * A --map file (skel_map_read) fixes any joints first; the rules derive the
