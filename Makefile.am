@@ -22,13 +22,20 @@ lib_libmocapidx_a_SOURCES = \
 	lib/crc32.c lib/crc32.h \
 	lib/index.c lib/index.h \
 	lib/query.c lib/query.h \
-	lib/eval.c lib/eval.h
+	lib/eval.c lib/eval.h \
+	lib/fk.c lib/fk.h \
+	lib/skeleton.c lib/skeleton.h \
+	lib/bodyroot.c lib/bodyroot.h \
+	lib/bodyframe.c lib/bodyframe.h \
+	lib/resample.c lib/resample.h \
+	lib/bvhpos.c lib/bvhpos.h
 
 LDADD = lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
+bin_PROGRAMS = bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
 bvh2ang_SOURCES = cmd/bvh2ang.c
+bvh2pos_SOURCES = cmd/bvh2pos.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
 idxbuild_SOURCES = cmd/idxbuild.c
@@ -38,7 +45,7 @@ mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
 
 dist_man_MANS = \
-	man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
+	man/bvh2ang.1 man/bvh2pos.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
 	man/idxquery.1 man/idxeval.1 man/mat2txt.1 man/txt2mat.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5
 
@@ -46,7 +53,7 @@ dist_man_MANS = \
 # C drivers that exercise library functions directly; the bats files run them.
 check_PROGRAMS = \
 	tests/unit/test_npy tests/unit/test_bvh tests/unit/test_som \
-	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc \
+	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc tests/unit/test_fk \
 	tests/fuzz/replay_npy tests/fuzz/replay_index tests/fuzz/replay_bvh
 tests_unit_test_npy_SOURCES = tests/unit/test_npy.c
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
@@ -55,6 +62,7 @@ tests_unit_test_pca_SOURCES = tests/unit/test_pca.c
 tests_unit_test_index_SOURCES = tests/unit/test_index.c
 tests_unit_test_query_SOURCES = tests/unit/test_query.c
 tests_unit_test_crc_SOURCES = tests/unit/test_crc.c
+tests_unit_test_fk_SOURCES = tests/unit/test_fk.c
 # The fuzz harnesses, driven by a plain main over files: every input a
 # fuzzer found is replayed by tests/fuzz.bats (under ASan in CI).
 tests_fuzz_replay_npy_SOURCES = tests/fuzz/fuzz_npy.c tests/fuzz/replay.c
@@ -83,13 +91,13 @@ AM_TESTS_ENVIRONMENT = \
 TESTS = \
 	tests/npy.bats tests/cli.bats \
 	tests/mat2txt.bats tests/txt2mat.bats \
-	tests/bvh2ang.bats \
+	tests/bvh2ang.bats tests/bvh2pos.bats \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
 	tests/anim2bvh.bats
 
-EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
+EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py \
 	tests/fuzz/regress tests/faults/failread.c \
 	README.md .ci/run
 
@@ -220,7 +228,7 @@ clean-fuzz:
 # fails the test that ran it; the logs are kept in valgrind-logs/.
 # MOCAPIDX_VALGRIND=1 lets the slowest tests (whole CMU set) skip.
 VALGRIND_TESTS = tests/npy.bats tests/cli.bats tests/mat2txt.bats tests/txt2mat.bats \
-	tests/bvh2ang.bats tests/somtrain.bats tests/pcavec.bats \
+	tests/bvh2ang.bats tests/bvh2pos.bats tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/anim2bvh.bats
 check-valgrind: all
