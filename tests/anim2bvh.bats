@@ -97,6 +97,16 @@ assert a.shape == b.shape, (a.shape, b.shape)
 size = np.ptp(a.reshape(-1, 3), axis=0).max()
 d = np.abs(a - b).max()
 assert d <= float(sys.argv[3]) * size, (d, size)' "$t/a.npy" "$t/b.npy" "$TOL"
+    # Every joint, in the file's coordinates, for the hand-made fixture too.
+    cp "$B/small.bvh" "$t/s.bvh"
+    assimp export "$t/s.bvh" "$t/s.glb" > /dev/null 2>&1
+    anim2bvh "$t/s.glb" | bvh2pos --joints all --frame world --scale none -o "$t/sb.npy"
+    bvh2pos --joints all --frame world --scale none -o "$t/sa.npy" "$t/s.bvh"
+    "$PYTHON" -c '
+import sys, numpy as np
+a, b = np.load(sys.argv[1]), np.load(sys.argv[2])
+assert a.shape == b.shape == (3, 9), (a.shape, b.shape)
+assert np.abs(a - b).max() <= 1e-5 * 139, np.abs(a - b).max()' "$t/sa.npy" "$t/sb.npy"
 }
 
 @test "anim2bvh: a .gltf with an external buffer reads from its path" {
@@ -219,7 +229,7 @@ for k in range(len(acc(s["input"]))):
         run bash -c "bvh2ang '$BATS_TEST_TMPDIR/$f.bvh' | mat2txt | wc -l"
         [ "$output" -eq "$frames" ] || { echo "$f: $output rows, $frames frames"; return 1; }
         if command -v bvh2pos >/dev/null 2>&1; then
-            bvh2pos --joints all -o "$BATS_TEST_TMPDIR/$f.npy" "$BATS_TEST_TMPDIR/$f.bvh"
+            bvh2pos --joints all --frame world --scale none -o "$BATS_TEST_TMPDIR/$f.npy" "$BATS_TEST_TMPDIR/$f.bvh"
         fi
     done
 }
