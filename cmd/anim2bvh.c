@@ -105,7 +105,7 @@ static int list(FILE *fp, const struct anim_file *f, double fps, struct diag *d)
         if (anim_describe(f, i, fps, &in, d) < 0)
             return (int)i;
         fprintf(fp, "%zu\t%.6g\t%zu\t%.6g\t%s\t", i, in.seconds, in.frames, in.fps,
-                in.on_grid ? "keys" : "resampled");
+                in.on_grid > 0 ? "keys" : in.on_grid == 0 ? "resampled" : "none");
         put_name(fp, in.name);
         putc('\n', fp);
     }

@@ -86,12 +86,13 @@ int anim_timing(const struct aiAnimation *an, double fps, double *t0, double *dt
                 double x = (v[i] - v[0]) / g;
                 *on_grid = fabs(x - nearbyint(x)) <= 0.01;
             }
-            if (*on_grid) {
+            if (*on_grid && k + 1 <= (double)ANIM_MAX_FRAMES) {
                 free(v);
                 *dt = g;
                 *frames = (size_t)k + 1;
                 return 0;
             }
+            *on_grid = 0;
         }
         rate = ANIM_DEFAULT_FPS;
     }
@@ -227,6 +228,10 @@ int anim_describe(const struct anim_file *f, size_t i, double fps,
     info->name = an->mName.data;
     info->seconds = an->mDuration * anim_tick(an);
     info->channels = an->mNumChannels;
+    if (an->mNumChannels == 0) {        /* mesh or morph channels only */
+        info->frames = 0, info->fps = 0, info->on_grid = -1;
+        return 0;
+    }
     if (anim_timing(an, fps, &t0, &dt, &info->frames, &info->on_grid, d) < 0)
         return -1;
     info->fps = 1 / dt;

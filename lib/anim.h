@@ -53,7 +53,8 @@ struct anim_info {
     size_t channels;                    /* node channels */
     size_t frames;                      /* frames anim2bvh writes by default */
     double fps;                         /* their rate */
-    int on_grid;                        /* 1: keys kept exactly, 0: resampled */
+    int on_grid;                        /* 1: keys kept exactly, 0: resampled,
+                                           -1: no node channels (frames 0) */
 };
 
 struct anim_joint {

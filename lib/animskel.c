@@ -289,8 +289,8 @@ int anim_convert(const struct anim_file *f, size_t index, double fps,
     b->anim = an;
     b->tick = anim_tick(an);
     if (an->mNumChannels == 0)
-        return diag_set(d, 0, "Animation %zu moves no node (it has %u mesh and %u morph "
-                        "channels only), so there is no skeleton to write.", index,
+        return diag_set(d, 0, "Animation %zu moves no node (it has only %u mesh and %u "
+                        "morph target channels), so there is no skeleton to write.", index,
                         an->mNumMeshChannels, an->mNumMorphMeshChannels);
     if (anim_timing(an, fps, &b->t0, &b->dt, &b->frames, &b->on_grid, d) < 0)
         return -1;

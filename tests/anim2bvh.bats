@@ -35,7 +35,7 @@ need_formats() {
 setup_file() {
     local py k
     py=$(command -v python3) || return 0
-    for k in nonuniform names static twoanims; do "$py" "$GEN" "$k" "$BATS_FILE_TMPDIR/$k.gltf"; done
+    for k in nonuniform names static twoanims morph; do "$py" "$GEN" "$k" "$BATS_FILE_TMPDIR/$k.gltf"; done
 }
 gen() {
     [ -f "$GLTF/$1.gltf" ] || skip "python3 not available"
@@ -321,6 +321,13 @@ bad_input() {
     bad_input "static.gltf: The file holds no animation" "$GLTF/static.gltf"
     run --separate-stderr anim2bvh --list "$GLTF/static.gltf"
     [ "$status" -eq 0 ] && [ -z "$output" ] && [ -z "$stderr" ]
+}
+
+@test "anim2bvh: an animation that moves no node (a morph target's weight): one-line error, exit 1" {
+    gen morph
+    run anim2bvh --list "$GLTF/morph.gltf"
+    [ "$output" = "$(printf '0\t1\t0\t0\tnone\tmorph')" ]
+    bad_input "Animation 0 moves no node (it has only 0 mesh and 1 morph target channels)" "$GLTF/morph.gltf"
 }
 
 @test "anim2bvh: an animation index out of range or a name no animation has: one-line errors, exit 1" {

@@ -12,6 +12,8 @@ KIND is one of
               "hand<TAB>\u00e9t\u00e9"; the first and the last turn about Z
   static      two nodes and no animation
   twoanims    the nonuniform chain with two animations, "walk" and "1"
+  morph       a triangle with one morph target whose weight is animated:
+              an animation that moves no node
 
 Everything is in one .gltf with its buffer embedded as a data: URI.
 """
@@ -40,6 +42,9 @@ class Builder:
                'count': len(values), 'type': kind}
         if kind == 'SCALAR':
             acc['min'], acc['max'] = [min(values)], [max(values)]
+        elif kind == 'VEC3':
+            acc['min'] = [min(v[i] for v in values) for i in range(3)]
+            acc['max'] = [max(v[i] for v in values) for i in range(3)]
         self.accessors.append(acc)
         return len(self.accessors) - 1
 
@@ -97,6 +102,14 @@ def main(kind, out):
                  {'name': 'hand\t\u00e9t\u00e9', 'translation': [0, 1, 0]}]
         doc = b.gltf(nodes, [0], [animation(b, 'names', [
             (k, 'rotation', [0, 1], [zquat(10 * k), zquat(10 * k + 5)], 'VEC4') for k in (0, 3)])])
+    elif kind == 'morph':
+        pos = b.floats([[0, 0, 0], [1, 0, 0], [0, 1, 0]], 'VEC3')
+        target = b.floats([[0, 0, 1], [0, 0, 1], [0, 0, 1]], 'VEC3')
+        doc = b.gltf([{'name': 'tri', 'mesh': 0}], [0], [animation(b, 'morph', [
+            (0, 'weights', [0, 1], [0.0, 1.0], 'SCALAR')])])
+        doc['meshes'] = [{'primitives': [{'attributes': {'POSITION': pos},
+                                          'targets': [{'POSITION': target}]}],
+                          'weights': [0]}]
     elif kind == 'static':
         doc = b.gltf([{'name': 'a', 'children': [1]}, {'name': 'b', 'translation': [0, 1, 0]}],
                      [0], [])
