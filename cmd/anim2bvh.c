@@ -123,14 +123,28 @@ static void warn(const char *name, unsigned w)
         cli_warn(name, 0, "A scale changes during the animation; BVH offsets keep the first frame's.");
 }
 
+/* Convert the chosen animation of f to BVH text on out (exit 1 on failure). */
+static void convert(const struct options *o, const char *name, const struct anim_file *f,
+                    struct output *out)
+{
+    struct anim_bvh b;
+    struct diag d = {0, ""};
+    size_t index;
+    if (anim_select(f, o->animation, &index, &d) < 0 || anim_convert(f, index, o->fps, &b, &d) < 0)
+        cli_fail(name, &d);
+    warn(name, b.warnings);
+    if (anim_write_bvh(out->fp, &b, &d) < 0)
+        cli_fail(o->output, &d);
+    anim_bvh_free(&b);
+}
+
+/* anim2bvh: parse, import, list or convert, commit the output. */
 int main(int argc, char **argv)
 {
     struct options o;
     struct anim_file f;
-    struct anim_bvh b;
     struct output out;
     struct diag d = {0, ""};
-    size_t index;
 
     cli_init(argc, argv);
     parse(argc, argv, &o);
@@ -139,18 +153,9 @@ int main(int argc, char **argv)
         cli_fail(name, &d);
     if (output_open(&out, o.output, &d) < 0)
         cli_fail(o.output, &d);
-    if (o.list) {
-        int bad = list(out.fp, &f, o.fps, &d);
-        if (bad >= 0)
-            cli_die(name, 0, "Animation %d: %s", bad, d.msg);
-    } else {
-        if (anim_select(&f, o.animation, &index, &d) < 0 || anim_convert(&f, index, o.fps, &b, &d) < 0)
-            cli_fail(name, &d);
-        warn(name, b.warnings);
-        if (anim_write_bvh(out.fp, &b, &d) < 0)
-            cli_fail(o.output, &d);
-        anim_bvh_free(&b);
-    }
+    int bad = o.list ? list(out.fp, &f, o.fps, &d) : (convert(&o, name, &f, &out), -1);
+    if (bad >= 0)
+        cli_die(name, 0, "Animation %d: %s", bad, d.msg);
     anim_close(&f);
     if (output_commit(&out, &d) < 0)
         cli_fail(o.output, &d);
