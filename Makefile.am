@@ -23,7 +23,13 @@ lib_libmocapidx_a_SOURCES = \
 	lib/crc32.c lib/crc32.h \
 	lib/index.c lib/index.h \
 	lib/query.c lib/query.h \
-	lib/eval.c lib/eval.h
+	lib/eval.c lib/eval.h \
+	lib/fk.c lib/fk.h \
+	lib/skeleton.c lib/skeleton.h \
+	lib/bodyroot.c lib/bodyroot.h \
+	lib/bodyframe.c lib/bodyframe.h \
+	lib/resample.c lib/resample.h \
+	lib/bvhpos.c lib/bvhpos.h
 
 # ---------------------------------------------------------------- program support
 # What only programs need (they print and exit): see HACKING.md.
@@ -33,8 +39,9 @@ prog_libprog_a_SOURCES = prog/cli.c prog/cli.h prog/cli_io.c
 LDADD = prog/libprog.a lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
+bin_PROGRAMS = bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
 bvh2ang_SOURCES = cmd/bvh2ang.c
+bvh2pos_SOURCES = cmd/bvh2pos.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
 idxbuild_SOURCES = cmd/idxbuild.c
@@ -49,7 +56,7 @@ txt2mat_SOURCES = cmd/txt2mat.c
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
 	man/mocapidx-npy.5 man/mocapidx.7
 man_MANS = $(GEN_MANS)
-dist_man_MANS = man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
+dist_man_MANS = man/bvh2pos.1 man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
 $(GEN_MANS): %: %.in Makefile
 	@mkdir -p man
 	$(AM_V_GEN)sed -e 's|@MAN_DATE[@]|$(MAN_DATE)|g' \
@@ -61,7 +68,7 @@ EXTRA_DIST = $(GEN_MANS:=.in)
 # C drivers that exercise library functions directly; the bats files run them.
 check_PROGRAMS = \
 	tests/unit/test_npy tests/unit/test_bvh tests/unit/test_som \
-	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc \
+	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc tests/unit/test_fk \
 	tests/fuzz/replay_npy tests/fuzz/replay_index tests/fuzz/replay_bvh
 tests_unit_test_npy_SOURCES = tests/unit/test_npy.c
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
@@ -70,6 +77,7 @@ tests_unit_test_pca_SOURCES = tests/unit/test_pca.c
 tests_unit_test_index_SOURCES = tests/unit/test_index.c
 tests_unit_test_query_SOURCES = tests/unit/test_query.c
 tests_unit_test_crc_SOURCES = tests/unit/test_crc.c
+tests_unit_test_fk_SOURCES = tests/unit/test_fk.c
 # The fuzz harnesses, driven by a plain main over files: every input a
 # fuzzer found is replayed by tests/fuzz.bats (under ASan in CI).
 tests_fuzz_replay_npy_SOURCES = tests/fuzz/fuzz_npy.c tests/fuzz/replay.c
@@ -98,14 +106,36 @@ AM_TESTS_ENVIRONMENT = \
 TESTS = \
 	tests/npy.bats tests/cli.bats \
 	tests/mat2txt.bats tests/txt2mat.bats \
-	tests/bvh2ang.bats \
+	tests/bvh2ang.bats tests/bvh2pos.bats \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
-	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
+	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
+	tests/anim2bvh.bats
 
-EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench \
+EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
 	README.md .ci/run
+
+# ---------------------------------------------------------------- anim2bvh
+# anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when
+# configure found assimp (pkg-config); its library code is compiled into
+# the program alone, so lib/libmocapidx.a never needs assimp.  Its tests
+# skip when it was not built.
+ANIM2BVH_SOURCES = cmd/anim2bvh.c lib/anim.c lib/anim.h lib/animint.h \
+	lib/animskel.c lib/animout.c lib/quat.c lib/quat.h
+if HAVE_ASSIMP
+bin_PROGRAMS += anim2bvh
+anim2bvh_SOURCES = $(ANIM2BVH_SOURCES)
+anim2bvh_CPPFLAGS = $(AM_CPPFLAGS) $(ASSIMP_CFLAGS)
+anim2bvh_LDADD = $(LDADD) $(ASSIMP_LIBS)
+man_MANS += man/anim2bvh.1
+endif
+# Suppressions for libassimp's own reports under make check-valgrind (the
+# file says which; LeakSanitizer's are in tests/valgrind/assimp.lsan, which
+# tests/anim2bvh.bats sets).
+VALGRIND_SUPPRESSIONS = --suppressions='$(abs_top_srcdir)/tests/valgrind/assimp.supp'
+EXTRA_DIST += $(ANIM2BVH_SOURCES) man/anim2bvh.1 tests/valgrind/assimp.supp \
+	tests/valgrind/assimp.lsan tests/bvhfk.py tests/gltfgen.py
 
 # ---------------------------------------------------------------- bench
 # Benchmarks, not tests: they print figures and never fail on a time.

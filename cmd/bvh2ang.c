@@ -4,6 +4,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include "bodyroot.h"
 #include "bvh.h"
 #include "cli.h"
 #include "io.h"
@@ -33,7 +34,8 @@ static void usage(int status)
            "      --channels          print the column names (JOINT.Xrotation ...), one\n"
            "                          per line, instead of the matrix\n"
            "      --radians           angles in radians (default: degrees, as in BVH)\n"
-           "      --no-root-rotation  drop the root joint's rotation channels\n"
+           "      --no-root-rotation  drop the rotation channels of the body root (the\n"
+           "                          first joint whose positions change) and above\n"
            "  -x, --exclude=JOINT     drop JOINT's rotation channels (repeatable)\n"
            "      --stride=N          keep every Nth frame, starting at the first\n"
            "                          (default 1: every frame)\n"
@@ -127,9 +129,9 @@ static int sink_row(void *ctx, const double *row, struct diag *d)
  * parsed.  A failure exits through cli_fail, which removes a -o temporary
  * file; on standard output the rows before the bad line are written and
  * the reader then sees an array shorter than its header says. */
-static void stream_motion(struct input *in, struct bvh *b, const struct bvh_column *cols,
-                          size_t ncols, const struct options *o, struct output *out,
-                          const char *name)
+static void stream_motion(struct input *in, struct bvh *b, const struct matrix *all,
+                          const struct bvh_column *cols, size_t ncols,
+                          const struct options *o, struct output *out, const char *name)
 {
     struct diag d = {0, ""};
     struct sink s;
@@ -141,7 +143,8 @@ static void stream_motion(struct input *in, struct bvh *b, const struct bvh_colu
     int fits = rows <= SIZE_MAX && matrix_check_shape((size_t)rows, s.conv.out_cols, NULL) == 0;
     if (npy_writer_open(&s.w, fits ? out->fp : NULL, rows, s.conv.out_cols, SINK_BYTES, &d) < 0)
         cli_fail(name, &d);
-    int rc = bvh_read_frames(in, b, cols, ncols, o->stride, o->strict, sink_row, &s, &d);
+    int rc = all->data ? bvh_replay_rows(all, cols, ncols, o->stride, sink_row, &s, &d)
+        : bvh_read_frames(in, b, cols, ncols, o->stride, o->strict, sink_row, &s, &d);
     if (rc == 0)
         rc = npy_writer_flush(&s.w);
     if (rc < 0 && s.w.failed) {
@@ -202,19 +205,30 @@ int main(int argc, char **argv)
     const char *name = cli_input_name(o.in_path);
     bvh_init(&b);
     cli_input_open(&in, o.in_path);
-    if (bvh_read_header(&in, &b, &d) < 0 ||
-        bvh_rotation_columns(&b, o.no_root, o.exclude, o.nexclude, &cols, &ncols, &d) < 0)
+    if (bvh_read_header(&in, &b, &d) < 0)
+        cli_fail(name, &d);
+    struct matrix all = {0, 0, NULL};   /* the frames, when the body root needs them */
+    if (o.no_root && bvh_body_root_needs_motion(&b)) {
+        if (bvh_all_columns(&b, &cols, &ncols, &d) < 0 ||
+            bvh_read_motion(&in, &b, cols, ncols, 1, o.strict, &all, &d) < 0)
+            cli_fail(name, &d);
+        free(cols);
+        if (bvh_body_root_columns(&b, bvh_body_root(&b, &all), o.exclude, o.nexclude,
+                                  &cols, &ncols, &d) < 0)
+            cli_fail(name, &d);
+    } else if (bvh_rotation_columns(&b, o.no_root, o.exclude, o.nexclude, &cols, &ncols, &d) < 0)
         cli_fail(name, &d);
     cli_output_open(&out, o.out_path);
     if (o.channels) {
         print_names(&b, cols, ncols, o.repr, out.fp, name);
     } else {
-        stream_motion(&in, &b, cols, ncols, &o, &out, name);
+        stream_motion(&in, &b, &all, cols, ncols, &o, &out, name);
         warn_extra(&b, name);
     }
     input_close(&in);
     cli_output_commit(&out, o.out_path);
     free(cols);
+    matrix_free(&all);
     free(o.exclude);
     bvh_free(&b);
     return 0;

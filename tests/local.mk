@@ -54,7 +54,7 @@ check-valgrind: all
 	rm -rf valgrind-bin valgrind-logs && mkdir -p valgrind-bin valgrind-logs
 	@for p in $(bin_PROGRAMS); do \
 	  { echo '#!/bin/sh'; \
-	    echo "exec valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect --log-file='$(abs_top_builddir)/valgrind-logs/$$p.%p.log' '$(abs_top_builddir)/$$p' \"\$$@\""; \
+	    echo "exec valgrind -q $(VALGRIND_SUPPRESSIONS) --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect --log-file='$(abs_top_builddir)/valgrind-logs/$$p.%p.log' '$(abs_top_builddir)/$$p' \"\$$@\""; \
 	  } > valgrind-bin/$$p; chmod +x valgrind-bin/$$p; done
 	$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(VALGRIND_TESTS)' \
 	  VALGRIND_PATH='$(abs_top_builddir)/valgrind-bin:' MOCAPIDX_VALGRIND=1
