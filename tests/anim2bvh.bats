@@ -388,6 +388,6 @@ bad_input() {
     expect_status 0 "== query again (run)"
     [ -s "$t/out/bvh/09_03.bvh" ] && [ -s "$t/out/vec/09_03.vec" ] && [ -s "$t/out/query/again.vec" ]
     # The index holds the three motions; the .glb query finds its own motion first.
-    [ "$(grep -c $'^1\t' <<< "$output")" -eq 3 ]
-    grep -q $'^1\t1\t09_03\trun\t' <<< "$output"
+    [ "$(grep -c $'^again\t' <<< "$output")" -eq 3 ]
+    grep -q $'^again\t1\t09_03\trun\t' <<< "$output"
 }
