@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include "bodyframe.h"
-#include "bodyroot.h"
 #include "bvh.h"
 #include "bvhpos.h"
 #include "cli.h"
@@ -139,21 +138,13 @@ static void compute(struct input *in, struct bvh *b, const struct options *o, sk
                     const char *name, struct matrix *out)
 {
     struct diag d = {0, ""};
-    struct bvh_column *cols;
-    size_t ncols;
-    struct matrix motion;
     unsigned missing;
-    if (bvh_all_columns(b, &cols, &ncols, &d) < 0 ||
-        bvh_read_motion(in, b, cols, ncols, 1, 0, &motion, &d) < 0)
-        cli_fail(name, &d);
-    free(cols);
-    if (bvhpos_compute(b, &motion, &o->pos, map, &missing, out, &d) < 0) {
+    if (bvhpos_read(in, b, &o->pos, map, &missing, out, &d) < 0) {
         char *msg = missing ? skel_missing_message(b, missing) : NULL;
         if (msg)
             cli_die(name, 0, "%s", msg);
         cli_fail(name, &d);
     }
-    matrix_free(&motion);
     if (b->extra_lines == 1)
         cli_warn(name, b->extra_first, "Frames: says %llu but 1 more frame line follows; "
                  "it is ignored.", b->frames_declared);

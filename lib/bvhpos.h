@@ -15,6 +15,7 @@
 #include <stddef.h>
 #include "bvh.h"
 #include "diag.h"
+#include "io.h"
 #include "matrix.h"
 #include "skeleton.h"
 
@@ -47,6 +48,15 @@ int bvhpos_needs_map(const struct bvhpos_opts *o);
 int bvhpos_compute(const struct bvh *b, const struct matrix *motion,
                    const struct bvhpos_opts *o, skel_map map, unsigned *missing,
                    struct matrix *out, struct diag *d);
+
+/* The same as bvhpos_compute, reading the frame lines from in after
+ * bvh_read_header() and computing each as it arrives (the frames are never
+ * stored whole: memory is the output's).  A malformed frame line is an
+ * error with its line number, as from bvh_read_frames; frame lines after
+ * the Frames: count are counted in b->extra_lines.  The mapping is checked
+ * before any frame is read. */
+int bvhpos_read(struct input *in, struct bvh *b, const struct bvhpos_opts *o,
+                skel_map map, unsigned *missing, struct matrix *out, struct diag *d);
 
 /* The output column names, "JOINT.x", "JOINT.y", "JOINT.z" per output joint
  * (canonical names, or the skeleton's joint names in file order with
