@@ -22,12 +22,16 @@ lib_libmocapidx_a_SOURCES = \
 	lib/crc32.c lib/crc32.h \
 	lib/index.c lib/index.h \
 	lib/query.c lib/query.h \
-	lib/eval.c lib/eval.h
+	lib/eval.c lib/eval.h \
+	lib/stickfig.c lib/stickfig.h \
+	lib/svg.c lib/svg.h \
+	lib/sheet.c lib/sheet.h
 
 LDADD = lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
+bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat \
+	pos2svg idxsheet
 bvh2ang_SOURCES = cmd/bvh2ang.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
@@ -36,10 +40,13 @@ idxquery_SOURCES = cmd/idxquery.c
 idxeval_SOURCES = cmd/idxeval.c
 mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
+pos2svg_SOURCES = cmd/pos2svg.c
+idxsheet_SOURCES = cmd/idxsheet.c
 
 dist_man_MANS = \
 	man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
 	man/idxquery.1 man/idxeval.1 man/mat2txt.1 man/txt2mat.1 \
+	man/pos2svg.1 man/idxsheet.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5
 
 # ---------------------------------------------------------------- tests
@@ -86,6 +93,7 @@ TESTS = \
 	tests/bvh2ang.bats \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
+	tests/pos2svg.bats tests/idxsheet.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
 
 EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
@@ -199,7 +207,8 @@ clean-fuzz:
 # MOCAPIDX_VALGRIND=1 lets the slowest tests (whole CMU set) skip.
 VALGRIND_TESTS = tests/npy.bats tests/cli.bats tests/mat2txt.bats tests/txt2mat.bats \
 	tests/bvh2ang.bats tests/somtrain.bats tests/pcavec.bats \
-	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats
+	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
+	tests/pos2svg.bats tests/idxsheet.bats
 check-valgrind: all
 	@command -v valgrind >/dev/null || { echo "check-valgrind needs valgrind (Debian package valgrind)" >&2; exit 1; }
 	rm -rf valgrind-bin valgrind-logs && mkdir -p valgrind-bin valgrind-logs

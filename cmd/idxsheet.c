@@ -1,0 +1,195 @@
+/* idxsheet - the contact sheet of query results: idxquery's TSV in, one
+ * self-contained HTML page with stick-figure strips of the query and its
+ * matches out.  The page is lib/sheet.c; the joint positions of a motion
+ * come from bvh2pos's library (lib/bvhpos.c). */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "bodyroot.h"
+#include "bvh.h"
+#include "bvhpos.h"
+#include "cli.h"
+#include "io.h"
+#include "sheet.h"
+#include "skeleton.h"
+#include "stickfig.h"
+
+#define MAX_DIRS 64
+
+struct options {
+    const char *dirs[MAX_DIRS];
+    size_t ndirs;
+    const char *list_path, *in_path, *out_path;
+    struct svg_opts svg;
+};
+
+/* Full help on stdout for --help (status 0), the hint otherwise. */
+static void usage(int status)
+{
+    if (status != 0) {
+        cli_try_help();
+        exit(status);
+    }
+    printf("Usage: %s [OPTION]... -d DIR [FILE]\n"
+           "Write the contact sheet of idxquery's output FILE (TSV, with or without -H;\n"
+           "standard input when FILE is absent or '-'): one self-contained HTML page with,\n"
+           "for each query, the query's stick-figure strip, then a row per match with its\n"
+           "rank, name, label, similarity, strip and a figure that plays the motion.\n"
+           "Motion NAME is the file NAME.bvh or NAME.bvh.gz in a directory given by -d.\n"
+           "\n"
+           "  -d, --dir=DIR           look for motion files in DIR (repeatable, searched\n"
+           "                          in order; at most %d)\n"
+           "  -l, --list=FILE         motion files listed in FILE, one path a line (a\n"
+           "                          motion's name is its file name without .bvh or\n"
+           "                          .bvh.gz); looked up before the directories\n"
+           "  -n, --poses=N           poses per strip (default 8)\n"
+           "  -v, --view=VIEW         side (the default), front or top\n"
+           "  -s, --size=WxH          pixels of one figure (default 90x150)\n"
+           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
+           "  -h, --help              show this help and exit\n"
+           "      --version           show the version and exit\n"
+           "\n"
+           "A match whose file is missing or cannot be drawn is a row with a note.\n"
+           "See idxsheet(1).\n"
+           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           cli_program, MAX_DIRS);
+    exit(0);
+}
+
+/* Parse --size's WxH, each 16..8192 pixels. */
+static void parse_size(const char *arg, struct svg_opts *o)
+{
+    const char *x = strchr(arg, 'x');
+    char w[32];
+    if (!x || (size_t)(x - arg) >= sizeof w)
+        cli_usage_error("--size takes WIDTHxHEIGHT in pixels, such as 90x150, not '%s'.", arg);
+    memcpy(w, arg, (size_t)(x - arg));
+    w[x - arg] = '\0';
+    o->cell_w = (double)cli_parse_long("--size's width", w, 16, 8192);
+    o->cell_h = (double)cli_parse_long("--size's height", x + 1, 16, 8192);
+}
+
+/* Fill the options from the command line. */
+static void parse_options(int argc, char **argv, struct options *op)
+{
+    static const struct option longopts[] = {
+        {"dir", required_argument, NULL, 'd'},
+        {"list", required_argument, NULL, 'l'},
+        {"poses", required_argument, NULL, 'n'},
+        {"view", required_argument, NULL, 'v'},
+        {"size", required_argument, NULL, 's'},
+        {"output", required_argument, NULL, 'o'},
+        {"help", no_argument, NULL, 'h'},
+        {"version", no_argument, NULL, 'V'},
+        {NULL, 0, NULL, 0},
+    };
+    int c, view;
+    memset(op, 0, sizeof *op);
+    op->svg = (struct svg_opts){STICKFIG_SIDE, 8, 90, 150, 1 / 120.0, 0, 0, NULL, 0, 0};
+    while ((c = getopt_long(argc, argv, "d:l:n:v:s:o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'd':
+            if (op->ndirs == MAX_DIRS)
+                cli_usage_error("At most %d directories (-d) are searched.", MAX_DIRS);
+            op->dirs[op->ndirs++] = optarg;
+            break;
+        case 'l':
+            op->list_path = optarg;
+            break;
+        case 'n':
+            op->svg.n = (size_t)cli_parse_long("-n", optarg, 1, 1000);
+            break;
+        case 'v':
+            if ((view = stickfig_view_parse(optarg)) < 0)
+                cli_usage_error("--view takes side, front or top, not '%s'.", optarg);
+            op->svg.view = view;
+            break;
+        case 's':
+            parse_size(optarg, &op->svg);
+            break;
+        case 'o':
+            op->out_path = optarg;
+            break;
+        case 'h':
+            usage(0);
+            break;
+        case 'V':
+            cli_version();
+        default:
+            usage(EXIT_USAGE);
+        }
+    }
+    if (op->ndirs == 0 && !op->list_path)
+        cli_usage_error("Give the motions' directory with -d DIR (or a list file with -l).");
+    op->in_path = cli_single_operand(argc, argv, optind);
+}
+
+/* sheet_positions_fn: the canonical-body positions of a BVH file, as
+ * bvh2pos writes them by default (body frame, body scale, file rate). */
+static int positions(void *ctx, const char *path, struct matrix *pos, double *frame_time,
+                     struct diag *d)
+{
+    struct input in;
+    struct bvh b;
+    struct bvhpos_opts o;
+    struct matrix motion = {0, 0, NULL};
+    struct bvh_column *cols = NULL;
+    size_t ncols;
+    skel_map map;
+    unsigned missing = 0;
+    int rc = -1;
+    (void)ctx;
+    bvh_init(&b);
+    bvhpos_defaults(&o);
+    skel_map_clear(map);
+    if (input_open(&in, path, d) < 0)
+        return -1;
+    if (bvh_read_header(&in, &b, d) == 0 && bvh_all_columns(&b, &cols, &ncols, d) == 0 &&
+        bvh_read_motion(&in, &b, cols, ncols, 1, 0, &motion, d) == 0 &&
+        bvhpos_compute(&b, &motion, &o, map, &missing, pos, d) == 0) {
+        *frame_time = b.frame_time;
+        rc = 0;
+    } else if (missing) {
+        char *msg = skel_missing_message(&b, missing);
+        if (msg)
+            diag_set(d, 0, "%s", msg);
+        free(msg);
+    }
+    free(cols);
+    matrix_free(&motion);
+    bvh_free(&b);
+    input_close(&in);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    struct options op;
+    struct sheet_entry *list = NULL;
+    struct sheet_match *rows = NULL;
+    size_t nlist = 0, nrows = 0;
+    struct input in;
+    struct output out;
+    struct diag d = {0, ""};
+
+    cli_init(argc, argv);
+    parse_options(argc, argv, &op);
+    if (op.list_path && (input_open(&in, op.list_path, &d) < 0 ||
+                         sheet_read_list(&in, &list, &nlist, &d) < 0))
+        cli_fail(op.list_path, &d);
+    if (op.list_path)
+        input_close(&in);
+    const char *name = cli_input_name(op.in_path);
+    if (input_open(&in, op.in_path, &d) < 0 || sheet_read_tsv(&in, &rows, &nrows, &d) < 0)
+        cli_fail(name, &d);
+    input_close(&in);
+    struct sheet_opts so = {op.dirs, op.ndirs, list, nlist, op.svg, positions, NULL};
+    if (output_open(&out, op.out_path, &d) < 0)
+        cli_fail(op.out_path, &d);
+    if (sheet_write(out.fp, rows, nrows, &so, &d) < 0 || output_commit(&out, &d) < 0)
+        cli_fail(op.out_path, &d);
+    sheet_free_matches(rows, nrows);
+    sheet_free_list(list, nlist);
+    return 0;
+}
