@@ -23,6 +23,12 @@ lib_libmocapidx_a_SOURCES = \
 	lib/index.c lib/index.h \
 	lib/query.c lib/query.h \
 	lib/eval.c lib/eval.h \
+	lib/fk.c lib/fk.h \
+	lib/skeleton.c lib/skeleton.h \
+	lib/bodyroot.c lib/bodyroot.h \
+	lib/bodyframe.c lib/bodyframe.h \
+	lib/resample.c lib/resample.h \
+	lib/bvhpos.c lib/bvhpos.h \
 	lib/stickfig.c lib/stickfig.h \
 	lib/svg.c lib/svg.h \
 	lib/sheet.c lib/sheet.h
@@ -30,9 +36,10 @@ lib_libmocapidx_a_SOURCES = \
 LDADD = lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat \
+bin_PROGRAMS = bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat \
 	pos2svg idxsheet
 bvh2ang_SOURCES = cmd/bvh2ang.c
+bvh2pos_SOURCES = cmd/bvh2pos.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
 idxbuild_SOURCES = cmd/idxbuild.c
@@ -44,7 +51,7 @@ pos2svg_SOURCES = cmd/pos2svg.c
 idxsheet_SOURCES = cmd/idxsheet.c
 
 dist_man_MANS = \
-	man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
+	man/bvh2ang.1 man/bvh2pos.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
 	man/idxquery.1 man/idxeval.1 man/mat2txt.1 man/txt2mat.1 \
 	man/pos2svg.1 man/idxsheet.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5
