@@ -103,7 +103,7 @@ TESTS = \
 	tests/pos2svg.bats tests/idxsheet.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
 
-EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
+EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c \
 	README.md .ci/run
 

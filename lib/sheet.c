@@ -61,15 +61,15 @@ static int parse_match(char *line, long lineno, struct sheet_match *r, struct di
     errno = 0;
     r->rank = strtol(f[1], &end, 10);
     if (end == f[1] || *end || errno || r->rank < 1)
-        return diag_set(d, lineno, "The rank '%s' is not a whole number from 1 up.",
+        return diag_set(d, lineno, "The rank %s is not a whole number from 1 up.",
                         diag_quote(q, f[1], strlen(f[1])));
     r->cos = strtod(f[4], &end);
     if (end == f[4] || *end || !(r->cos >= -1 && r->cos <= 1))
-        return diag_set(d, lineno, "The cosine '%s' is not a number between -1 and 1.",
+        return diag_set(d, lineno, "The cosine %s is not a number between -1 and 1.",
                         diag_quote(q, f[4], strlen(f[4])));
     r->angle = strtod(f[5], &end);
     if (end == f[5] || *end || !(r->angle >= 0 && r->angle <= 180))
-        return diag_set(d, lineno, "The angle '%s' is not a number of degrees between 0 and 180.",
+        return diag_set(d, lineno, "The angle %s is not a number of degrees between 0 and 180.",
                         diag_quote(q, f[5], strlen(f[5])));
     if (!*f[0] || !*f[2])
         return diag_set(d, lineno, "The %s field is empty.", *f[0] ? "name" : "query");
@@ -156,21 +156,23 @@ int sheet_read_list(struct input *in, struct sheet_entry **list, size_t *n, stru
 {
     struct sheet_entry *v = NULL;
     size_t nv = 0, cap = 0, len, nlen;
-    char *line, q[DIAG_QUOTE_MAX];
+    char *line, q[DIAG_QUOTE_MAX], q2[DIAG_QUOTE_MAX], q3[DIAG_QUOTE_MAX];
     int rc;
     while ((rc = input_getline(in, &line, &len, SHEET_MAX_LINE, d)) == 1) {
         if (len == 0 || line[0] == '#')
             continue;
         const char *base = name_of_path(line, &nlen);
         if (nlen == 0) {
-            rc = diag_set(d, in->line, "'%s' is not a .bvh or .bvh.gz file name.",
+            rc = diag_set(d, in->line, "%s is not a .bvh or .bvh.gz file name.",
                           diag_quote(q, line, len));
             break;
         }
         for (size_t i = 0; i < nv && rc >= 0; i++)
             if (strlen(v[i].name) == nlen && memcmp(v[i].name, base, nlen) == 0)
-                rc = diag_set(d, in->line, "'%s' names motion '%s' again (first listed as '%s').",
-                              diag_quote(q, line, len), v[i].name, v[i].path);
+                rc = diag_set(d, in->line, "%s names motion %s again (first listed as %s).",
+                              diag_quote(q, line, len),
+                              diag_quote(q2, v[i].name, strlen(v[i].name)),
+                              diag_quote(q3, v[i].path, strlen(v[i].path)));
         if (rc < 0)
             break;
         if (nv == cap) {

@@ -162,7 +162,7 @@ static void animate(FILE *fp, const struct stickfig_layout *L, const char *attr,
             putc(';', fp);
         put_num(fp, L->xy[k][j][c], 1);
     }
-    fputs("\"/>", fp);
+    fputs("\"/>\n", fp);
 }
 
 /* One figure playing the keyframes of L in a loop (a still figure when
@@ -185,7 +185,7 @@ static void animation(FILE *fp, const struct stickfig_layout *L, const struct sv
         put_num(fp, L->xy[0][q][0], 2);
         fputs("\" y2=\"", fp);
         put_num(fp, L->xy[0][q][1], 2);
-        fprintf(fp, "\" stroke=\"%s\">", bone_colour(b));
+        fprintf(fp, "\" stroke=\"%s\">%s", bone_colour(b), moving ? "\n" : "");
         if (moving) {
             animate(fp, L, "x1", p, 0, dur);
             animate(fp, L, "y1", p, 1, dur);
@@ -200,7 +200,8 @@ static void animation(FILE *fp, const struct stickfig_layout *L, const struct sv
     put_num(fp, L->xy[0][SF_HEAD][1], 2);
     fputs("\" r=\"", fp);
     put_num(fp, L->head_r, 2);
-    fprintf(fp, "\" fill=\"#ffffff\" stroke=\"%s\" stroke-width=\"2\">", SVG_COLOUR_CENTRE);
+    fprintf(fp, "\" fill=\"#ffffff\" stroke=\"%s\" stroke-width=\"2\">%s", SVG_COLOUR_CENTRE,
+            moving ? "\n" : "");
     if (moving) {
         animate(fp, L, "cx", SF_HEAD, 0, dur);
         animate(fp, L, "cy", SF_HEAD, 1, dur);
