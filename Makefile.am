@@ -147,7 +147,8 @@ EXAMPLE_FILES = examples/Makefile examples/pr.gnuplot \
 	examples/motions/09_05.bvh.gz \
 	examples/queries/05_10.bvh.gz \
 	examples/queries/08_03.bvh.gz \
-	examples/queries/09_06.bvh.gz
+	examples/queries/09_06.bvh.gz \
+	examples/pictures/05_10.svg examples/pictures/08_03.svg examples/pictures/09_06.svg
 EXTRA_DIST += $(EXAMPLE_FILES) HACKING.md
 
 DEMO_OUT = $(abs_top_builddir)/examples-out
