@@ -260,3 +260,18 @@ attr() {
   [ "$w" -eq 480 ] && [ "$colours" -gt 20 ] && [ "$nonwhite" -gt 1000 ]
   [ "$red" -gt 200 ] && [ "$blue" -gt 200 ]
 }
+
+@test "pos2svg: chromium plays the --animate figure: two moments of it differ" {
+  command -v chromium >/dev/null || skip "chromium not installed"
+  bvh2pos "$WALK" | pos2svg -a -o "$T/anim.svg"
+  for ms in 100 900; do
+    prof=$(mktemp -d)
+    timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+      --disable-background-networking --disable-component-update --disable-sync \
+      --user-data-dir="$prof" --virtual-time-budget=$ms --screenshot="$T/at$ms.png" \
+      --window-size=120,200 "file://$T/anim.svg" >/dev/null 2>&1 || true
+    rm -rf "$prof"
+    [ -s "$T/at$ms.png" ]
+  done
+  ! cmp -s "$T/at100.png" "$T/at900.png"
+}
