@@ -5,7 +5,7 @@
 # and man pages that lint clean and document every option --help lists.
 load common
 
-PROGRAMS="bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat"
+PROGRAMS="bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat pos2svg idxsheet"
 
 @test "cli: --help prints usage to stdout, nothing to stderr, exit 0" {
     for p in $PROGRAMS; do
@@ -50,7 +50,8 @@ PROGRAMS="bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2
     local missing=$BATS_TEST_TMPDIR/no-such-file
     for cmd in "bvh2ang $missing" "bvh2pos $missing" "somtrain $missing" "pcavec $missing" \
                "mat2txt $missing" "txt2mat $missing" "idxquery $missing" \
-               "idxeval $missing" "idxbuild -o $BATS_TEST_TMPDIR/x.idx $missing"; do
+               "idxeval $missing" "idxbuild -o $BATS_TEST_TMPDIR/x.idx $missing" \
+               "pos2svg $missing" "idxsheet -d $BATS_TEST_TMPDIR $missing"; do
         run $cmd
         expect_error 1 "${cmd%% *}: $missing: " || { echo "command: $cmd"; return 1; }
         [[ "$output" == *"No such file or directory"* ]] || { echo "$cmd: $output"; return 1; }
@@ -59,14 +60,14 @@ PROGRAMS="bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2
 }
 
 @test "cli: a directory as input is an error, exit 1" {
-    for p in bvh2ang bvh2pos somtrain pcavec mat2txt txt2mat; do
+    for p in bvh2ang bvh2pos somtrain pcavec mat2txt txt2mat pos2svg; do
         run "$p" "$BATS_TEST_TMPDIR"
         expect_error 1 "$p: $BATS_TEST_TMPDIR: " || return 1
     done
 }
 
 @test "cli: more than one input operand is a usage error" {
-    for p in bvh2ang bvh2pos somtrain pcavec mat2txt txt2mat; do
+    for p in bvh2ang bvh2pos somtrain pcavec mat2txt txt2mat pos2svg; do
         run "$p" a b
         expect_status 2 "Try '$p --help'" || { echo "program: $p"; return 1; }
     done
