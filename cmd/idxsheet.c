@@ -137,7 +137,7 @@ static int positions(void *ctx, const char *path, struct matrix *pos, double *fr
     struct bvh_column *cols = NULL;
     size_t ncols;
     skel_map map;
-    unsigned missing = 0;
+    unsigned missing = 0;      /* d names the missing joints */
     int rc = -1;
     (void)ctx;
     bvh_init(&b);
@@ -150,11 +150,6 @@ static int positions(void *ctx, const char *path, struct matrix *pos, double *fr
         bvhpos_compute(&b, &motion, &o, map, &missing, pos, d) == 0) {
         *frame_time = b.frame_time;
         rc = 0;
-    } else if (missing) {
-        char *msg = skel_missing_message(&b, missing);
-        if (msg)
-            diag_set(d, 0, "%s", msg);
-        free(msg);
     }
     free(cols);
     matrix_free(&motion);
