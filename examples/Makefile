@@ -148,5 +148,40 @@ demo: $(INDEX)
 	@$(BIN)idxeval $(IDXEVAL_FLAGS) $(INDEX) | \
 	  awk -F'\t' '$$1 == "kind" && n++ { print (n > 2 ? "\n" : "") $$0 } $$1 == "best" || $$1 == "map"'
 	@echo "(The whole epsilon sweep: make -f examples/Makefile eval OUT=...; the precision/recall plot: the figure target.)"
+	@$(MAKE) --no-print-directory -f $(lastword $(MAKEFILE_LIST)) $(OUT)/sheet.html
+	@echo "== the queries and their matches as stick figures (idxsheet): open $(OUT)/sheet.html in a browser"
 
 .PHONY: demo
+
+# ---------------------------------------------------------------- contact sheet
+# make sheet: the answers of the queries as one self-contained HTML page of
+# stick figures (idxsheet, see idxsheet(1)): $(OUT)/sheet.html; and the
+# strips of the queries (bvh2pos | pos2svg) under PICTURES: for the bundled
+# queries, the README's pictures in examples/pictures, else OUT/pictures.
+# idxsheet finds each motion by name in MOTIONS and QUERIES; the query
+# column is set to the query's file name.
+PICTURES ?= $(if $(filter $(EXAMPLES)/queries,$(QUERIES)),$(EXAMPLES)/pictures,$(OUT)/pictures)
+SHEET_FLAGS ?=
+PICTURE_FLAGS ?= -n 6
+
+sheet: $(OUT)/sheet.html $(QNAMES:%=$(PICTURES)/%.svg)
+	@echo "Contact sheet: $(OUT)/sheet.html; pictures: $(QNAMES:%=$(PICTURES)/%.svg)"
+
+$(OUT)/answers.tsv: $(INDEX) $(QVECS)
+	@for q in $(QNAMES); do \
+	  $(BIN)idxquery $(IDXQUERY_FLAGS) $(INDEX) $(OUT)/query/$$q.vec | \
+	    awk -F'\t' -v OFS='\t' -v q="$$q" '$$1 == "query" && $$2 == "rank" { next } { $$1 = q; print }' || exit 1; \
+	done > $@
+
+$(OUT)/sheet.html: $(OUT)/answers.tsv
+	@echo "sheet: $< -> $@"
+	@$(BIN)idxsheet $(SHEET_FLAGS) -d $(MOTIONS) -d $(QUERIES) -o $@ $<
+
+picture = mkdir -p $(PICTURES) && $(BIN)bvh2pos $(1) | $(BIN)pos2svg $(PICTURE_FLAGS) \
+	--title "$(2) ($$(awk -F'\t' -v q='$(notdir $(1))' '$$1 == q { print $$2 }' $(QUERIES)/labels.tsv))" -o $(3)
+$(PICTURES)/%.svg: $(QUERIES)/%.bvh.gz
+	$(call picture,$<,$*,$@)
+$(PICTURES)/%.svg: $(QUERIES)/%.bvh
+	$(call picture,$<,$*,$@)
+
+.PHONY: sheet

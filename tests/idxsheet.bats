@@ -240,11 +240,14 @@ count() {
 @test "idxsheet: a file that cannot be read as a BVH motion is a row with the reason" {
   mkdir -p "$T/bad"
   printf 'HIERARCHY\nROOT Hips\n{\n' > "$T/bad/broken.bvh"
-  printf 'q\t1\tbroken\twalk\t0.9\t25\nq\t2\t02_01\twalk\t0.8\t36\n' > "$T/b.tsv"
+  # A skeleton with no canonical joints but the hips.
+  printf 'HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0\n' > "$T/bad/stub.bvh"
+  printf 'q\t1\tbroken\twalk\t0.9\t25\nq\t2\t02_01\twalk\t0.8\t36\nq\t3\tstub\twalk\t0.7\t45\n' > "$T/b.tsv"
   run idxsheet -d "$T/bad" -d "$EX/motions" -o "$T/b.html" "$T/b.tsv"
   expect_status 0
   parses "$T/b.html"
   grep -qF "Cannot draw $T/bad/broken.bvh:" "$T/b.html"
+  grep -qF "Cannot draw $T/bad/stub.bvh: The skeleton has no joint for the canonical" "$T/b.html"
   [ "$(count "//tr[@class='match'][td[@class='name']='02_01']//*[local-name()='svg']" "$T/b.html")" -eq 2 ]
 }
 
@@ -278,4 +281,22 @@ count() {
   echo "png: $w x $h, $colours colours, $nonwhite not white, $red red, $blue blue" >&2
   [ "$w" -eq 800 ] && [ "$colours" -gt 20 ] && [ "$nonwhite" -gt 5000 ]
   [ "$red" -gt 500 ] && [ "$blue" -gt 500 ]
+}
+
+@test "idxsheet: make sheet writes the contact sheet of the bundled queries and redraws the README's pictures" {
+  not_under_valgrind
+  make -s -f "$EX/Makefile" BIN="$MOCAPIDX_BUILDDIR/" OUT="$T/out" PICTURES="$T/pictures" sheet
+  parses "$T/out/sheet.html"
+  [ "$(count "//section" "$T/out/sheet.html")" -eq 3 ]
+  for q in 05_10 08_03 09_06; do
+    [ "$(count "//section/h2/span[.='$q']" "$T/out/sheet.html")" -eq 1 ]
+    cmp "$EX/pictures/$q.svg" "$T/pictures/$q.svg"
+  done
+  [ "$(count "//*[@class='note']" "$T/out/sheet.html")" -eq 0 ]
+  [ "$(count "//tr[@class='match']" "$T/out/sheet.html")" -eq 15 ]
+  # make demo writes it too.
+  rm "$T/out/sheet.html"
+  run make -s -f "$EX/Makefile" BIN="$MOCAPIDX_BUILDDIR/" OUT="$T/out" demo
+  expect_status 0 "open $T/out/sheet.html in a browser"
+  parses "$T/out/sheet.html"
 }
