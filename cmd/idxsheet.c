@@ -6,7 +6,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "bodyroot.h"
 #include "bvh.h"
 #include "bvhpos.h"
 #include "cli.h"
@@ -133,9 +132,6 @@ static int positions(void *ctx, const char *path, struct matrix *pos, double *fr
     struct input in;
     struct bvh b;
     struct bvhpos_opts o;
-    struct matrix motion = {0, 0, NULL};
-    struct bvh_column *cols = NULL;
-    size_t ncols;
     skel_map map;
     unsigned missing = 0;      /* d names the missing joints */
     int rc = -1;
@@ -145,14 +141,11 @@ static int positions(void *ctx, const char *path, struct matrix *pos, double *fr
     skel_map_clear(map);
     if (input_open(&in, path, d) < 0)
         return -1;
-    if (bvh_read_header(&in, &b, d) == 0 && bvh_all_columns(&b, &cols, &ncols, d) == 0 &&
-        bvh_read_motion(&in, &b, cols, ncols, 1, 0, &motion, d) == 0 &&
-        bvhpos_compute(&b, &motion, &o, map, &missing, pos, d) == 0) {
+    if (bvh_read_header(&in, &b, d) == 0 &&
+        bvhpos_read(&in, &b, &o, map, &missing, pos, d) == 0) {
         *frame_time = b.frame_time;
         rc = 0;
     }
-    free(cols);
-    matrix_free(&motion);
     bvh_free(&b);
     input_close(&in);
     return rc;
