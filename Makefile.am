@@ -29,7 +29,10 @@ lib_libmocapidx_a_SOURCES = \
 	lib/bodyroot.c lib/bodyroot.h \
 	lib/bodyframe.c lib/bodyframe.h \
 	lib/resample.c lib/resample.h \
-	lib/bvhpos.c lib/bvhpos.h
+	lib/bvhpos.c lib/bvhpos.h \
+	lib/stickfig.c lib/stickfig.h \
+	lib/svg.c lib/svg.h \
+	lib/sheet.c lib/sheet.h
 
 # ---------------------------------------------------------------- program support
 # What only programs need (they print and exit): see HACKING.md.
@@ -39,7 +42,8 @@ prog_libprog_a_SOURCES = prog/cli.c prog/cli.h prog/cli_io.c
 LDADD = prog/libprog.a lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
+bin_PROGRAMS = bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat \
+	pos2svg idxsheet
 bvh2ang_SOURCES = cmd/bvh2ang.c
 bvh2pos_SOURCES = cmd/bvh2pos.c
 somtrain_SOURCES = cmd/somtrain.c
@@ -49,6 +53,8 @@ idxquery_SOURCES = cmd/idxquery.c
 idxeval_SOURCES = cmd/idxeval.c
 mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
+pos2svg_SOURCES = cmd/pos2svg.c
+idxsheet_SOURCES = cmd/idxsheet.c
 
 # Man pages.  Those with a .in file get their .TH date and version from
 # configure (MAN_DATE, PACKAGE_VERSION in configure.ac); the rest are
@@ -56,7 +62,7 @@ txt2mat_SOURCES = cmd/txt2mat.c
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
 	man/mocapidx-npy.5 man/mocapidx.7
 man_MANS = $(GEN_MANS)
-dist_man_MANS = man/bvh2pos.1 man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
+dist_man_MANS = man/bvh2pos.1 man/pos2svg.1 man/idxsheet.1 man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
 $(GEN_MANS): %: %.in Makefile
 	@mkdir -p man
 	$(AM_V_GEN)sed -e 's|@MAN_DATE[@]|$(MAN_DATE)|g' \
@@ -110,9 +116,9 @@ TESTS = \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
-	tests/anim2bvh.bats
+	tests/anim2bvh.bats tests/pos2svg.bats tests/idxsheet.bats
 
-EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py \
+EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
 	README.md .ci/run
 
