@@ -28,14 +28,16 @@ lib_libmocapidx_a_SOURCES = \
 	lib/bodyroot.c lib/bodyroot.h \
 	lib/bodyframe.c lib/bodyframe.h \
 	lib/resample.c lib/resample.h \
-	lib/bvhpos.c lib/bvhpos.h
+	lib/bvhpos.c lib/bvhpos.h \
+	lib/bonedir.c lib/bonedir.h
 
 LDADD = lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
+bin_PROGRAMS = bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
 bvh2ang_SOURCES = cmd/bvh2ang.c
 bvh2pos_SOURCES = cmd/bvh2pos.c
+pos2dir_SOURCES = cmd/pos2dir.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
 idxbuild_SOURCES = cmd/idxbuild.c
@@ -45,7 +47,7 @@ mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
 
 dist_man_MANS = \
-	man/bvh2ang.1 man/bvh2pos.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
+	man/bvh2ang.1 man/bvh2pos.1 man/pos2dir.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
 	man/idxquery.1 man/idxeval.1 man/mat2txt.1 man/txt2mat.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5
 
@@ -95,6 +97,8 @@ TESTS = \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
+# Canonical bone directions and the pipeline for mixed skeletons (issue 11).
+TESTS += tests/pos2dir.bats tests/pipeline-any.bats
 
 EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py \
 	tests/fuzz/regress tests/faults/failread.c \
@@ -119,6 +123,7 @@ bench: all tests/bench/zlib_inflate$(EXEEXT)
 # motions that are not in it, and print leave-one-out precision/recall.
 EXAMPLE_FILES = examples/Makefile examples/pr.gnuplot \
 	examples/parallel.sh examples/evaluate.sh examples/eval-configs.tsv examples/pipeline \
+	examples/pipeline-any \
 	examples/motions/labels.tsv examples/queries/labels.tsv \
 	examples/motions/02_01.bvh.gz \
 	examples/motions/02_03.bvh.gz \
@@ -208,6 +213,7 @@ clean-fuzz:
 VALGRIND_TESTS = tests/npy.bats tests/cli.bats tests/mat2txt.bats tests/txt2mat.bats \
 	tests/bvh2ang.bats tests/bvh2pos.bats tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats
+VALGRIND_TESTS += tests/pos2dir.bats
 check-valgrind: all
 	@command -v valgrind >/dev/null || { echo "check-valgrind needs valgrind (Debian package valgrind)" >&2; exit 1; }
 	rm -rf valgrind-bin valgrind-logs && mkdir -p valgrind-bin valgrind-logs

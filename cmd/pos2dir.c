@@ -1,0 +1,105 @@
+/* pos2dir - canonical joint positions -> canonical bone directions. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include "bonedir.h"
+#include "cli.h"
+#include "io.h"
+#include "npy.h"
+
+/* What the command line asks for. */
+struct options {
+    const char *in_path, *out_path;
+    int channels;
+};
+
+/* Full help on stdout for --help (status 0), the hint otherwise. */
+static void usage(int status)
+{
+    if (status != 0) {
+        cli_try_help();
+        exit(status);
+    }
+    printf("Usage: %s [OPTION]... [FILE]\n"
+           "Read the canonical joint positions of a motion (the frames x 48 .npy\n"
+           "matrix bvh2pos writes by default) from FILE (standard input when FILE\n"
+           "is absent or '-'; gzip read transparently) and write the direction of\n"
+           "each of the 15 canonical bones as a unit vector: frames x 45, x y z\n"
+           "per bone, in the frame of the positions.\n"
+           "\n"
+           "      --channels          print the column names (BONE.x ...), one per\n"
+           "                          line, instead of the matrix\n"
+           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
+           "  -h, --help              show this help and exit\n"
+           "      --version           show the version and exit\n"
+           "\n"
+           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           cli_program);
+    exit(0);
+}
+
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_options(int argc, char **argv, struct options *o)
+{
+    static const struct option longopts[] = {
+        {"channels", no_argument, NULL, 'c'},
+        {"output", required_argument, NULL, 'o'},
+        {"help", no_argument, NULL, 'h'},
+        {"version", no_argument, NULL, 'V'},
+        {NULL, 0, NULL, 0},
+    };
+    int c;
+    o->in_path = o->out_path = NULL;
+    o->channels = 0;
+    while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'c':
+            o->channels = 1;
+            break;
+        case 'o':
+            o->out_path = optarg;
+            break;
+        case 'h':
+            usage(0);
+            break;
+        case 'V':
+            cli_version();
+        default:
+            usage(EXIT_USAGE);
+        }
+    }
+    o->in_path = cli_single_operand(argc, argv, optind);
+    if (o->channels && o->in_path)
+        cli_usage_error("--channels prints the fixed column names; it reads no FILE.");
+}
+
+int main(int argc, char **argv)
+{
+    struct options o;
+    struct diag d = {0, ""};
+    cli_init(argc, argv);
+    parse_options(argc, argv, &o);
+    if (o.channels) {
+        char name[32];
+        for (int c = 0; c < BONEDIR_OUT_COLS; c++) {
+            bonedir_column_name(c, name, sizeof name);
+            puts(name);
+        }
+        if (fflush(stdout) != 0 || ferror(stdout))
+            cli_die(NULL, 0, "Cannot write the column names to standard output.");
+        return 0;
+    }
+    struct matrix pos, dir;
+    npy_read_single(o.in_path, &pos);
+    if (bonedir_compute(&pos, &dir, &d) < 0)
+        cli_fail(cli_input_name(o.in_path), &d);
+    matrix_free(&pos);
+    struct output out;
+    if (output_open(&out, o.out_path, &d) < 0)
+        cli_fail(o.out_path, &d);
+    npy_write(out.fp, &dir);
+    if (output_commit(&out, &d) < 0)
+        cli_fail(o.out_path, &d);
+    matrix_free(&dir);
+    return 0;
+}
