@@ -5,7 +5,7 @@
 # and man pages that lint clean and document every option --help lists.
 load common
 
-PROGRAMS="bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat"
+PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat"
 
 @test "cli: --help prints usage to stdout, nothing to stderr, exit 0" {
     for p in $PROGRAMS; do
@@ -48,7 +48,7 @@ PROGRAMS="bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2
 # An input that does not exist: exit 1, one line, "PROGRAM: FILE: ...".
 @test "cli: a missing input file is named in a one-line error, exit 1" {
     local missing=$BATS_TEST_TMPDIR/no-such-file
-    for cmd in "bvh2ang $missing" "bvh2pos $missing" "somtrain $missing" "pcavec $missing" \
+    for cmd in "bvh2ang $missing" "bvh2pos $missing" "pos2dir $missing" "somtrain $missing" "pcavec $missing" \
                "mat2txt $missing" "txt2mat $missing" "idxquery $missing" \
                "idxeval $missing" "idxbuild -o $BATS_TEST_TMPDIR/x.idx $missing"; do
         run $cmd
@@ -59,14 +59,14 @@ PROGRAMS="bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2
 }
 
 @test "cli: a directory as input is an error, exit 1" {
-    for p in bvh2ang bvh2pos somtrain pcavec mat2txt txt2mat; do
+    for p in bvh2ang bvh2pos pos2dir somtrain pcavec mat2txt txt2mat; do
         run "$p" "$BATS_TEST_TMPDIR"
         expect_error 1 "$p: $BATS_TEST_TMPDIR: " || return 1
     done
 }
 
 @test "cli: more than one input operand is a usage error" {
-    for p in bvh2ang bvh2pos somtrain pcavec mat2txt txt2mat; do
+    for p in bvh2ang bvh2pos pos2dir somtrain pcavec mat2txt txt2mat; do
         run "$p" a b
         expect_status 2 "Try '$p --help'" || { echo "program: $p"; return 1; }
     done
