@@ -123,7 +123,7 @@ bench: all tests/bench/zlib_inflate$(EXEEXT)
 # motions that are not in it, and print leave-one-out precision/recall.
 EXAMPLE_FILES = examples/Makefile examples/pr.gnuplot \
 	examples/parallel.sh examples/evaluate.sh examples/eval-configs.tsv examples/pipeline \
-	examples/pipeline-any \
+	examples/pipeline-any examples/evaluate-cross.sh \
 	examples/motions/labels.tsv examples/queries/labels.tsv \
 	examples/motions/02_01.bvh.gz \
 	examples/motions/02_03.bvh.gz \
@@ -165,6 +165,16 @@ eval: all
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
 
 .PHONY: demo eval
+
+# make eval-cross (part of make eval): examples/evaluate-cross.sh, one index
+# of the CMU set and its renamed, rescaled, re-rooted, turned and resampled
+# copies (within- and cross-source mAP), then the bvh-edge files joining it.
+eval: eval-cross
+eval-cross: all
+	$(SHELL) '$(srcdir)/examples/evaluate-cross.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-cross' \
+	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu" \
+	  -E "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/bvh-edge"
+.PHONY: eval-cross
 
 # ---------------------------------------------------------------- fuzzing
 # make fuzz [FUZZ_SECONDS=N]: build the libFuzzer harnesses with clang,
