@@ -25,7 +25,9 @@
 #            query's own copies there (the same take transformed): a walk
 #            of one source must find the other takes' walks in the others;
 #   +copies  the same with the copies kept (they should come first).
-# Then the mixed library: the files of EDGE (default
+# Then the first source alone (its own index, leave-one-out with idxeval:
+# macro-F1 at the best epsilon and mAP, as examples/evaluate.sh reports),
+# and the mixed library: the files of EDGE (default
 # ../shared/data/bvh-edge; other exporters' skeletons) that bvh2pos maps
 # join the index (label "edge"), which is rebuilt and answers each of them
 # (its best three entries are printed); a file bvh2pos cannot map is
@@ -166,6 +168,18 @@ awk -F'\t' -v minclass="$minclass" -v sources="$sources" '
             print line " |"
         }
     }' "$work/labels.tsv" "$work/list.tsv" "$work/ranks.tsv"
+
+# The first source alone, leave-one-out (idxeval), as examples/evaluate.sh
+# scores a single-source index.
+first=$(head -n 1 <<< "$sources" | cut -f1)
+grep "/$first-[^/]*\.vec	" "$work/list.tsv" > "$work/single.tsv"
+# shellcheck disable=SC2046
+"${bin}idxbuild" $("${pipe[@]}" -I) -o "$work/single.idx" -f "$work/single.tsv"
+"${bin}idxeval" --min-class "$minclass" -e 0:1:0.005 "$work/single.idx" > "$work/single-eval.tsv"
+awk -F'\t' -v s="$first" -v n="$(wc -l < "$work/single.tsv")" '
+    $1 == "best" && $3 == "macro" { f1 = $6 } $1 == "map" && $2 == "macro" { map = $4 }
+    END { printf "\nsource %s alone (%d entries), leave-one-out: macro-F1 %.3f, mAP %.3f\n", s, n, f1, map }' \
+    "$work/single-eval.tsv"
 
 # The mixed library: other exporters' files join the index.
 echo
