@@ -32,7 +32,8 @@ lib_libmocapidx_a_SOURCES = \
 	lib/bvhpos.c lib/bvhpos.h \
 	lib/stickfig.c lib/stickfig.h \
 	lib/svg.c lib/svg.h \
-	lib/sheet.c lib/sheet.h
+	lib/sheet.c lib/sheet.h \
+	lib/bonedir.c lib/bonedir.h
 
 # ---------------------------------------------------------------- program support
 # What only programs need (they print and exit): see HACKING.md.
@@ -42,10 +43,11 @@ prog_libprog_a_SOURCES = prog/cli.c prog/cli.h prog/cli_io.c
 LDADD = prog/libprog.a lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang bvh2pos somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat \
+bin_PROGRAMS = bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat \
 	pos2svg idxsheet
 bvh2ang_SOURCES = cmd/bvh2ang.c
 bvh2pos_SOURCES = cmd/bvh2pos.c
+pos2dir_SOURCES = cmd/pos2dir.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
 idxbuild_SOURCES = cmd/idxbuild.c
@@ -62,7 +64,7 @@ idxsheet_SOURCES = cmd/idxsheet.c
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
 	man/mocapidx-npy.5 man/mocapidx.7
 man_MANS = $(GEN_MANS)
-dist_man_MANS = man/bvh2pos.1 man/pos2svg.1 man/idxsheet.1 man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
+dist_man_MANS = man/bvh2pos.1 man/pos2dir.1 man/pos2svg.1 man/idxsheet.1 man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
 $(GEN_MANS): %: %.in Makefile
 	@mkdir -p man
 	$(AM_V_GEN)sed -e 's|@MAN_DATE[@]|$(MAN_DATE)|g' \
@@ -117,6 +119,8 @@ TESTS = \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
 	tests/anim2bvh.bats tests/pos2svg.bats tests/idxsheet.bats
+# Canonical bone directions and the pipeline for mixed skeletons (issue 11).
+TESTS += tests/pos2dir.bats tests/pipeline-any.bats
 
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
@@ -182,13 +186,23 @@ eval: all
 
 .PHONY: demo eval
 
+# make eval-cross (part of make eval): examples/evaluate-cross.sh, one index
+# of the CMU set and its renamed, rescaled, re-rooted, turned and resampled
+# copies (within- and cross-source mAP), then the bvh-edge files joining it.
+eval: eval-cross
+eval-cross: all
+	$(SHELL) '$(srcdir)/examples/evaluate-cross.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-cross' \
+	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu" \
+	  -E "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/bvh-edge"
+.PHONY: eval-cross
+
 # ---------------------------------------------------------------- scripts
 # make install also installs the example scripts meant to be run, as
 # mocapidx-NAME in bindir (examples/pipeline -> mocapidx-pipeline,
 # examples/parallel.sh -> mocapidx-parallel), with their "bindir=" line set
 # to the installed bindir so that they run the installed programs whatever
 # PATH holds.  Another script: one more word here (with a "bindir=" line).
-EXAMPLE_COMMANDS = examples/pipeline examples/parallel.sh
+EXAMPLE_COMMANDS = examples/pipeline examples/parallel.sh examples/pipeline-any
 install-exec-local:
 	$(MKDIR_P) '$(DESTDIR)$(bindir)'
 	@for f in $(EXAMPLE_COMMANDS); do \
