@@ -16,7 +16,7 @@ setup_file() {
   idxbuild -o "$d/small.idx" -f "$d/list.tsv"
   for f in 08_03 09_06; do
     bvh2ang "$EX/queries/$f.bvh.gz" | somtrain | pcavec -o "$d/$f.vec"
-    idxquery -H -k 3 "$d/small.idx" "$d/$f.vec" > "$d/$f.raw"
+    idxquery -H -k 3 "$d/small.idx" < "$d/$f.vec" > "$d/$f.raw"
     awk -F'\t' -v OFS='\t' -v q="$f" 'NR > 1 { $1 = q } 1' "$d/$f.raw" > "$d/$f.tsv"
   done
   { cat "$d/08_03.tsv"; sed 1d "$d/09_06.tsv"; } > "$d/two.tsv"
