@@ -22,12 +22,13 @@ lib_libmocapidx_a_SOURCES = \
 	lib/crc32.c lib/crc32.h \
 	lib/index.c lib/index.h \
 	lib/query.c lib/query.h \
-	lib/eval.c lib/eval.h
+	lib/eval.c lib/eval.h \
+	lib/window.c lib/window.h
 
 LDADD = lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
+bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat matwin
 bvh2ang_SOURCES = cmd/bvh2ang.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
@@ -36,11 +37,12 @@ idxquery_SOURCES = cmd/idxquery.c
 idxeval_SOURCES = cmd/idxeval.c
 mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
+matwin_SOURCES = cmd/matwin.c
 
 dist_man_MANS = \
 	man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/idxbuild.1 \
 	man/idxquery.1 man/idxeval.1 man/mat2txt.1 man/txt2mat.1 \
-	man/mocapidx-npy.5 man/mocapidx-index.5
+	man/mocapidx-npy.5 man/mocapidx-index.5 man/matwin.1
 
 # ---------------------------------------------------------------- tests
 # C drivers that exercise library functions directly; the bats files run them.
@@ -86,7 +88,8 @@ TESTS = \
 	tests/bvh2ang.bats \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
-	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
+	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
+	tests/matwin.bats
 
 EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
 	tests/fuzz/regress tests/faults/failread.c \
@@ -199,7 +202,7 @@ clean-fuzz:
 # MOCAPIDX_VALGRIND=1 lets the slowest tests (whole CMU set) skip.
 VALGRIND_TESTS = tests/npy.bats tests/cli.bats tests/mat2txt.bats tests/txt2mat.bats \
 	tests/bvh2ang.bats tests/somtrain.bats tests/pcavec.bats \
-	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats
+	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats tests/matwin.bats
 check-valgrind: all
 	@command -v valgrind >/dev/null || { echo "check-valgrind needs valgrind (Debian package valgrind)" >&2; exit 1; }
 	rm -rf valgrind-bin valgrind-logs && mkdir -p valgrind-bin valgrind-logs
