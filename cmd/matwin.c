@@ -142,11 +142,11 @@ static size_t duration_rows(const struct duration *du, const struct options *o, 
     return rows;
 }
 
-/* Write the N x 2 span matrix (source frames) of the windows to path. */
-static void write_spans(const char *path, const struct window_span *w, size_t n, size_t stride)
+/* Write the N x 2 span matrix (source frames) of the windows to sp. */
+static void write_spans(struct output *sp, const char *path, const struct window_span *w,
+                        size_t n, size_t stride)
 {
     struct matrix m;
-    struct output out;
     struct diag d = {0, ""};
     if (matrix_alloc(&m, n, 2, &d) < 0)
         cli_fail(path, &d);
@@ -154,11 +154,7 @@ static void write_spans(const char *path, const struct window_span *w, size_t n,
         if (window_source_span(w[i].start, w[i].end, stride, &MATRIX_AT(&m, i, 0),
                                &MATRIX_AT(&m, i, 1), &d) < 0)
             cli_fail(path, &d);
-    if (output_open(&out, path, &d) < 0)
-        cli_fail(path, &d);
-    npy_write(out.fp, &m);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(path, &d);
+    npy_write(sp->fp, &m);      /* output_commit reports a write error */
     matrix_free(&m);
 }
 
@@ -167,7 +163,7 @@ int main(int argc, char **argv)
     struct options o;
     struct matrix x;
     struct window_span *w;
-    struct output out;
+    struct output out, sp;
     struct diag d = {0, ""};
     size_t n;
 
@@ -179,15 +175,19 @@ int main(int argc, char **argv)
     npy_read_single(o.in_path, &x);
     if (window_spans(x.rows, length, hop, o.last, &w, &n, &d) < 0)
         cli_fail(name, &d);
+    if (o.spans_path && output_open(&sp, o.spans_path, &d) < 0)
+        cli_fail(o.spans_path, &d);
     if (output_open(&out, o.out_path, &d) < 0)
         cli_fail(o.out_path, &d);
     for (size_t i = 0; i < n; i++)
         if (npy_write_data(out.fp, w[i].end - w[i].start, x.cols, MATRIX_ROW(&x, w[i].start)) < 0)
             break;          /* output_commit reports the write error */
     if (o.spans_path)
-        write_spans(o.spans_path, w, n, o.stride);
+        write_spans(&sp, o.spans_path, w, n, o.stride);
     if (output_commit(&out, &d) < 0)
         cli_fail(o.out_path, &d);
+    if (o.spans_path && output_commit(&sp, &d) < 0)
+        cli_fail(o.spans_path, &d);
     free(w);
     matrix_free(&x);
     return 0;
