@@ -114,6 +114,7 @@ bench: all tests/bench/zlib_inflate$(EXEEXT)
 # motions that are not in it, and print leave-one-out precision/recall.
 EXAMPLE_FILES = examples/Makefile examples/pr.gnuplot \
 	examples/parallel.sh examples/evaluate.sh examples/eval-configs.tsv examples/pipeline \
+	examples/windows \
 	examples/motions/labels.tsv examples/queries/labels.tsv \
 	examples/motions/02_01.bvh.gz \
 	examples/motions/02_03.bvh.gz \
