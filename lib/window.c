@@ -1,7 +1,10 @@
 /* window.c - overlapping windows of a frames matrix (see window.h). */
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include "npy.h"
 #include "window.h"
 
 /* The window starts and ends for matwin: whole windows hop rows apart,
@@ -84,4 +87,243 @@ int window_seconds_to_rows(double seconds, double frame_time, size_t stride,
                         frame_time * (double)stride);
     *rows = (size_t)k;
     return 0;
+}
+
+/* Parse NAME@START-END for idxquery's suppression and the tests. */
+int window_parse_name(const char *name, size_t *base_len, uint64_t *start, uint64_t *end)
+{
+    const char *at = strrchr(name, '@');
+    if (!at || at == name)
+        return 0;
+    uint64_t v[2] = {0, 0};
+    const char *p = at + 1;
+    for (int i = 0; i < 2; i++) {
+        if (*p < '0' || *p > '9')
+            return 0;
+        for (; *p >= '0' && *p <= '9'; p++) {
+            if (v[i] > (UINT64_MAX - 9) / 10)
+                return 0;
+            v[i] = v[i] * 10 + (uint64_t)(*p - '0');
+        }
+        if (*p != (i == 0 ? '-' : '\0'))
+            return 0;
+        p++;
+    }
+    if (v[0] >= v[1])
+        return 0;
+    *base_len = (size_t)(at - name);
+    *start = v[0];
+    *end = v[1];
+    return 1;
+}
+
+/* NAME@START-END for idxbuild --windows. */
+char *window_entry_name(const char *base, uint64_t start, uint64_t end)
+{
+    size_t cap = strlen(base) + 2 * 21 + 3;
+    char *s = malloc(cap);
+    if (s)
+        snprintf(s, cap, "%s@%llu-%llu", base, (unsigned long long)start,
+                 (unsigned long long)end);
+    return s;
+}
+
+/* Release the vectors window_read_file read. */
+void window_vectors_free(struct matrix *vecs, size_t n)
+{
+    for (size_t i = 0; vecs && i < n; i++)
+        matrix_free(&vecs[i]);
+    free(vecs);
+}
+
+/* Check the last array of a window file: N x 2 whole-number spans. */
+static int check_spans(const struct matrix *s, size_t n, struct diag *d)
+{
+    const double top = 9007199254740992.0;     /* 2^53 */
+    if (s->rows != n || s->cols != 2)
+        return diag_set(d, 0, "The last array is %zu x %zu; after %zu window vectors it must "
+                        "be their %zu x 2 spans.", s->rows, s->cols, n, n);
+    for (size_t i = 0; i < n; i++) {
+        double a = MATRIX_AT(s, i, 0), b = MATRIX_AT(s, i, 1);
+        if (a != floor(a) || b != floor(b) || a < 0 || b > top || !(a < b))
+            return diag_set(d, 0, "Span %zu is [%.17g, %.17g); a span is two whole frame "
+                            "numbers, 0 <= START < END <= 2^53.", i + 1, a, b);
+    }
+    return 0;
+}
+
+/* Read a window vector file for idxbuild --windows. */
+int window_read_file(struct input *in, struct matrix **vecs, size_t *n, struct matrix *spans,
+                     struct diag *d)
+{
+    size_t cap = 0, count = 0;
+    struct matrix *v = NULL, m;
+    int rc;
+    *vecs = NULL;
+    *n = 0;
+    while ((rc = npy_read(in, &m, d)) == 1) {
+        if (count == cap) {
+            size_t ncap = cap ? cap * 2 : 64;
+            struct matrix *nv = realloc(v, ncap * sizeof *nv);
+            if (!nv) {
+                matrix_free(&m);
+                window_vectors_free(v, count);
+                return diag_set(d, 0, "Out of memory for %zu window vectors.", ncap);
+            }
+            v = nv;
+            cap = ncap;
+        }
+        v[count++] = m;
+    }
+    if (rc < 0 || count < 2) {
+        window_vectors_free(v, count);
+        return rc < 0 ? -1 : diag_set(d, 0, "The file holds %zu array%s; a window file is "
+                                      "N window vectors followed by their N x 2 spans.",
+                                      count, count == 1 ? "" : "s");
+    }
+    *spans = v[--count];
+    for (size_t i = 1; i < count; i++)
+        if (v[i].rows != v[0].rows || v[i].cols != v[0].cols) {
+            diag_set(d, 0, "Window vector %zu is %zu x %zu, the first is %zu x %zu; the "
+                     "windows of a file have one shape.", i + 1, v[i].rows, v[i].cols,
+                     v[0].rows, v[0].cols);
+            goto fail;
+        }
+    if (check_spans(spans, count, d) < 0)
+        goto fail;
+    *vecs = v;
+    *n = count;
+    return 0;
+fail:
+    matrix_free(spans);
+    window_vectors_free(v, count);
+    return -1;
+}
+
+/* An entry's take name, for sorting entries by take in window_table_init. */
+struct take_key {
+    const char *name;
+    size_t len;
+    uint64_t entry;
+};
+
+/* qsort order of take_key: by name bytes, then length, then entry. */
+static int take_key_cmp(const void *pa, const void *pb)
+{
+    const struct take_key *a = pa, *b = pb;
+    size_t len = a->len < b->len ? a->len : b->len;
+    int c = memcmp(a->name, b->name, len);
+    if (c)
+        return c;
+    if (a->len != b->len)
+        return a->len < b->len ? -1 : 1;
+    return a->entry < b->entry ? -1 : a->entry > b->entry;
+}
+
+/* Build the take numbers and spans of an index's entries for idxquery. */
+int window_table_init(struct window_table *t, uint64_t count,
+                      const char *(*name)(const void *ctx, uint64_t i), const void *ctx,
+                      struct diag *d)
+{
+    memset(t, 0, sizeof *t);
+    size_t n = (size_t)count;
+    t->take = malloc((n ? n : 1) * sizeof *t->take);
+    t->start = malloc((n ? n : 1) * sizeof *t->start);
+    t->end = malloc((n ? n : 1) * sizeof *t->end);
+    struct take_key *k = malloc((n ? n : 1) * sizeof *k);
+    if (!t->take || !t->start || !t->end || !k) {
+        free(k);
+        window_table_free(t);
+        return diag_set(d, 0, "Out of memory for the spans of %zu entries.", n);
+    }
+    t->count = count;
+    size_t nk = 0;
+    for (size_t i = 0; i < n; i++) {
+        const char *s = name(ctx, i);
+        size_t len;
+        t->take[i] = -1;
+        if (window_parse_name(s, &len, &t->start[i], &t->end[i]))
+            k[nk++] = (struct take_key){s, len, i};
+    }
+    qsort(k, nk, sizeof *k, take_key_cmp);
+    for (size_t i = 0; i < nk; i++) {
+        if (i > 0 && (k[i].len != k[i - 1].len || memcmp(k[i].name, k[i - 1].name, k[i].len)))
+            t->ntakes++;
+        t->take[k[i].entry] = (int64_t)t->ntakes;
+    }
+    t->ntakes += nk > 0;
+    free(k);
+    return 0;
+}
+
+/* Release a window_table. */
+void window_table_free(struct window_table *t)
+{
+    free(t->take);
+    free(t->start);
+    free(t->end);
+    memset(t, 0, sizeof *t);
+}
+
+/* The kept windows of one take, sorted by start (they never overlap). */
+struct kept {
+    uint64_t *iv;               /* start, end pairs */
+    size_t n, cap;
+};
+
+/* 1 when [a, b) overlaps a window of k, else 0; *pos: where it would go. */
+static int kept_overlaps(const struct kept *k, uint64_t a, uint64_t b, size_t *pos)
+{
+    size_t lo = 0, hi = k->n;
+    while (lo < hi) {           /* first kept window with start >= b */
+        size_t mid = lo + (hi - lo) / 2;
+        if (k->iv[2 * mid] < b)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    *pos = lo;
+    return lo > 0 && k->iv[2 * (lo - 1) + 1] > a;
+}
+
+/* Greedy non-maximum suppression for idxquery --suppress. */
+int window_suppress(const struct window_table *t, struct query_match *m, size_t *count,
+                    size_t keep, struct diag *d)
+{
+    struct kept *k = calloc(t->ntakes ? t->ntakes : 1, sizeof *k);
+    if (!k)
+        return diag_set(d, 0, "Out of memory for the suppression of %zu matches.", *count);
+    size_t out = 0, pos;
+    int rc = 0;
+    for (size_t i = 0; i < *count && (keep == 0 || out < keep); i++) {
+        uint64_t e = m[i].entry;
+        int64_t take = e < t->count ? t->take[e] : -1;
+        if (take >= 0) {
+            struct kept *kt = &k[take];
+            if (kept_overlaps(kt, t->start[e], t->end[e], &pos))
+                continue;
+            if (kt->n == kt->cap) {
+                size_t ncap = kt->cap ? kt->cap * 2 : 8;
+                uint64_t *niv = realloc(kt->iv, 2 * ncap * sizeof *niv);
+                if (!niv) {
+                    rc = diag_set(d, 0, "Out of memory for the suppression of %zu matches.",
+                                  *count);
+                    break;
+                }
+                kt->iv = niv;
+                kt->cap = ncap;
+            }
+            memmove(kt->iv + 2 * (pos + 1), kt->iv + 2 * pos, 2 * (kt->n - pos) * sizeof *kt->iv);
+            kt->iv[2 * pos] = t->start[e];
+            kt->iv[2 * pos + 1] = t->end[e];
+            kt->n++;
+        }
+        m[out++] = m[i];
+    }
+    for (size_t i = 0; i < t->ntakes; i++)
+        free(k[i].iv);
+    free(k);
+    if (rc == 0)
+        *count = out;
+    return rc;
 }

@@ -52,4 +52,57 @@ int window_source_span(size_t start, size_t end, size_t stride, double *src_star
 int window_seconds_to_rows(double seconds, double frame_time, size_t stride,
                            size_t max_rows, size_t *rows, struct diag *d);
 
+
+/* ---- window entries of an index (idxbuild --windows, idxquery --suppress) */
+#include <stdint.h>
+#include "io.h"
+#include "matrix.h"
+#include "query.h"
+
+/* Parse an entry name NAME@START-END (START < END, plain decimal numbers,
+ * NAME not empty): 1 and *base_len, *start, *end set when it is one, 0
+ * when it is not. */
+int window_parse_name(const char *name, size_t *base_len, uint64_t *start, uint64_t *end);
+
+/* The entry name NAME@START-END, allocated (free() it); NULL when out of
+ * memory. */
+char *window_entry_name(const char *base, uint64_t start, uint64_t end);
+
+/* Read a window vector file (what examples/windows writes): N arrays of
+ * one shape, the window vectors in order, then one N x 2 array of their
+ * [start, end) frames.  *vecs (N matrices, allocated here; free with
+ * window_vectors_free) and spans receive them.  Errors name the array:
+ * fewer than two arrays, vectors of different shapes, a last array that is
+ * not N x 2, a span that is not whole numbers with 0 <= START < END <=
+ * 2^53. */
+int window_read_file(struct input *in, struct matrix **vecs, size_t *n, struct matrix *spans,
+                     struct diag *d);
+void window_vectors_free(struct matrix *vecs, size_t n);
+
+/* Which entries of an index are windows of which take: take[i] is the
+ * number of entry i's NAME among the names of window entries (-1 when its
+ * name has no span), start[i], end[i] its span. */
+struct window_table {
+    uint64_t count;
+    int64_t *take;
+    uint64_t *start, *end;
+    size_t ntakes;
+};
+
+/* Parse every name of the index's `count` entries, got from name(ctx, i),
+ * into t.  Fails only when out of memory. */
+int window_table_init(struct window_table *t, uint64_t count,
+                      const char *(*name)(const void *ctx, uint64_t i), const void *ctx,
+                      struct diag *d);
+void window_table_free(struct window_table *t);
+
+/* Non-maximum suppression of a ranked list of entries (best first):
+ * walking down entry[0 .. *count), a window entry is dropped when it
+ * overlaps (shares a frame with) a window of the same take kept before
+ * it; entries without a span are always kept.  The kept entries are
+ * moved to the front, in order, and *count becomes their number, at most
+ * keep (0: no limit).  Fails only when out of memory. */
+int window_suppress(const struct window_table *t, struct query_match *m, size_t *count,
+                    size_t keep, struct diag *d);
+
 #endif

@@ -219,3 +219,43 @@ print(len(s))"
   b=$(matwin -l 7 -p 3 "$BATS_TEST_TMPDIR/m100.npy" | md5sum)
   [ "$a" = "$b" ]
 }
+
+@test "window library: spans, source spans and seconds, with their errors" {
+  run "$UNIT/test_window" spans 9 4 2 short
+  [ "$output" = $'0 4\n2 6\n4 8\n6 9' ]
+  run "$UNIT/test_window" spans 0 4 2 end
+  expect_status 1 "error: The motion has no frames, so it has no window."
+  run "$UNIT/test_window" spans 5 4 0 end
+  expect_status 1 "error: A window of 4 frames every 0 frames is not a window; both must be at least 1."
+  run "$UNIT/test_window" source 2 5 3
+  [ "$output" = "6 13" ]
+  run "$UNIT/test_window" source 3 3 1
+  expect_status 1 "error: The window [3, 3) holds no frame."
+  run "$UNIT/test_window" source 0 1 0
+  expect_status 1 "error: A stride of 0 source frames per row is not a stride."
+  run "$UNIT/test_window" source 0 9007199254740993 1
+  expect_status 1 "is past 2^53 source frames."
+  run "$UNIT/test_window" seconds 2 0.0083333 4 100
+  [ "$output" = 60 ]
+  run "$UNIT/test_window" seconds -1 1 1 10
+  expect_status 1 "error: A duration of -1 seconds is not a positive time."
+  run "$UNIT/test_window" seconds 1 0 1 10
+  expect_status 1 "error: A frame time of 0 seconds is not a positive time."
+  run "$UNIT/test_window" seconds 1 1 0 10
+  expect_status 1 "error: A stride of 0 source frames per row is not a stride."
+  run "$UNIT/test_window" seconds 100 1 1 10
+  expect_status 1 "error: 100 seconds at 1 seconds a row is more than 10 rows."
+}
+
+@test "window library: entry names NAME@START-END are parsed strictly" {
+  run "$UNIT/test_window" parse take@0-240 take@240-0 take@5-5 @1-2 a@1-2x a@-2 a@1- b@c@3-40 a@01-2 a@99999999999999999999-1 plain
+  [ "$output" = $'4 0 240\nno\nno\nno\nno\nno\nno\n3 3 40\n1 1 2\nno\nno' ]
+}
+
+@test "window library: suppression keeps the best window of each run of overlapping windows of a take" {
+  run "$UNIT/test_window" suppress t@0-10 t@5-15 u@5-15 t@10-20 plain t@9-11 t@20-30 t@19-21 plain
+  expect_status 0
+  [ "$output" = $'t@0-10\nu@5-15\nt@10-20\nplain\nt@20-30\nplain' ]
+  run "$UNIT/test_window" suppress
+  [ -z "$output" ]
+}
