@@ -115,7 +115,7 @@ bench: all tests/bench/zlib_inflate$(EXEEXT)
 # motions that are not in it, and print leave-one-out precision/recall.
 EXAMPLE_FILES = examples/Makefile examples/pr.gnuplot \
 	examples/parallel.sh examples/evaluate.sh examples/eval-configs.tsv examples/pipeline \
-	examples/windows \
+	examples/windows examples/splice-takes examples/score-windows examples/eval-windows.sh \
 	examples/motions/labels.tsv examples/queries/labels.tsv \
 	examples/motions/02_01.bvh.gz \
 	examples/motions/02_03.bvh.gz \
@@ -147,16 +147,26 @@ demo: all
 	  MOTIONS='$(abs_top_srcdir)/examples/motions' QUERIES='$(abs_top_srcdir)/examples/queries' demo
 
 clean-local: clean-fuzz
-	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out'
+	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out' '$(abs_top_builddir)/eval-windows-out'
 
 # make eval: the retrieval-quality table of README.md, every configuration
 # of examples/eval-configs.tsv over the shared CMU set (MOCAPIDX_SHARED
 # overrides where it is).
-eval: all
+eval: all eval-windows
 	$(SHELL) '$(srcdir)/examples/evaluate.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-out' \
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
 
 .PHONY: demo eval
+
+# make eval-windows (part of make eval): long takes spliced from labelled
+# CMU clips, indexed by window with examples/windows; segment mAP and
+# hit@1 of held-out clips as queries, and the time to index a 10-minute
+# take (README, "Long takes").
+eval-windows: all
+	bash '$(srcdir)/examples/eval-windows.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-windows-out' \
+	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
+
+.PHONY: eval-windows
 
 # ---------------------------------------------------------------- fuzzing
 # make fuzz [FUZZ_SECONDS=N]: build the libFuzzer harnesses with clang,
