@@ -90,7 +90,7 @@ TESTS = \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
-	tests/matwin.bats
+	tests/matwin.bats tests/windows.bats
 
 EXTRA_DIST = $(TESTS) tests/common.bash tests/data tests/bench \
 	tests/fuzz/regress tests/faults/failread.c \
