@@ -48,11 +48,10 @@ static void usage(int status)
            "  -s, --spans=FILE    write the windows' spans to FILE (atomically): an\n"
            "                      N x 2 .npy matrix of [start, end) source frames\n"
            "  -o, --output=FILE   write FILE (atomically) instead of standard output\n"
-           "  -h, --help          show this help and exit\n"
-           "      --version       show the version and exit\n"
+           CLI_COMMON_HELP("       ")
            "\n"
            "A motion no longer than one window gives one window: the whole motion.\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program);
     exit(0);
 }
@@ -67,9 +66,7 @@ static void parse_options(int argc, char **argv, struct options *o)
         {"stride", required_argument, NULL, 'S'},
         {"last", required_argument, NULL, 'L'},
         {"spans", required_argument, NULL, 's'},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     static const char *const rules[] = {"end", "drop", "short"};
@@ -102,16 +99,7 @@ static void parse_options(int argc, char **argv, struct options *o)
         case 's':
             o->spans_path = optarg;
             break;
-        case 'o':
-            o->out_path = optarg;
-            break;
-        case 'h':
-            usage(0);
-            break;
-        case 'V':
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);
@@ -175,19 +163,17 @@ int main(int argc, char **argv)
     npy_read_single(o.in_path, &x);
     if (window_spans(x.rows, length, hop, o.last, &w, &n, &d) < 0)
         cli_fail(name, &d);
-    if (o.spans_path && output_open(&sp, o.spans_path, &d) < 0)
-        cli_fail(o.spans_path, &d);
-    if (output_open(&out, o.out_path, &d) < 0)
-        cli_fail(o.out_path, &d);
+    if (o.spans_path)
+        cli_output_open(&sp, o.spans_path);
+    cli_output_open(&out, o.out_path);
     for (size_t i = 0; i < n; i++)
         if (npy_write_data(out.fp, w[i].end - w[i].start, x.cols, MATRIX_ROW(&x, w[i].start)) < 0)
             break;          /* output_commit reports the write error */
     if (o.spans_path)
         write_spans(&sp, o.spans_path, w, n, o.stride);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(o.out_path, &d);
-    if (o.spans_path && output_commit(&sp, &d) < 0)
-        cli_fail(o.spans_path, &d);
+    cli_output_commit(&out, o.out_path);
+    if (o.spans_path)
+        cli_output_commit(&sp, o.spans_path);
     free(w);
     matrix_free(&x);
     return 0;
