@@ -9,6 +9,7 @@
 #include "index.h"
 #include "io.h"
 #include "npy.h"
+#include "window.h"
 
 #define DEFAULT_LABEL "-"
 #define MAX_LIST_LINE 8192
@@ -40,9 +41,13 @@ static void usage(int status)
            "  -s, --sim=SIM       record the similarity queries default to: first\n"
            "                      (default), kwas, eros or zcos; without -s, the similarity\n"
            "                      recorded in the first index read is kept\n"
+           "  -W, --windows       the vector files are window files (examples/windows):\n"
+           "                      N window vectors, then their N x 2 [start, end)\n"
+           "                      frames; window i becomes the entry NAME@START-END\n"
            "  -z, --gzip          write the index gzip-compressed\n"
            "      --list          print each entry of INDEX: name, label, shares (TSV)\n"
-           "      --info          print INDEX's entry count, sizes and similarity (TSV)\n"
+           "      --info          print INDEX's entry count, sizes, similarity and, if\n"
+           "                      any, its window entries (NAME@START-END) and takes (TSV)\n"
            "  -h, --help          show this help and exit\n"
            "      --version       show the version and exit\n"
            "\n"
@@ -225,6 +230,44 @@ static void add_vector_file(struct index_builder *b, const struct source *src, i
     matrix_free(&st.shares);
 }
 
+/* -W: add the windows of a window file as entries NAME@START-END. */
+static void add_window_file(struct index_builder *b, const struct source *src, int replace)
+{
+    struct diag d = {0, ""};
+    struct matrix *v;
+    size_t n;
+    if (input_open(&st.in, src->path, &d) < 0 ||
+        window_read_file(&st.in, &v, &n, &st.extra, &d) < 0)
+        cli_fail(src->path, &d);
+    input_close(&st.in);
+    if (v[0].rows > INDEX_MAX_AXES || v[0].cols > INDEX_MAX_DIM)
+        cli_die(src->path, 0, "The window vectors are %zu x %zu; an index allows at most %u "
+                "axes of %u values.", v[0].rows, v[0].cols, INDEX_MAX_AXES, INDEX_MAX_DIM);
+    char *base = entry_name(src->path);
+    if (index_builder_set_source(b, src->path) < 0)
+        cli_die(NULL, 0, "Out of memory.");
+    for (size_t i = 0; i < n; i++) {
+        st.name = window_entry_name(base, (uint64_t)MATRIX_AT(&st.extra, i, 0),
+                                    (uint64_t)MATRIX_AT(&st.extra, i, 1));
+        if (!st.name)
+            cli_die(NULL, 0, "Out of memory.");
+        if (index_builder_add(b, st.name, src->label, v[i].data, NULL, (uint32_t)v[i].rows,
+                              (uint32_t)v[i].cols, replace, &d) < 0)
+            cli_fail(src->path, &d);
+        free(st.name);
+        st.name = NULL;
+    }
+    free(base);
+    window_vectors_free(v, n);
+    matrix_free(&st.extra);
+}
+
+/* The name of entry i of the index ctx, for window_table_init. */
+static const char *ix_name(const void *ctx, uint64_t i)
+{
+    return index_name(ctx, i);
+}
+
 /* Add every entry of an index; the first index read decides the recorded
  * similarity unless -s gave one. */
 static void add_index_file(struct index_builder *b, const char *path, int replace,
@@ -272,6 +315,15 @@ static void show(const char *path, int list)
         printf("entries\t%llu\naxes\t%u\ndim\t%u\nsim\t%s\nshares\t%s\ncompressed\t%s\n",
                (unsigned long long)ix.count, ix.axes, ix.dim, index_sim_name(ix.sim),
                ix.has_shares ? "yes" : "no", ix.mapped ? "no" : "yes");
+        struct window_table t;
+        uint64_t windows = 0;
+        if (window_table_init(&t, ix.count, ix_name, &st.ix, &d) < 0)
+            cli_fail(path, &d);
+        for (uint64_t i = 0; i < ix.count; i++)
+            windows += t.take[i] >= 0;
+        if (windows)
+            printf("windows\t%llu\ntakes\t%zu\n", (unsigned long long)windows, t.ntakes);
+        window_table_free(&t);
     }
     index_close(&st.ix);
     if (fflush(stdout) != 0 || ferror(stdout))
@@ -289,6 +341,7 @@ int main(int argc, char **argv)
         {"replace", no_argument, NULL, OPT_REPLACE},
         {"sim", required_argument, NULL, 's'},
         {"gzip", no_argument, NULL, 'z'},
+        {"windows", no_argument, NULL, 'W'},
         {"list", no_argument, NULL, OPT_LIST},
         {"info", no_argument, NULL, OPT_INFO},
         {"help", no_argument, NULL, 'h'},
@@ -296,13 +349,13 @@ int main(int argc, char **argv)
         {NULL, 0, NULL, 0},
     };
     const char *out_path = NULL, *label = DEFAULT_LABEL;
-    int gzip = 0, append = 0, replace = 0, sim = -1, mode = 0, c;
+    int gzip = 0, append = 0, replace = 0, windows = 0, sim = -1, mode = 0, c;
     struct sources *srcs = &st.srcs;
 
     cli_init(argc, argv);
     /* A leading '-' keeps operands in place among the options, so that
      * -l applies to the files after it. */
-    while ((c = getopt_long(argc, argv, "-o:l:f:as:zh", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "-o:l:f:as:zWh", longopts, NULL)) != -1) {
         switch (c) {
         case 1:
             if (strcmp(optarg, "-") == 0)
@@ -334,6 +387,9 @@ int main(int argc, char **argv)
         case 'z':
             gzip = 1;
             break;
+        case 'W':
+            windows = 1;
+            break;
         case OPT_LIST:
         case OPT_INFO:
             if (mode && mode != c)
@@ -350,7 +406,7 @@ int main(int argc, char **argv)
         }
     }
     if (mode) {
-        if (out_path || append || replace || gzip || sim >= 0 || st.nlist_labels)
+        if (out_path || append || replace || gzip || windows || sim >= 0 || st.nlist_labels)
             cli_usage_error("--%s takes one INDEX and no other option.",
                             mode == OPT_LIST ? "list" : "info");
         if (srcs->n != 1)
@@ -385,6 +441,8 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < srcs->n; i++) {
         if (file_kind(srcs->v[i].path) == KIND_INDEX)
             add_index_file(b, srcs->v[i].path, replace, sim >= 0, &sim_from);
+        else if (windows)
+            add_window_file(b, &srcs->v[i], replace);
         else
             add_vector_file(b, &srcs->v[i], replace);
     }

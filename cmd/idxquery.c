@@ -12,13 +12,14 @@
 #include "index.h"
 #include "io.h"
 #include "query.h"
+#include "window.h"
 
 #define DEFAULT_EPS 0.05
 /* zcos values are correlations: its default is the best-F1 epsilon of the
  * recommended pipeline on the CMU development set (idxquery(1), NOTES). */
 #define DEFAULT_EPS_ZCOS 0.7
 
-enum { OPT_SIM = 256, OPT_VERSION };
+enum { OPT_SIM = 256, OPT_SUPPRESS, OPT_VERSION };
 
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
 static void usage(int status)
@@ -36,6 +37,9 @@ static void usage(int status)
            "  -a, --angle=DEG     match when the angle acos(similarity) <= DEG degrees\n"
            "  -k, --top=K         keep the K best: alone, whatever epsilon; with -e or -a,\n"
            "                      the K best of the matches\n"
+           "      --suppress      keep only the best window of each run of overlapping\n"
+           "                      window entries (NAME@START-END) of the same take;\n"
+           "                      -k then counts the windows kept\n"
            "  -H, --header        print a header line first\n"
            "      --sim=NAME      similarity: first, kwas, eros or zcos (default: the\n"
            "                      one the index records)\n"
@@ -57,6 +61,12 @@ static int is_stdin(const char *operand)
     return !operand || strcmp(operand, "-") == 0;
 }
 
+/* The name of entry i of the index ctx, for window_table_init. */
+static const char *ix_name(const void *ctx, uint64_t i)
+{
+    return index_name(ctx, i);
+}
+
 /* Options, index, queries, scan, output. */
 int main(int argc, char **argv)
 {
@@ -65,6 +75,7 @@ int main(int argc, char **argv)
         {"angle", required_argument, NULL, 'a'},
         {"top", required_argument, NULL, 'k'},
         {"header", no_argument, NULL, 'H'},
+        {"suppress", no_argument, NULL, OPT_SUPPRESS},
         {"sim", required_argument, NULL, OPT_SIM},
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
@@ -73,7 +84,7 @@ int main(int argc, char **argv)
     };
     struct query_opts qo = {1, 0, DEFAULT_EPS, 0, 0};
     const char *outpath = NULL;
-    int header = 0, have_eps = 0, have_angle = 0, sim = -1, c;
+    int header = 0, suppress = 0, have_eps = 0, have_angle = 0, sim = -1, c;
 
     cli_init(argc, argv);
     while ((c = getopt_long(argc, argv, "e:a:k:Ho:h", longopts, NULL)) != -1) {
@@ -91,6 +102,9 @@ int main(int argc, char **argv)
             break;
         case 'H':
             header = 1;
+            break;
+        case OPT_SUPPRESS:
+            suppress = 1;
             break;
         case OPT_SIM:
             sim = index_sim_parse(optarg);
@@ -113,6 +127,10 @@ int main(int argc, char **argv)
         cli_usage_error("-e and -a both set a match limit; give one of them.");
     qo.by_angle = have_angle;
     qo.threshold = have_eps || have_angle || !qo.top_k;
+    /* Suppression needs the whole ranking before the K best are taken. */
+    uint64_t keep = qo.top_k;
+    if (suppress)
+        qo.top_k = 0;
     if (optind >= argc)
         cli_usage_error("missing INDEX operand.");
     if (argc - optind > 2)
@@ -149,8 +167,13 @@ int main(int argc, char **argv)
     if (header)
         fputs("query\trank\tname\tlabel\tcos\tangle_deg\n", out.fp);
     struct query_result r = {NULL, 0, 0};
+    struct window_table wt = {0, NULL, NULL, NULL, 0};
+    if (suppress && window_table_init(&wt, ix.count, ix_name, &ix, &d) < 0)
+        cli_fail(NULL, &d);
     for (size_t i = 0; i < ql.count; i++) {
         if (query_scan(&qs, &ix, &ql.q[i], &qo, &r, &d) < 0)
+            cli_fail(NULL, &d);
+        if (suppress && window_suppress(&wt, r.m, &r.count, (size_t)keep, &d) < 0)
             cli_fail(NULL, &d);
         for (size_t j = 0; j < r.count; j++)
             fprintf(out.fp, "%zu\t%zu\t%s\t%s\t%.6f\t%.3f\n", i + 1, j + 1,
@@ -160,6 +183,7 @@ int main(int argc, char **argv)
     if (output_commit(&out, &d) < 0)
         cli_fail(outpath ? outpath : "(standard output)", &d);
     query_result_free(&r);
+    window_table_free(&wt);
     query_list_free(&ql);
     query_sim_free(&qs);
     index_close(&ix);

@@ -1,5 +1,7 @@
 #!/usr/bin/env bats
-# Long takes: examples/windows and the scoring of make eval-windows.
+# Long takes: idxbuild -W (entries NAME@START-END, --list, --info),
+# idxquery --suppress, examples/windows end to end, and the scoring of
+# make eval-windows.
 load common
 
 T="$BATS_TEST_TMPDIR"
@@ -18,6 +20,74 @@ setup() {
   printf '1 0\n' | txt2mat -o "$T/q.npy"
 }
 
+@test "idxbuild -W: window i of NAME.vec is the entry NAME@START-END, with the file's label" {
+  run idxbuild -W -o "$T/w.idx" -l takes "$T/a.vec" "$T/b.vec"
+  expect_status 0
+  run idxbuild --list "$T/w.idx"
+  [ "$output" = $'a@0-4\ttakes\t-\na@2-6\ttakes\t-\na@4-8\ttakes\t-\na@6-10\ttakes\t-\nb@100-220\ttakes\t-\nb@200-320\ttakes\t-' ]
+}
+
+@test "idxbuild --info counts the window entries and their takes (when there are any)" {
+  idxbuild --windows -o "$T/w.idx" "$T/a.vec" "$T/b.vec"
+  idxbuild -o "$T/all.idx" "$T/w.idx" "$T/p.vec"
+  run idxbuild --info "$T/all.idx"
+  expect_status 0
+  [[ "$output" == *$'entries\t7\n'* && "$output" == *$'\nwindows\t6\ntakes\t2' ]]
+  idxbuild -o "$T/p.idx" "$T/p.vec"
+  run idxbuild --info "$T/p.idx"
+  [[ "$output" != *windows* && "$output" != *takes* ]]
+}
+
+@test "idxbuild -W: bad window files are errors naming the file, and write no index" {
+  printf '1 0\n' | txt2mat -o "$T/one.vec"
+  run idxbuild -W -o "$T/w.idx" "$T/one.vec"
+  expect_error 1 "idxbuild: $T/one.vec: The file holds 1 array; a window file is N window vectors followed by their N x 2 spans."
+  winfile "$T/shape.vec" '1 0\n\n1 0\n0 1\n' '0 4\n2 6\n'
+  run idxbuild -W -o "$T/w.idx" "$T/shape.vec"
+  expect_error 1 "idxbuild: $T/shape.vec: Window vector 2 is 2 x 2, the first is 1 x 2; the windows of a file have one shape."
+  winfile "$T/count.vec" '1 0\n\n0 1\n' '0 4\n'
+  run idxbuild -W -o "$T/w.idx" "$T/count.vec"
+  expect_error 1 "idxbuild: $T/count.vec: The last array is 1 x 2; after 2 window vectors it must be their 2 x 2 spans."
+  winfile "$T/frac.vec" '1 0\n\n0 1\n' '0 4\n2.5 6\n'
+  run idxbuild -W -o "$T/w.idx" "$T/frac.vec"
+  expect_error 1 "idxbuild: $T/frac.vec: Span 2 is [2.5, 6); a span is two whole frame numbers, 0 <= START < END <= 2^53."
+  winfile "$T/back.vec" '1 0\n' '6 6\n'
+  run idxbuild -W -o "$T/w.idx" "$T/back.vec"
+  expect_error 1 "idxbuild: $T/back.vec: Span 1 is [6, 6)"
+  winfile "$T/neg.vec" '1 0\n' '-1 6\n'
+  run idxbuild -W -o "$T/w.idx" "$T/neg.vec"
+  expect_error 1 "idxbuild: $T/neg.vec: Span 1 is [-1, 6)"
+  [ ! -e "$T/w.idx" ]
+  run idxbuild -W -o "$T/w.idx" "$T/a.vec" "$T/a.vec"
+  expect_error 1 "a@0-4"
+  run idxbuild -W --list "$T/a.vec"
+  expect_status 2 "--list takes one INDEX and no other option."
+}
+
+@test "idxquery --suppress keeps the best window of each run of overlapping windows of a take" {
+  idxbuild -W -o "$T/w.idx" "$T/a.vec" "$T/b.vec"
+  idxbuild -o "$T/all.idx" "$T/w.idx" "$T/p.vec"
+  run sh -c "idxquery -k 10 '$T/all.idx' '$T/q.npy' | cut -f2,3"
+  [ "$output" = $'1\ta@0-4\n2\tb@100-220\n3\tb@200-320\n4\ta@6-10\n5\ta@2-6\n6\tp\n7\ta@4-8' ]
+  run sh -c "idxquery --suppress -k 10 '$T/all.idx' '$T/q.npy' | cut -f2,3"
+  expect_status 0
+  [ "$output" = $'1\ta@0-4\n2\tb@100-220\n3\ta@6-10\n4\tp' ]
+  # -k counts the windows kept; the TSV is unchanged otherwise.
+  run sh -c "idxquery --suppress -k 3 -H '$T/all.idx' '$T/q.npy'"
+  [ "${lines[0]}" = $'query\trank\tname\tlabel\tcos\tangle_deg' ]
+  [ "${#lines[@]}" -eq 4 ] && [[ "${lines[3]}" == $'1\t3\ta@6-10\t-\t0.99'* ]]
+  # With an epsilon limit: the matches first, then the suppression.
+  run sh -c "idxquery --suppress -e 0.01 '$T/all.idx' '$T/q.npy' | cut -f3"
+  [ "$output" = $'a@0-4\nb@100-220\na@6-10' ]
+}
+
+@test "idxquery --suppress on an index without window entries changes nothing" {
+  idxbuild -o "$T/p.idx" "$T/p.vec" "$T/q.npy"
+  a=$(idxquery -k 5 "$T/p.idx" "$T/q.npy")
+  b=$(idxquery --suppress -k 5 "$T/p.idx" "$T/q.npy")
+  [ "$a" = "$b" ]
+}
+
 @test "examples/windows: -I, -h and usage errors" {
   run "$MOCAPIDX_SRCDIR/examples/windows" -I
   expect_status 0
@@ -31,6 +101,30 @@ setup() {
   printf 'HIERARCHY\n' > "$T/bad.bvh"
   run "$MOCAPIDX_SRCDIR/examples/windows" "$T/bad.bvh"
   expect_status 1 "no 'Frame Time:' line with a number."
+}
+
+@test "examples/windows: a take's windows index as TAKE@START-END and a clip of it is found there" {
+  need_cmu
+  not_under_valgrind
+  w="$MOCAPIDX_SRCDIR/examples/windows"
+  # A take of two clips end to end: 02_01 (walk, 344 frames) then 09_01 (run, 149 frames).
+  { zcat "$CMU/02_01.bvh.gz"; zcat "$CMU/09_01.bvh.gz" | sed '1,/^Frame Time/d'; } |
+    awk '/^Frames:/ { print "Frames: 493"; next } { print }' > "$T/take.bvh"
+  "$w" "$T/take.bvh" > "$T/take.vec"
+  "$w" -q "$CMU/09_01.bvh.gz" > "$T/run.vec"
+  idxbuild $("$w" -I) -o "$T/take.idx" "$T/take.vec"
+  run idxbuild --list "$T/take.idx"
+  [ "${lines[0]}" = $'take@0-357\t-\t-' ]
+  [[ "${lines[${#lines[@]}-1]}" == $'take@136-493\t-\t-' ]]
+  # The run lies at frames 344-493: the best window overlaps it by at least
+  # half of the shorter of the two.
+  run sh -c "idxquery --suppress -k 1 '$T/take.idx' '$T/run.vec' | cut -f3"
+  expect_status 0
+  start=${output#take@}; start=${start%-*}; end=${output##*-}
+  len=$(( end - start < 149 ? end - start : 149 ))
+  [ $(( 2 * ((end < 493 ? end : 493) - (start > 344 ? start : 344)) )) -ge "$len" ]
+  # Same input, byte-identical vectors.
+  "$w" "$T/take.bvh" | cmp - "$T/take.vec"
 }
 
 @test "score-windows: right hits overlap by half the shorter, repeats are skipped, AP and hit@1" {
