@@ -75,7 +75,7 @@ setup() {
   # -k counts the windows kept; the TSV is unchanged otherwise.
   run sh -c "idxquery --suppress -k 3 -H '$T/all.idx' '$T/q.npy'"
   [ "${lines[0]}" = $'query\trank\tname\tlabel\tcos\tangle_deg' ]
-  [ "${#lines[@]}" -eq 4 ] && [[ "${lines[3]}" == $'1\t3\ta@6-10\t-\t0.99'* ]]
+  [ "${#lines[@]}" -eq 4 ] && [[ "${lines[3]}" == $'q\t3\ta@6-10\t-\t0.99'* ]]
   # With an epsilon limit: the matches first, then the suppression.
   run sh -c "idxquery --suppress -e 0.01 '$T/all.idx' '$T/q.npy' | cut -f3"
   [ "$output" = $'a@0-4\nb@100-220\na@6-10' ]
