@@ -33,7 +33,8 @@ lib_libmocapidx_a_SOURCES = \
 	lib/stickfig.c lib/stickfig.h \
 	lib/svg.c lib/svg.h \
 	lib/sheet.c lib/sheet.h \
-	lib/bonedir.c lib/bonedir.h
+	lib/bonedir.c lib/bonedir.h \
+	lib/window.c lib/window.h
 
 # ---------------------------------------------------------------- program support
 # What only programs need (they print and exit): see HACKING.md.
@@ -44,7 +45,7 @@ LDADD = prog/libprog.a lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
 bin_PROGRAMS = bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat \
-	pos2svg idxsheet
+	pos2svg idxsheet matwin
 bvh2ang_SOURCES = cmd/bvh2ang.c
 bvh2pos_SOURCES = cmd/bvh2pos.c
 pos2dir_SOURCES = cmd/pos2dir.c
@@ -57,12 +58,13 @@ mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
 pos2svg_SOURCES = cmd/pos2svg.c
 idxsheet_SOURCES = cmd/idxsheet.c
+matwin_SOURCES = cmd/matwin.c
 
 # Man pages.  Those with a .in file get their .TH date and version from
 # configure (MAN_DATE, PACKAGE_VERSION in configure.ac); the rest are
 # distributed as they are (phase 2 of issue 15 converts them).
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
-	man/mocapidx-npy.5 man/mocapidx.7
+	man/mocapidx-npy.5 man/mocapidx.7 man/matwin.1
 man_MANS = $(GEN_MANS)
 dist_man_MANS = man/bvh2pos.1 man/pos2dir.1 man/pos2svg.1 man/idxsheet.1 man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
 $(GEN_MANS): %: %.in Makefile
@@ -76,7 +78,7 @@ EXTRA_DIST = $(GEN_MANS:=.in)
 # C drivers that exercise library functions directly; the bats files run them.
 check_PROGRAMS = \
 	tests/unit/test_npy tests/unit/test_bvh tests/unit/test_som \
-	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc tests/unit/test_fk \
+	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc tests/unit/test_fk tests/unit/test_window \
 	tests/fuzz/replay_npy tests/fuzz/replay_index tests/fuzz/replay_bvh
 tests_unit_test_npy_SOURCES = tests/unit/test_npy.c
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
@@ -86,6 +88,7 @@ tests_unit_test_index_SOURCES = tests/unit/test_index.c
 tests_unit_test_query_SOURCES = tests/unit/test_query.c
 tests_unit_test_crc_SOURCES = tests/unit/test_crc.c
 tests_unit_test_fk_SOURCES = tests/unit/test_fk.c
+tests_unit_test_window_SOURCES = tests/unit/test_window.c
 # The fuzz harnesses, driven by a plain main over files: every input a
 # fuzzer found is replayed by tests/fuzz.bats (under ASan in CI).
 tests_fuzz_replay_npy_SOURCES = tests/fuzz/fuzz_npy.c tests/fuzz/replay.c
@@ -118,7 +121,8 @@ TESTS = \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
-	tests/anim2bvh.bats tests/pos2svg.bats tests/idxsheet.bats
+	tests/anim2bvh.bats tests/pos2svg.bats tests/idxsheet.bats \
+	tests/matwin.bats tests/windows.bats
 # Canonical bone directions and the pipeline for mixed skeletons (issue 11).
 TESTS += tests/pos2dir.bats tests/pipeline-any.bats
 
@@ -175,12 +179,12 @@ demo: all
 	  MOTIONS='$(abs_top_srcdir)/examples/motions' QUERIES='$(abs_top_srcdir)/examples/queries' demo
 
 clean-local: clean-fuzz
-	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out'
+	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out' '$(abs_top_builddir)/eval-windows-out'
 
 # make eval: the retrieval-quality table of README.md, every configuration
 # of examples/eval-configs.tsv over the shared CMU set (MOCAPIDX_SHARED
 # overrides where it is).
-eval: all
+eval: all eval-windows
 	$(SHELL) '$(srcdir)/examples/evaluate.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-out' \
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
 
@@ -196,13 +200,23 @@ eval-cross: all
 	  -E "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/bvh-edge"
 .PHONY: eval-cross
 
+# make eval-windows (part of make eval): long takes spliced from labelled
+# CMU clips, indexed by window with examples/windows; segment mAP and
+# hit@1 of held-out clips as queries, and the time to index a 10-minute
+# take (README, "Long takes").
+eval-windows: all
+	bash '$(srcdir)/examples/eval-windows.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-windows-out' \
+	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
+
+.PHONY: eval-windows
+
 # ---------------------------------------------------------------- scripts
 # make install also installs the example scripts meant to be run, as
 # mocapidx-NAME in bindir (examples/pipeline -> mocapidx-pipeline,
-# examples/parallel.sh -> mocapidx-parallel), with their "bindir=" line set
+# examples/parallel.sh -> mocapidx-parallel, examples/windows -> mocapidx-windows), with their "bindir=" line set
 # to the installed bindir so that they run the installed programs whatever
 # PATH holds.  Another script: one more word here (with a "bindir=" line).
-EXAMPLE_COMMANDS = examples/pipeline examples/parallel.sh examples/pipeline-any
+EXAMPLE_COMMANDS = examples/pipeline examples/parallel.sh examples/pipeline-any examples/windows
 install-exec-local:
 	$(MKDIR_P) '$(DESTDIR)$(bindir)'
 	@for f in $(EXAMPLE_COMMANDS); do \

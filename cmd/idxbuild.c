@@ -10,6 +10,7 @@
 #include "index.h"
 #include "io.h"
 #include "npy.h"
+#include "window.h"
 
 #define DEFAULT_LABEL "-"
 #define MAX_LIST_LINE 8192
@@ -46,9 +47,13 @@ static void usage(int status)
            "  -k, --kind=KIND     what the vectors are: axes (principal axes, pcavec) or\n"
            "                      summary (pcavec --summary); default summary with -s\n"
            "                      zcos, axes otherwise, or the first index read's kind\n"
+           "  -W, --windows       the vector files are window files (examples/windows):\n"
+           "                      N window vectors, then their N x 2 [start, end)\n"
+           "                      frames; window i becomes the entry NAME@START-END\n"
            "  -z, --gzip          write the index gzip-compressed\n"
            "      --list          print each entry of INDEX: name, label, shares (TSV)\n"
-           "      --info          print INDEX's entry count, sizes, similarity, kind (TSV)\n"
+           "      --info          print INDEX's entry count, sizes, similarity, kind and,\n"
+           "                      if any, its window entries (NAME@START-END) and takes\n"
            "  -h, --help          show this help and exit\n"
            "      --version       show the version and exit\n"
            "\n"
@@ -264,6 +269,21 @@ static void decide_kind(struct build_kind *bk, enum index_kind kind, const char 
     snprintf(bk->from, sizeof bk->from, "%s%s", from, path ? path : "");
 }
 
+/* The k x n rows at v of src must be of the build's kind (deciding it
+ * when nothing has): orthogonal for axes, not for summary rows. */
+static void check_kind(const struct source *src, const double *v, size_t k, size_t n,
+                       struct build_kind *bk)
+{
+    decide_kind(bk, INDEX_KIND_AXES, "the default without -s or --kind", NULL);
+    int kind = bk->kind;
+    if (k >= 2 && index_rows_orthogonal(v, (uint32_t)k, (uint32_t)n) != (kind == INDEX_KIND_AXES))
+        cli_die(src->path, 0, kind == INDEX_KIND_AXES
+                ? "The %zu rows are not orthogonal, so they are summary rows (pcavec --summary), "
+                  "not principal axes; build with --kind summary (or -s zcos)."
+                : "The %zu rows are orthogonal: they are principal axes (pcavec), not summary "
+                  "rows; build with --kind axes and -s first, kwas or eros.", k);
+}
+
 /* Add one vector file: a k x n array, optionally a 1 x k shares array. */
 static void add_vector_file(struct index_builder *b, const struct source *src, int replace,
                             struct build_kind *bk)
@@ -288,15 +308,7 @@ static void add_vector_file(struct index_builder *b, const struct source *src, i
     if (k > INDEX_MAX_AXES || n > INDEX_MAX_DIM)
         cli_die(src->path, 0, "The vectors are %zu x %zu; an index allows at most %u axes "
                 "of %u values.", k, n, INDEX_MAX_AXES, INDEX_MAX_DIM);
-    decide_kind(bk, INDEX_KIND_AXES, "the default without -s or --kind", NULL);
-    int kind = bk->kind;
-    if (k >= 2 && index_rows_orthogonal(st.axes.data, (uint32_t)k, (uint32_t)n) !=
-                      (kind == INDEX_KIND_AXES))
-        cli_die(src->path, 0, kind == INDEX_KIND_AXES
-                ? "The %zu rows are not orthogonal, so they are summary rows (pcavec --summary), "
-                  "not principal axes; build with --kind summary (or -s zcos)."
-                : "The %zu rows are orthogonal: they are principal axes (pcavec), not summary "
-                  "rows; build with --kind axes and -s first, kwas or eros.", k);
+    check_kind(src, st.axes.data, k, n, bk);
     st.name = entry_name(src->path);
     if (index_builder_set_source(b, src->path) < 0)
         cli_die(NULL, 0, "Out of memory.");
@@ -307,6 +319,46 @@ static void add_vector_file(struct index_builder *b, const struct source *src, i
     st.name = NULL;
     matrix_free(&st.axes);
     matrix_free(&st.shares);
+}
+
+/* -W: add the windows of a window file as entries NAME@START-END. */
+static void add_window_file(struct index_builder *b, const struct source *src, int replace,
+                            struct build_kind *bk)
+{
+    struct diag d = {0, ""};
+    struct matrix *v;
+    size_t n;
+    if (input_open(&st.in, src->path, &d) < 0 ||
+        window_read_file(&st.in, &v, &n, &st.extra, &d) < 0)
+        cli_fail(src->path, &d);
+    input_close(&st.in);
+    if (v[0].rows > INDEX_MAX_AXES || v[0].cols > INDEX_MAX_DIM)
+        cli_die(src->path, 0, "The window vectors are %zu x %zu; an index allows at most %u "
+                "axes of %u values.", v[0].rows, v[0].cols, INDEX_MAX_AXES, INDEX_MAX_DIM);
+    char *base = entry_name(src->path);
+    if (index_builder_set_source(b, src->path) < 0)
+        cli_die(NULL, 0, "Out of memory.");
+    for (size_t i = 0; i < n; i++) {
+        check_kind(src, v[i].data, v[i].rows, v[i].cols, bk);
+        st.name = window_entry_name(base, (uint64_t)MATRIX_AT(&st.extra, i, 0),
+                                    (uint64_t)MATRIX_AT(&st.extra, i, 1));
+        if (!st.name)
+            cli_die(NULL, 0, "Out of memory.");
+        if (index_builder_add(b, st.name, src->label, v[i].data, NULL, (uint32_t)v[i].rows,
+                              (uint32_t)v[i].cols, replace, &d) < 0)
+            cli_fail(src->path, &d);
+        free(st.name);
+        st.name = NULL;
+    }
+    free(base);
+    window_vectors_free(v, n);
+    matrix_free(&st.extra);
+}
+
+/* The name of entry i of the index ctx, for window_table_init. */
+static const char *ix_name(const void *ctx, uint64_t i)
+{
+    return index_name(ctx, i);
 }
 
 /* Add every entry of an index; the first index read decides the recorded
@@ -371,6 +423,15 @@ static void show(const char *path, int list)
                (unsigned long long)ix.count, ix.axes, ix.dim, index_sim_name(ix.sim),
                ix.has_shares ? "yes" : "no", ix.mapped ? "no" : "yes", index_kind_name(ix.kind),
                ix.kind_recorded ? "" : " (not recorded: format 1)");
+        struct window_table t;
+        uint64_t windows = 0;
+        if (window_table_init(&t, ix.count, ix_name, &st.ix, &d) < 0)
+            cli_fail(path, &d);
+        for (uint64_t i = 0; i < ix.count; i++)
+            windows += t.take[i] >= 0;
+        if (windows)
+            printf("windows\t%llu\ntakes\t%zu\n", (unsigned long long)windows, t.ntakes);
+        window_table_free(&t);
     }
     index_close(&st.ix);
     if (fflush(stdout) != 0 || ferror(stdout))
@@ -389,6 +450,7 @@ int main(int argc, char **argv)
         {"sim", required_argument, NULL, 's'},
         {"kind", required_argument, NULL, 'k'},
         {"gzip", no_argument, NULL, 'z'},
+        {"windows", no_argument, NULL, 'W'},
         {"list", no_argument, NULL, OPT_LIST},
         {"info", no_argument, NULL, OPT_INFO},
         {"help", no_argument, NULL, 'h'},
@@ -396,13 +458,13 @@ int main(int argc, char **argv)
         {NULL, 0, NULL, 0},
     };
     const char *out_path = NULL, *label = DEFAULT_LABEL, *optarg_sim = NULL;
-    int gzip = 0, append = 0, replace = 0, sim = -1, kind = -1, mode = 0, c;
+    int gzip = 0, append = 0, replace = 0, windows = 0, sim = -1, kind = -1, mode = 0, c;
     struct sources *srcs = &st.srcs;
 
     cli_init(argc, argv);
     /* A leading '-' keeps operands in place among the options, so that
      * -l applies to the files after it. */
-    while ((c = getopt_long(argc, argv, "-o:l:f:as:k:zh", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "-o:l:f:as:k:zWh", longopts, NULL)) != -1) {
         switch (c) {
         case 1:
             if (strcmp(optarg, "-") == 0)
@@ -442,6 +504,9 @@ int main(int argc, char **argv)
         case 'z':
             gzip = 1;
             break;
+        case 'W':
+            windows = 1;
+            break;
         case OPT_LIST:
         case OPT_INFO:
             if (mode && mode != c)
@@ -458,7 +523,7 @@ int main(int argc, char **argv)
         }
     }
     if (mode) {
-        if (out_path || append || replace || gzip || sim >= 0 || kind >= 0 || st.nlist_labels)
+        if (out_path || append || replace || gzip || windows || sim >= 0 || kind >= 0 || st.nlist_labels)
             cli_usage_error("--%s takes one INDEX and no other option.",
                             mode == OPT_LIST ? "list" : "info");
         if (srcs->n != 1)
@@ -505,7 +570,7 @@ int main(int argc, char **argv)
         if (file_kind(srcs->v[i].path) == KIND_INDEX)
             add_index_file(b, srcs->v[i].path, replace, sim >= 0, &sim_from, &bk);
         else
-            add_vector_file(b, &srcs->v[i], replace, &bk);
+            (windows ? add_window_file : add_vector_file)(b, &srcs->v[i], replace, &bk);
     }
     if (index_builder_sim(b) == INDEX_SIM_ZCOS && bk.kind == INDEX_KIND_AXES)
         cli_die(sim_from, 0, "The index records similarity zcos, which compares summary rows, but "
