@@ -24,7 +24,18 @@ lib_libmocapidx_a_SOURCES = \
 	lib/index.c lib/index.h lib/index_format.h lib/index_read.c \
 	lib/index_write.c lib/strmap.c lib/strmap.h \
 	lib/query.c lib/query.h \
-	lib/eval.c lib/eval.h
+	lib/eval.c lib/eval.h \
+	lib/fk.c lib/fk.h \
+	lib/skeleton.c lib/skeleton.h \
+	lib/bodyroot.c lib/bodyroot.h \
+	lib/bodyframe.c lib/bodyframe.h \
+	lib/resample.c lib/resample.h \
+	lib/bvhpos.c lib/bvhpos.h \
+	lib/stickfig.c lib/stickfig.h \
+	lib/svg.c lib/svg.h \
+	lib/sheet.c lib/sheet.h \
+	lib/bonedir.c lib/bonedir.h \
+	lib/window.c lib/window.h
 
 # ---------------------------------------------------------------- program support
 # What only programs need (they print and exit): see HACKING.md.
@@ -34,8 +45,11 @@ prog_libprog_a_SOURCES = prog/cli.c prog/cli.h prog/cli_io.c prog/cli_index.c
 LDADD = prog/libprog.a lib/libmocapidx.a
 
 # ---------------------------------------------------------------- programs
-bin_PROGRAMS = bvh2ang somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat
+bin_PROGRAMS = bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat \
+	pos2svg idxsheet matwin
 bvh2ang_SOURCES = cmd/bvh2ang.c
+bvh2pos_SOURCES = cmd/bvh2pos.c
+pos2dir_SOURCES = cmd/pos2dir.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
 idxbuild_SOURCES = cmd/idxbuild.c
@@ -43,14 +57,18 @@ idxquery_SOURCES = cmd/idxquery.c
 idxeval_SOURCES = cmd/idxeval.c
 mat2txt_SOURCES = cmd/mat2txt.c
 txt2mat_SOURCES = cmd/txt2mat.c
+pos2svg_SOURCES = cmd/pos2svg.c
+idxsheet_SOURCES = cmd/idxsheet.c
+matwin_SOURCES = cmd/matwin.c
 
 # Man pages.  Those with a .in file get their .TH date and version from
 # configure (MAN_DATE, PACKAGE_VERSION in configure.ac); the rest are
 # distributed as they are (phase 2 of issue 15 converts them).
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
-	man/idxbuild.1 man/idxquery.1 man/idxeval.1 \
+	man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/matwin.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5 man/mocapidx.7
 man_MANS = $(GEN_MANS)
+dist_man_MANS = man/bvh2pos.1 man/pos2dir.1 man/pos2svg.1 man/idxsheet.1
 $(GEN_MANS): %: %.in Makefile
 	@mkdir -p man
 	$(AM_V_GEN)sed -e 's|@MAN_DATE[@]|$(MAN_DATE)|g' \
@@ -62,7 +80,7 @@ EXTRA_DIST = $(GEN_MANS:=.in)
 # C drivers that exercise library functions directly; the bats files run them.
 check_PROGRAMS = \
 	tests/unit/test_npy tests/unit/test_bvh tests/unit/test_som \
-	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc \
+	tests/unit/test_pca tests/unit/test_index tests/unit/test_query tests/unit/test_crc tests/unit/test_fk tests/unit/test_window \
 	tests/fuzz/replay_npy tests/fuzz/replay_index tests/fuzz/replay_bvh
 tests_unit_test_npy_SOURCES = tests/unit/test_npy.c
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
@@ -71,6 +89,8 @@ tests_unit_test_pca_SOURCES = tests/unit/test_pca.c
 tests_unit_test_index_SOURCES = tests/unit/test_index.c
 tests_unit_test_query_SOURCES = tests/unit/test_query.c
 tests_unit_test_crc_SOURCES = tests/unit/test_crc.c
+tests_unit_test_fk_SOURCES = tests/unit/test_fk.c
+tests_unit_test_window_SOURCES = tests/unit/test_window.c
 # The fuzz harnesses, driven by a plain main over files: every input a
 # fuzzer found is replayed by tests/fuzz.bats (under ASan in CI).
 tests_fuzz_replay_npy_SOURCES = tests/fuzz/fuzz_npy.c tests/fuzz/replay.c
@@ -99,14 +119,39 @@ AM_TESTS_ENVIRONMENT = \
 TESTS = \
 	tests/npy.bats tests/cli.bats \
 	tests/mat2txt.bats tests/txt2mat.bats \
-	tests/bvh2ang.bats \
+	tests/bvh2ang.bats tests/bvh2pos.bats \
 	tests/somtrain.bats tests/pcavec.bats \
 	tests/idxbuild.bats tests/idxquery.bats tests/idxeval.bats \
-	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats
+	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
+	tests/anim2bvh.bats tests/pos2svg.bats tests/idxsheet.bats \
+	tests/matwin.bats tests/windows.bats
+# Canonical bone directions and the pipeline for mixed skeletons (issue 11).
+TESTS += tests/pos2dir.bats tests/pipeline-any.bats
 
-EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench \
+EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
 	README.md .ci/run
+
+# ---------------------------------------------------------------- anim2bvh
+# anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when
+# configure found assimp (pkg-config); its library code is compiled into
+# the program alone, so lib/libmocapidx.a never needs assimp.  Its tests
+# skip when it was not built.
+ANIM2BVH_SOURCES = cmd/anim2bvh.c lib/anim.c lib/anim.h lib/animint.h \
+	lib/animskel.c lib/animout.c lib/quat.c lib/quat.h
+if HAVE_ASSIMP
+bin_PROGRAMS += anim2bvh
+anim2bvh_SOURCES = $(ANIM2BVH_SOURCES)
+anim2bvh_CPPFLAGS = $(AM_CPPFLAGS) $(ASSIMP_CFLAGS)
+anim2bvh_LDADD = $(LDADD) $(ASSIMP_LIBS)
+man_MANS += man/anim2bvh.1
+endif
+# Suppressions for libassimp's own reports under make check-valgrind (the
+# file says which; LeakSanitizer's are in tests/valgrind/assimp.lsan, which
+# tests/anim2bvh.bats sets).
+VALGRIND_SUPPRESSIONS = --suppressions='$(abs_top_srcdir)/tests/valgrind/assimp.supp'
+EXTRA_DIST += $(ANIM2BVH_SOURCES) man/anim2bvh.1 tests/valgrind/assimp.supp \
+	tests/valgrind/assimp.lsan tests/bvhfk.py tests/gltfgen.py
 
 # ---------------------------------------------------------------- bench
 # Benchmarks, not tests: they print figures and never fail on a time.
@@ -136,24 +181,44 @@ demo: all
 	  MOTIONS='$(abs_top_srcdir)/examples/motions' QUERIES='$(abs_top_srcdir)/examples/queries' demo
 
 clean-local: clean-fuzz
-	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out'
+	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out' '$(abs_top_builddir)/eval-windows-out'
 
 # make eval: the retrieval-quality table of README.md, every configuration
 # of examples/eval-configs.tsv over the shared CMU set (MOCAPIDX_SHARED
 # overrides where it is).
-eval: all
+eval: all eval-windows
 	$(SHELL) '$(srcdir)/examples/evaluate.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-out' \
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
 
 .PHONY: demo eval
 
+# make eval-cross (part of make eval): examples/evaluate-cross.sh, one index
+# of the CMU set and its renamed, rescaled, re-rooted, turned and resampled
+# copies (within- and cross-source mAP), then the bvh-edge files joining it.
+eval: eval-cross
+eval-cross: all
+	$(SHELL) '$(srcdir)/examples/evaluate-cross.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-cross' \
+	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu" \
+	  -E "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/bvh-edge"
+.PHONY: eval-cross
+
+# make eval-windows (part of make eval): long takes spliced from labelled
+# CMU clips, indexed by window with examples/windows; segment mAP and
+# hit@1 of held-out clips as queries, and the time to index a 10-minute
+# take (README, "Long takes").
+eval-windows: all
+	bash '$(srcdir)/examples/eval-windows.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-windows-out' \
+	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
+
+.PHONY: eval-windows
+
 # ---------------------------------------------------------------- scripts
 # make install also installs the example scripts meant to be run, as
 # mocapidx-NAME in bindir (examples/pipeline -> mocapidx-pipeline,
-# examples/parallel.sh -> mocapidx-parallel), with their "bindir=" line set
+# examples/parallel.sh -> mocapidx-parallel, examples/windows -> mocapidx-windows), with their "bindir=" line set
 # to the installed bindir so that they run the installed programs whatever
 # PATH holds.  Another script: one more word here (with a "bindir=" line).
-EXAMPLE_COMMANDS = examples/pipeline examples/parallel.sh
+EXAMPLE_COMMANDS = examples/pipeline examples/parallel.sh examples/pipeline-any examples/windows
 install-exec-local:
 	$(MKDIR_P) '$(DESTDIR)$(bindir)'
 	@for f in $(EXAMPLE_COMMANDS); do \

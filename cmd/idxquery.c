@@ -12,13 +12,14 @@
 #include "index.h"
 #include "io.h"
 #include "query.h"
+#include "window.h"
 
 #define DEFAULT_EPS 0.05
 /* zcos values are correlations: its default is the best-F1 epsilon of the
  * recommended pipeline on the CMU development set (idxquery(1), NOTES). */
 #define DEFAULT_EPS_ZCOS 0.7
 
-enum { OPT_SIM = 256, OPT_VERSION };
+enum { OPT_SIM = 256, OPT_SUPPRESS, OPT_VERSION };
 
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
 static void usage(int status)
@@ -36,6 +37,9 @@ static void usage(int status)
            "  -a, --angle=DEG     match when the angle acos(similarity) <= DEG degrees\n"
            "  -k, --top=K         keep the K best: alone, whatever epsilon; with -e or -a,\n"
            "                      the K best of the matches\n"
+           "      --suppress      keep only the best window of each run of overlapping\n"
+           "                      window entries (NAME@START-END) of the same take;\n"
+           "                      -k then counts the windows kept\n"
            "  -H, --header        print a header line first\n"
            "      --sim=NAME      similarity: first, kwas, eros or zcos (default: the\n"
            "                      one the index records)\n"
@@ -85,11 +89,19 @@ static void read_queries(struct qfile *f, const struct index *ix, const struct q
         cli_die(NULL, 0, "Out of memory.");
 }
 
+/* The name of entry i of the index ctx, for window_table_init. */
+static const char *ix_name(const void *ctx, uint64_t i)
+{
+    return index_name(ctx, i);
+}
+
 /* Scan the index for each query of f and print its matches; a query is
  * named by the file's stem, with ":N" when the file holds several, or by
- * its number on standard input. */
+ * its number on standard input.  With wt (--suppress), overlapping windows
+ * of a take are suppressed and at most keep (0: all) are printed. */
 static void print_matches(const struct index *ix, const struct query_sim *qs,
-                          const struct query_opts *qo, const struct qfile *f, FILE *fp)
+                          const struct query_opts *qo, const struct qfile *f, FILE *fp,
+                          const struct window_table *wt, size_t keep)
 {
     struct diag d = {0, ""};
     struct query_result r = {NULL, 0, 0};
@@ -98,6 +110,8 @@ static void print_matches(const struct index *ix, const struct query_sim *qs,
         if (!f->stem || f->ql.count > 1)
             snprintf(num, sizeof num, "%s%zu", f->stem ? ":" : "", i + 1);
         if (query_scan(qs, ix, &f->ql.q[i], qo, &r, &d) < 0)
+            cli_fail(NULL, &d);
+        if (wt && window_suppress(wt, r.m, &r.count, keep, &d) < 0)
             cli_fail(NULL, &d);
         for (size_t j = 0; j < r.count; j++)
             fprintf(fp, "%s%s\t%zu\t%s\t%s\t%.6f\t%.3f\n", f->stem ? f->stem : "", num, j + 1,
@@ -115,6 +129,7 @@ int main(int argc, char **argv)
         {"angle", required_argument, NULL, 'a'},
         {"top", required_argument, NULL, 'k'},
         {"header", no_argument, NULL, 'H'},
+        {"suppress", no_argument, NULL, OPT_SUPPRESS},
         {"sim", required_argument, NULL, OPT_SIM},
         {"output", required_argument, NULL, 'o'},
         {"help", no_argument, NULL, 'h'},
@@ -123,7 +138,7 @@ int main(int argc, char **argv)
     };
     struct query_opts qo = {1, 0, DEFAULT_EPS, 0, 0};
     const char *outpath = NULL;
-    int header = 0, have_eps = 0, have_angle = 0, sim = -1, c;
+    int header = 0, suppress = 0, have_eps = 0, have_angle = 0, sim = -1, c;
 
     cli_init(argc, argv);
     while ((c = getopt_long(argc, argv, "e:a:k:Ho:h", longopts, NULL)) != -1) {
@@ -141,6 +156,9 @@ int main(int argc, char **argv)
             break;
         case 'H':
             header = 1;
+            break;
+        case OPT_SUPPRESS:
+            suppress = 1;
             break;
         case OPT_SIM:
             sim = cli_parse_sim(optarg);
@@ -161,6 +179,10 @@ int main(int argc, char **argv)
         cli_usage_error("-e and -a both set a match limit; give one of them.");
     qo.by_angle = have_angle;
     qo.threshold = have_eps || have_angle || !qo.top_k;
+    /* Suppression needs the whole ranking before the K best are taken. */
+    uint64_t keep = qo.top_k;
+    if (suppress)
+        qo.top_k = 0;
     if (optind >= argc)
         cli_usage_error("No INDEX given; name the index to search (or '-').");
     const char *ixpath = argv[optind];
@@ -193,8 +215,12 @@ int main(int argc, char **argv)
         cli_fail(outpath, &d);
     if (header)
         fputs("query\trank\tname\tlabel\tcos\tangle_deg\n", out.fp);
+    struct window_table wt = {0, NULL, NULL, NULL, 0};
+    if (suppress && window_table_init(&wt, ix.count, ix_name, &ix, &d) < 0)
+        cli_fail(NULL, &d);
     for (int i = 0; i < nfiles; i++)
-        print_matches(&ix, &qs, &qo, &files[i], out.fp);
+        print_matches(&ix, &qs, &qo, &files[i], out.fp, suppress ? &wt : NULL, (size_t)keep);
+    window_table_free(&wt);
     if (output_commit(&out, &d) < 0)
         cli_fail(outpath ? outpath : "(standard output)", &d);
     for (int i = 0; i < nfiles; i++) {

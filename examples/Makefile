@@ -96,13 +96,45 @@ $(OUT)/query/%.vec: $(QUERIES)/%.bvh.gz $(PIPELINE_STAMP) | $(OUT)/query
 $(OUT)/query/%.vec: $(QUERIES)/%.bvh $(PIPELINE_STAMP) | $(OUT)/query
 	$(call to_vector,$<,$@)
 
+# ---- Other formats, through anim2bvh (when it was built: configure found
+# libassimp).  NAME.fbx, NAME.glb, NAME.gltf or NAME.dae beside the BVH
+# files become $(OUT)/bvh/NAME.bvh (ANIM2BVH_FLAGS, e.g. --fps 30, passed
+# to anim2bvh), which goes on as a BVH motion; labels.tsv names them with
+# their extension, as it names BVH files.  A BVH file of the same NAME wins.
+ANIM2BVH_FLAGS ?=
+ANIM_EXTS := fbx glb gltf dae
+ifneq ($(shell command -v '$(BIN)anim2bvh' 2>/dev/null),)
+anim_names = $(sort $(basename $(notdir $(foreach e,$(ANIM_EXTS),$(wildcard $(1)/*.$(e))))))
+NAMES := $(sort $(NAMES) $(call anim_names,$(MOTIONS)))
+QNAMES := $(sort $(QNAMES) $(call anim_names,$(QUERIES)))
+VECS := $(NAMES:%=$(OUT)/vec/%.vec)
+QVECS := $(QNAMES:%=$(OUT)/query/%.vec)
+# The BVH pipeline's recipe: to_vector where the Makefile defines it.
+anim_vector = $(if $(value to_vector),$(call to_vector,$(1),$(2)),$(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2))
+define anim_rules
+$$(OUT)/bvh/%.bvh: $$(MOTIONS)/%.$(1) | $$(OUT)/bvh
+	$$(BIN)anim2bvh $$(ANIM2BVH_FLAGS) -o $$@ $$<
+$$(OUT)/bvh/query/%.bvh: $$(QUERIES)/%.$(1) | $$(OUT)/bvh/query
+	$$(BIN)anim2bvh $$(ANIM2BVH_FLAGS) -o $$@ $$<
+endef
+$(foreach e,$(ANIM_EXTS),$(eval $(call anim_rules,$(e))))
+$(OUT)/vec/%.vec: $(OUT)/bvh/%.bvh $(PIPELINE_STAMP) | $(OUT)/vec
+	$(call anim_vector,$<,$@)
+$(OUT)/query/%.vec: $(OUT)/bvh/query/%.bvh $(PIPELINE_STAMP) | $(OUT)/query
+	$(call anim_vector,$<,$@)
+$(OUT)/bvh $(OUT)/bvh/query:
+	mkdir -p $@
+.PRECIOUS: $(OUT)/bvh/%.bvh $(OUT)/bvh/query/%.bvh
+endif
+# ---- end of the other formats
+
 # The labelled list idxbuild reads: "VECFILE<TAB>LABEL" for every motion of
 # labels.tsv (a motion without a label line is an error, not a guess).
 $(OUT)/list.tsv: $(MOTIONS)/labels.tsv | $(OUT)
 	@echo "labels: $< -> $@"
 	@awk -F'\t' -v out='$(OUT)/vec' -v dir='$(MOTIONS)' ' \
 	  /^#/ || NF == 0 { next } \
-	  { f = $$1; sub(/\.bvh(\.gz)?$$/, "", f); label[f] = $$2 } \
+	  { f = $$1; sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f); label[f] = $$2 } \
 	  END { n = split("$(NAMES)", names, " "); bad = 0; \
 	        for (i = 1; i <= n; i++) { \
 	          if (!(names[i] in label)) { print "examples: " dir "/labels.tsv: no label for " names[i] > "/dev/stderr"; bad = 1 } \
@@ -115,7 +147,7 @@ $(INDEX): $(VECS) $(OUT)/list.tsv
 # Rank the index against each query motion (not in the index).
 query: $(INDEX) $(QVECS)
 	@for q in $(QNAMES); do \
-	  label=$$(awk -F'\t' -v q="$$q" '{ f = $$1; sub(/\.bvh(\.gz)?$$/, "", f) } f == q { print $$2 }' $(QUERIES)/labels.tsv 2>/dev/null); \
+	  label=$$(awk -F'\t' -v q="$$q" '{ f = $$1; sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f) } f == q { print $$2 }' $(QUERIES)/labels.tsv 2>/dev/null); \
 	  echo "== query $$q ($${label:-unlabelled}): best matches in $(INDEX)"; \
 	  $(BIN)idxquery $(IDXQUERY_FLAGS) $(INDEX) $(OUT)/query/$$q.vec || exit 1; \
 	done
@@ -147,5 +179,40 @@ demo: $(INDEX)
 	@echo "== leave-one-out evaluation (idxeval): per label the best-F1 epsilon, precision at 5 and mAP; then hubness"
 	@$(BIN)idxeval $(IDXEVAL_FLAGS) $(INDEX) | cat -s
 	@echo "(The whole epsilon sweep: make -f examples/Makefile eval OUT=...; the precision/recall plot: the figure target.)"
+	@$(MAKE) --no-print-directory -f $(lastword $(MAKEFILE_LIST)) $(OUT)/sheet.html
+	@echo "== the queries and their matches as stick figures (idxsheet): open $(OUT)/sheet.html in a browser"
 
 .PHONY: demo
+
+# ---------------------------------------------------------------- contact sheet
+# make sheet: the answers of the queries as one self-contained HTML page of
+# stick figures (idxsheet, see idxsheet(1)): $(OUT)/sheet.html; and the
+# strips of the queries (bvh2pos | pos2svg) under PICTURES: for the bundled
+# queries, the README's pictures in examples/pictures, else OUT/pictures.
+# idxsheet finds each motion by name in MOTIONS and QUERIES; the query
+# column is set to the query's file name.
+PICTURES ?= $(if $(filter $(EXAMPLES)/queries,$(QUERIES)),$(EXAMPLES)/pictures,$(OUT)/pictures)
+SHEET_FLAGS ?=
+PICTURE_FLAGS ?= -n 6
+
+sheet: $(OUT)/sheet.html $(QNAMES:%=$(PICTURES)/%.svg)
+	@echo "Contact sheet: $(OUT)/sheet.html; pictures: $(QNAMES:%=$(PICTURES)/%.svg)"
+
+$(OUT)/answers.tsv: $(INDEX) $(QVECS)
+	@for q in $(QNAMES); do \
+	  $(BIN)idxquery $(IDXQUERY_FLAGS) $(INDEX) $(OUT)/query/$$q.vec | \
+	    awk -F'\t' -v OFS='\t' -v q="$$q" '$$1 == "query" && $$2 == "rank" { next } { $$1 = q; print }' || exit 1; \
+	done > $@
+
+$(OUT)/sheet.html: $(OUT)/answers.tsv
+	@echo "sheet: $< -> $@"
+	@$(BIN)idxsheet $(SHEET_FLAGS) -d $(MOTIONS) -d $(QUERIES) -o $@ $<
+
+picture = mkdir -p $(PICTURES) && $(BIN)bvh2pos $(1) | $(BIN)pos2svg $(PICTURE_FLAGS) \
+	--title "$(2) ($$(awk -F'\t' -v q='$(notdir $(1))' '$$1 == q { print $$2 }' $(QUERIES)/labels.tsv))" -o $(3)
+$(PICTURES)/%.svg: $(QUERIES)/%.bvh.gz
+	$(call picture,$<,$*,$@)
+$(PICTURES)/%.svg: $(QUERIES)/%.bvh
+	$(call picture,$<,$*,$@)
+
+.PHONY: sheet
