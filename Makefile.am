@@ -22,7 +22,7 @@ lib_libmocapidx_a_SOURCES = \
 	lib/pca.c lib/pca.h \
 	lib/crc32.c lib/crc32.h \
 	lib/index.c lib/index.h lib/index_format.h lib/index_read.c \
-	lib/index_write.c lib/strmap.c lib/strmap.h \
+	lib/index_write.c lib/strmap.c lib/strmap.h lib/index_inputs.c lib/index_inputs.h \
 	lib/query.c lib/query.h \
 	lib/eval.c lib/eval.h \
 	lib/fk.c lib/fk.h \

@@ -19,7 +19,17 @@
  * recommended pipeline on the CMU development set (idxquery(1), NOTES). */
 #define DEFAULT_EPS_ZCOS 0.7
 
-enum { OPT_SIM = 256, OPT_SUPPRESS, OPT_VERSION };
+enum { OPT_SIM = 256, OPT_SUPPRESS };
+
+/* Everything the command line says. */
+struct options {
+    const char *in_path, *out_path;     /* INDEX, -o */
+    char **queries;                     /* the QUERY operands */
+    int nqueries;                       /* 0: standard input */
+    struct query_opts qo;
+    size_t keep;                        /* --suppress: -k, counted after suppression */
+    int header, suppress, have_eps, sim;  /* sim -1: the one the index records */
+};
 
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
 static void usage(int status)
@@ -29,8 +39,9 @@ static void usage(int status)
         exit(status);
     }
     printf("Usage: %s [OPTION]... INDEX [QUERY]...\n"
-           "Rank the entries of INDEX against the query vectors in each QUERY file (.npy,\n"
-           "plain or gzip; standard input when there is none or for '-').\n"
+           "Rank the entries of INDEX ('-': standard input) against the query vectors\n"
+           "in each QUERY file (.npy, plain or gzip; standard input when there is none\n"
+           "or for '-').\n"
            "\n"
            "  -e, --epsilon=EPS   match when 1 - similarity <= EPS (default %g; %g\n"
            "                      with zcos)\n"
@@ -44,8 +55,7 @@ static void usage(int status)
            "      --sim=NAME      similarity: first, kwas, eros or zcos (default: the\n"
            "                      one the index records)\n"
            "  -o, --output=FILE   write to FILE instead of standard output\n"
-           "  -h, --help          display this help and exit\n"
-           "      --version       output version information and exit\n"
+           CLI_COMMON_HELP("       ")
            "\n"
            "Output, tab-separated, best first: query rank name label cos angle_deg.\n"
            "A query is named by its file as idxbuild names entries (walk02.vec: walk02),\n"
@@ -54,7 +64,9 @@ static void usage(int status)
            "entry every row of a query's (orthogonal) axes is a query; otherwise each\n"
            "matrix (optionally followed by its 1 x k variance shares) is one query.\n"
            "A query must come from the same pipeline and skeleton as the index: its\n"
-           "shape and kind are checked.  See idxquery(1).\n",
+           "shape and kind are checked.  See idxquery(1).\n"
+           "\n"
+           CLI_EXIT_STATUS_HELP,
            cli_program, DEFAULT_EPS, DEFAULT_EPS_ZCOS);
     exit(0);
 }
@@ -63,6 +75,79 @@ static void usage(int status)
 static int is_stdin(const char *operand)
 {
     return !operand || strcmp(operand, "-") == 0;
+}
+
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
+{
+    static const struct option longopts[] = {
+        {"epsilon", required_argument, NULL, 'e'},
+        {"angle", required_argument, NULL, 'a'},
+        {"top", required_argument, NULL, 'k'},
+        {"header", no_argument, NULL, 'H'},
+        {"suppress", no_argument, NULL, OPT_SUPPRESS},
+        {"sim", required_argument, NULL, OPT_SIM},
+        CLI_FILTER_LONGOPTS,
+        {NULL, 0, NULL, 0},
+    };
+    int have_angle = 0, c;
+    *o = (struct options){ .qo = {1, 0, DEFAULT_EPS, 0, 0}, .sim = -1 };
+    while ((c = getopt_long(argc, argv, "e:a:k:Ho:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'e':
+            o->qo.eps = cli_parse_double("-e", optarg, 0.0, 1.0);
+            o->have_eps = 1;
+            break;
+        case 'a':
+            o->qo.angle_deg = cli_parse_double("-a", optarg, 0.0, 90.0);
+            have_angle = 1;
+            break;
+        case 'k':
+            o->qo.top_k = (uint64_t)cli_parse_long("-k", optarg, 1, 2147483647L);
+            break;
+        case 'H':
+            o->header = 1;
+            break;
+        case OPT_SUPPRESS:
+            o->suppress = 1;
+            break;
+        case OPT_SIM:
+            o->sim = cli_parse_sim(optarg);
+            break;
+        CLI_FILTER_CASES(usage, o->out_path);
+        }
+    }
+    if (o->have_eps && have_angle)
+        cli_usage_error("-e and -a both set a match limit; give one of them.");
+    o->qo.by_angle = have_angle;
+    o->qo.threshold = o->have_eps || have_angle || !o->qo.top_k;
+    /* Suppression needs the whole ranking before the K best are taken. */
+    o->keep = (size_t)o->qo.top_k;
+    if (o->suppress)
+        o->qo.top_k = 0;
+    if (optind >= argc)
+        cli_usage_error("No INDEX given; name the index to search (or '-').");
+    o->in_path = argv[optind];
+    o->queries = argv + optind + 1;
+    o->nqueries = argc - optind - 1;
+    int nstdin = o->nqueries == 0;
+    for (int i = 0; i < o->nqueries; i++)
+        nstdin += is_stdin(o->queries[i]);
+    if (nstdin > 1 || (nstdin && is_stdin(o->in_path)))
+        cli_usage_error(is_stdin(o->in_path) ? "INDEX and QUERY cannot both be standard input."
+                                             : "Standard input can be only one of the QUERY files.");
+}
+
+/* The similarity of the scan: --sim or the index's; zcos's default
+ * epsilon when -e was not given. */
+static void init_sim(struct query_sim *qs, struct options *o, const struct index *ix)
+{
+    struct diag d = {0, ""};
+    enum index_sim s = o->sim >= 0 ? (enum index_sim)o->sim : ix->sim;
+    if (!o->have_eps && s == INDEX_SIM_ZCOS)
+        o->qo.eps = DEFAULT_EPS_ZCOS;
+    if (query_sim_init(qs, ix, s, &d) < 0)
+        cli_fail(cli_input_name(o->in_path), &d);
 }
 
 /* The queries of one QUERY operand, and the name its queries print as. */
@@ -124,105 +209,30 @@ static void print_matches(const struct index *ix, const struct query_sim *qs,
 /* Options, index, queries, scan, output. */
 int main(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        {"epsilon", required_argument, NULL, 'e'},
-        {"angle", required_argument, NULL, 'a'},
-        {"top", required_argument, NULL, 'k'},
-        {"header", no_argument, NULL, 'H'},
-        {"suppress", no_argument, NULL, OPT_SUPPRESS},
-        {"sim", required_argument, NULL, OPT_SIM},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, OPT_VERSION},
-        {NULL, 0, NULL, 0},
-    };
-    struct query_opts qo = {1, 0, DEFAULT_EPS, 0, 0};
-    const char *outpath = NULL;
-    int header = 0, suppress = 0, have_eps = 0, have_angle = 0, sim = -1, c;
+    struct options o;
+    struct index ix;
+    struct query_sim qs;
+    struct output out;
+    struct diag d = {0, ""};
 
     cli_init(argc, argv);
-    while ((c = getopt_long(argc, argv, "e:a:k:Ho:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'e':
-            qo.eps = cli_parse_double("-e", optarg, 0.0, 1.0);
-            have_eps = 1;
-            break;
-        case 'a':
-            qo.angle_deg = cli_parse_double("-a", optarg, 0.0, 90.0);
-            have_angle = 1;
-            break;
-        case 'k':
-            qo.top_k = (uint64_t)cli_parse_long("-k", optarg, 1, 2147483647L);
-            break;
-        case 'H':
-            header = 1;
-            break;
-        case OPT_SUPPRESS:
-            suppress = 1;
-            break;
-        case OPT_SIM:
-            sim = cli_parse_sim(optarg);
-            break;
-        case 'o':
-            outpath = optarg;
-            break;
-        case 'h':
-            usage(0);
-            break;
-        case OPT_VERSION:
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
-        }
-    }
-    if (have_eps && have_angle)
-        cli_usage_error("-e and -a both set a match limit; give one of them.");
-    qo.by_angle = have_angle;
-    qo.threshold = have_eps || have_angle || !qo.top_k;
-    /* Suppression needs the whole ranking before the K best are taken. */
-    uint64_t keep = qo.top_k;
-    if (suppress)
-        qo.top_k = 0;
-    if (optind >= argc)
-        cli_usage_error("No INDEX given; name the index to search (or '-').");
-    const char *ixpath = argv[optind];
-    int nq = argc - optind - 1, nstdin = nq == 0;
-    for (int i = optind + 1; i < argc; i++)
-        nstdin += is_stdin(argv[i]);
-    if (nstdin > 1 || (nstdin && is_stdin(ixpath)))
-        cli_usage_error(is_stdin(ixpath) ? "INDEX and QUERY cannot both be standard input."
-                                         : "Standard input can be only one of the QUERY files.");
-
-    struct diag d = {0, ""};
-    struct index ix;
-    cli_index_open(&ix, ixpath);
-    enum index_sim s = sim >= 0 ? (enum index_sim)sim : ix.sim;
-    if (!have_eps && s == INDEX_SIM_ZCOS)
-        qo.eps = DEFAULT_EPS_ZCOS;
-    struct query_sim qs;
-    if (query_sim_init(&qs, &ix, s, &d) < 0)
-        cli_fail(cli_input_name(ixpath), &d);
-
-    int nfiles = nq ? nq : 1;
-    struct qfile *files = calloc((size_t)nfiles, sizeof *files);
-    if (!files)
-        cli_die(NULL, 0, "Out of memory.");
+    parse_command_line(argc, argv, &o);
+    cli_index_open(&ix, o.in_path);
+    init_sim(&qs, &o, &ix);
+    int nfiles = o.nqueries ? o.nqueries : 1;
+    struct qfile *files = cli_malloc(NULL, (size_t)nfiles * sizeof *files);
     for (int i = 0; i < nfiles; i++)
-        read_queries(&files[i], &ix, &qs, nq ? argv[optind + 1 + i] : NULL);
-
-    struct output out;
-    if (output_open(&out, outpath, &d) < 0)
-        cli_fail(outpath, &d);
-    if (header)
+        read_queries(&files[i], &ix, &qs, o.nqueries ? o.queries[i] : NULL);
+    cli_output_open(&out, o.out_path);
+    if (o.header)
         fputs("query\trank\tname\tlabel\tcos\tangle_deg\n", out.fp);
     struct window_table wt = {0, NULL, NULL, NULL, 0};
-    if (suppress && window_table_init(&wt, ix.count, ix_name, &ix, &d) < 0)
+    if (o.suppress && window_table_init(&wt, ix.count, ix_name, &ix, &d) < 0)
         cli_fail(NULL, &d);
     for (int i = 0; i < nfiles; i++)
-        print_matches(&ix, &qs, &qo, &files[i], out.fp, suppress ? &wt : NULL, (size_t)keep);
+        print_matches(&ix, &qs, &o.qo, &files[i], out.fp, o.suppress ? &wt : NULL, o.keep);
     window_table_free(&wt);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(outpath ? outpath : "(standard output)", &d);
+    cli_output_commit(&out, cli_output_name(o.out_path));
     for (int i = 0; i < nfiles; i++) {
         query_list_free(&files[i].ql);
         free(files[i].stem);

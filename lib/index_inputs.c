@@ -1,0 +1,438 @@
+/* index_inputs.c - the inputs of an index build and the build itself
+ * (index_inputs.h): what idxbuild does between parsing its options and
+ * writing the index. */
+#include <dirent.h>
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include "index_inputs.h"
+#include "npy.h"
+#include "window.h"
+
+/* Append an input (path copied; label borrowed). */
+int index_inputs_add(struct index_inputs *s, const char *path, const char *label,
+                     struct diag *d)
+{
+    if (s->n == s->cap) {
+        size_t ncap = s->cap ? s->cap * 2 : 16;
+        struct index_input *nv = realloc(s->v, ncap * sizeof *nv);
+        if (!nv)
+            return diag_set(d, 0, "Out of memory.");
+        s->v = nv;
+        s->cap = ncap;
+    }
+    if (!(s->v[s->n].path = strdup(path)))
+        return diag_set(d, 0, "Out of memory.");
+    s->v[s->n++].label = label;
+    return 0;
+}
+
+/* 1 for the names a directory operand contributes: a vector file's
+ * suffixes (index_stem strips them), no hidden files. */
+static int is_vector_name(const char *name)
+{
+    static const char *const suffixes[] = {".vec", ".npy", ".vec.gz", ".npy.gz"};
+    size_t len = strlen(name);
+    if (name[0] == '.')
+        return 0;
+    for (int i = 0; i < 4; i++) {
+        size_t sl = strlen(suffixes[i]);
+        if (len > sl && strcmp(name + len - sl, suffixes[i]) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+/* qsort comparator: byte order of names, whatever the locale. */
+static int cmp_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* Free the n names of a directory listing. */
+static void free_names(char **names, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        free(names[i]);
+    free(names);
+}
+
+/* Append the vector files of directory dir, sorted, under label. */
+int index_inputs_add_dir(struct index_inputs *s, const char *dir, const char *label,
+                         struct diag *d)
+{
+    DIR *dp = opendir(dir);
+    if (!dp)
+        return diag_set(d, 0, "Cannot read the directory: %s.", strerror(errno));
+    char **names = NULL;
+    size_t n = 0, cap = 0;
+    struct dirent *de;
+    while ((de = readdir(dp)) != NULL) {
+        if (!is_vector_name(de->d_name))
+            continue;
+        if (n == cap) {
+            cap = cap ? 2 * cap : 64;
+            char **nn = realloc(names, cap * sizeof *nn);
+            if (!nn)
+                break;
+            names = nn;
+        }
+        if (!(names[n] = strdup(de->d_name)))
+            break;
+        n++;
+    }
+    int oom = de != NULL;
+    closedir(dp);
+    if (oom) {
+        free_names(names, n);
+        return diag_set(d, 0, "Out of memory.");
+    }
+    if (n == 0)
+        return diag_set(d, 0, "The directory holds no vector files (names ending in .vec, .npy, "
+                        ".vec.gz or .npy.gz); name the files, or list them with -f LIST.");
+    qsort(names, n, sizeof *names, cmp_name);
+    size_t dl = strlen(dir);
+    int rc = 0;
+    for (size_t i = 0; i < n && rc == 0; i++) {
+        char *path = malloc(dl + strlen(names[i]) + 2);
+        if (!path) {
+            rc = diag_set(d, 0, "Out of memory.");
+            break;
+        }
+        sprintf(path, "%s%s%s", dir, dl && dir[dl - 1] == '/' ? "" : "/", names[i]);
+        rc = index_inputs_add(s, path, label, d);
+        free(path);
+    }
+    free_names(names, n);
+    return rc;
+}
+
+/* Read FILE<TAB>LABEL lines; the labels are copied into s->labels. */
+int index_inputs_read_list(struct index_inputs *s, struct input *in, struct diag *d)
+{
+    char *line, q[DIAG_QUOTE_MAX];
+    size_t len;
+    int rc;
+    while ((rc = input_getline(in, &line, &len, INDEX_LIST_MAX_LINE, d)) > 0) {
+        if (len == 0 || line[0] == '#')
+            continue;
+        char *tab = strchr(line, '\t');
+        if (!tab)
+            return diag_set(d, in->line, "The line %s has no tab; expected FILE<TAB>LABEL.",
+                            diag_quote(q, line, len));
+        *tab = '\0';
+        const char *label = tab + 1;
+        if (tab == line)
+            return diag_set(d, in->line, "The line has an empty FILE before its tab.");
+        if (!*label || strchr(label, '\t'))
+            return diag_set(d, in->line, "The label %s is empty or holds a tab; expected one "
+                            "LABEL after the tab.", diag_quote(q, label, strlen(label)));
+        char **nl = realloc(s->labels, (s->nlabels + 1) * sizeof *nl);
+        if (!nl)
+            return diag_set(d, in->line, "Out of memory.");
+        s->labels = nl;
+        if (!(nl[s->nlabels] = strdup(label)))
+            return diag_set(d, in->line, "Out of memory.");
+        if (index_inputs_add(s, line, nl[s->nlabels++], d) < 0)
+            return diag_set(d, in->line, "Out of memory.");
+    }
+    return rc < 0 ? -1 : 0;
+}
+
+/* Release the inputs and the labels copied from lists. */
+void index_inputs_free(struct index_inputs *s)
+{
+    for (size_t i = 0; i < s->n; i++)
+        free(s->v[i].path);
+    free(s->v);
+    for (size_t i = 0; i < s->nlabels; i++)
+        free(s->labels[i]);
+    free(s->labels);
+    memset(s, 0, sizeof *s);
+}
+
+/* ------------------------------------------------------------ the build */
+
+/* Decide the kind if nothing has yet; from + path say what decided it. */
+static void decide_kind(struct index_build *bd, enum index_kind kind, const char *from,
+                        const char *path)
+{
+    if (bd->kind >= 0)
+        return;
+    bd->kind = (int)kind;
+    snprintf(bd->kind_from, sizeof bd->kind_from, "%s%s", from, path ? path : "");
+}
+
+/* Start a build (index_inputs.h). */
+int index_build_init(struct index_build *bd, int sim, int kind, const char *sim_arg,
+                     int replace, int windows, struct diag *d)
+{
+    memset(bd, 0, sizeof *bd);
+    bd->replace = replace;
+    bd->windows = windows;
+    bd->sim_given = sim >= 0;
+    bd->kind = kind;
+    if (kind >= 0)
+        snprintf(bd->kind_from, sizeof bd->kind_from, "--kind");
+    else if (sim >= 0)
+        decide_kind(bd, index_kind_default((enum index_sim)sim), "the default of -s ", sim_arg);
+    if (!(bd->b = index_builder_new()))
+        return diag_set(d, 0, "Out of memory.");
+    if (sim >= 0)
+        index_builder_set_sim(bd->b, (enum index_sim)sim);
+    return 0;
+}
+
+/* What a file holds, judged by its first bytes (after gzip inflation):
+ * 1 for an index, 0 for a .npy file, -1 (an error) for anything else. */
+static int is_index_file(const char *path, struct diag *d)
+{
+    struct input in;
+    unsigned char head[8];
+    char q[DIAG_QUOTE_MAX];
+    if (input_open(&in, path, d) < 0)
+        return -1;
+    ssize_t got = input_read(&in, head, sizeof head, d);
+    input_close(&in);
+    if (got < 0)
+        return -1;
+    if (got == 0)
+        return diag_set(d, 0, "The file is empty; expected a .npy vector file or an index.");
+    if (index_is_magic(head, (size_t)got))
+        return 1;
+    if (got >= 6 && memcmp(head, "\x93NUMPY", 6) == 0)
+        return 0;
+    return diag_set(d, 0, "The file is neither a .npy vector file nor a mocapidx index (it "
+                    "starts with %s).", diag_quote(q, (const char *)head, (size_t)got));
+}
+
+/* The k x n rows at v must be of the build's kind (deciding it when
+ * nothing has): orthogonal for axes, not for summary rows. */
+static int check_kind(struct index_build *bd, const double *v, size_t k, size_t n,
+                      struct diag *d)
+{
+    decide_kind(bd, INDEX_KIND_AXES, "the default without -s or --kind", NULL);
+    if (k >= 2 && index_rows_orthogonal(v, (uint32_t)k, (uint32_t)n) !=
+                      (bd->kind == INDEX_KIND_AXES))
+        return diag_set(d, 0, bd->kind == INDEX_KIND_AXES
+                        ? "The %zu rows are not orthogonal, so they are summary rows (pcavec "
+                          "--summary), not principal axes; build with --kind summary (or -s zcos)."
+                        : "The %zu rows are orthogonal: they are principal axes (pcavec), not "
+                          "summary rows; build with --kind axes and -s first, kwas or eros.", k);
+    return 0;
+}
+
+/* Read a vector file: a k x n array, optionally a 1 x k shares array. */
+static int add_vector_file(struct index_build *bd, const struct index_input *src,
+                           struct diag *d)
+{
+    if (input_open(&bd->in, src->path, d) < 0)
+        return -1;
+    bd->in_open = 1;
+    if (npy_read(&bd->in, &bd->axes, d) < 0)
+        return -1;
+    size_t k = bd->axes.rows, n = bd->axes.cols;
+    int more = npy_read(&bd->in, &bd->shares, d);
+    if (more < 0)
+        return -1;
+    if (more && (bd->shares.rows != 1 || bd->shares.cols != k))
+        return diag_set(d, 0, "The second array is %zu x %zu; after %zu axes it must be the "
+                        "1 x %zu variance shares.", bd->shares.rows, bd->shares.cols, k, k);
+    int third = more ? npy_read(&bd->in, &bd->extra, d) : 0;
+    if (third < 0)
+        return -1;
+    if (third)
+        return diag_set(d, 0, "The file holds a third array; a vector file is one k x n "
+                        "array and, optionally, its 1 x k variance shares.");
+    input_close(&bd->in);
+    bd->in_open = 0;
+    if (k > INDEX_MAX_AXES || n > INDEX_MAX_DIM)
+        return diag_set(d, 0, "The vectors are %zu x %zu; an index allows at most %u axes "
+                        "of %u values.", k, n, INDEX_MAX_AXES, INDEX_MAX_DIM);
+    if (check_kind(bd, bd->axes.data, k, n, d) < 0)
+        return -1;
+    if (!(bd->name = index_stem(src->path)) || index_builder_set_source(bd->b, src->path) < 0)
+        return diag_set(d, 0, "Out of memory.");
+    if (index_builder_add(bd->b, bd->name, src->label, bd->axes.data,
+                          more ? bd->shares.data : NULL, (uint32_t)k, (uint32_t)n,
+                          bd->replace, d) < 0)
+        return -1;
+    free(bd->name);
+    bd->name = NULL;
+    matrix_free(&bd->axes);
+    matrix_free(&bd->shares);
+    return 0;
+}
+
+/* -W: the windows of a window file become entries NAME@START-END. */
+static int add_window_file(struct index_build *bd, const struct index_input *src,
+                           struct diag *d)
+{
+    if (input_open(&bd->in, src->path, d) < 0)
+        return -1;
+    bd->in_open = 1;
+    if (window_read_file(&bd->in, &bd->wvecs, &bd->nwvecs, &bd->extra, d) < 0)
+        return -1;
+    input_close(&bd->in);
+    bd->in_open = 0;
+    const struct matrix *v = bd->wvecs;
+    if (v[0].rows > INDEX_MAX_AXES || v[0].cols > INDEX_MAX_DIM)
+        return diag_set(d, 0, "The window vectors are %zu x %zu; an index allows at most %u "
+                        "axes of %u values.", v[0].rows, v[0].cols, INDEX_MAX_AXES, INDEX_MAX_DIM);
+    char *base = index_stem(src->path);
+    if (!base || index_builder_set_source(bd->b, src->path) < 0) {
+        free(base);
+        return diag_set(d, 0, "Out of memory.");
+    }
+    int rc = 0;
+    for (size_t i = 0; i < bd->nwvecs && rc == 0; i++) {
+        if ((rc = check_kind(bd, v[i].data, v[i].rows, v[i].cols, d)) < 0)
+            break;
+        char *name = window_entry_name(base, (uint64_t)MATRIX_AT(&bd->extra, i, 0),
+                                       (uint64_t)MATRIX_AT(&bd->extra, i, 1));
+        rc = name ? index_builder_add(bd->b, name, src->label, v[i].data, NULL,
+                                      (uint32_t)v[i].rows, (uint32_t)v[i].cols, bd->replace, d)
+                  : diag_set(d, 0, "Out of memory.");
+        free(name);
+    }
+    free(base);
+    window_vectors_free(bd->wvecs, bd->nwvecs);
+    bd->wvecs = NULL;
+    bd->nwvecs = 0;
+    matrix_free(&bd->extra);
+    return rc;
+}
+
+/* Add every entry of an index; the first index read decides the recorded
+ * similarity unless -s gave one.  where is its name in messages. */
+static int add_index(struct index_build *bd, const char *path, const char *where,
+                     struct diag *d)
+{
+    struct index *ix = &bd->ix;
+    if (index_open(ix, path, d) < 0)
+        return -1;
+    bd->ix_open = 1;
+    if (!bd->sim_given) {
+        if (!bd->sim_from) {
+            index_builder_set_sim(bd->b, ix->sim);
+            bd->sim_from = where;
+        } else if (ix->sim != index_builder_sim(bd->b)) {
+            return diag_set(d, 0, "The index records similarity %s, but %s records %s; choose "
+                            "one with -s.", index_sim_name(ix->sim), bd->sim_from,
+                            index_sim_name(index_builder_sim(bd->b)));
+        }
+    }
+    decide_kind(bd, ix->kind, "the kind of ", where);
+    if (ix->kind != (enum index_kind)bd->kind)
+        return diag_set(d, 0, "The index holds %s vectors, but this build holds %s (%s); an "
+                        "index holds one kind: its vectors must come from the same pipeline.",
+                        index_kind_name(ix->kind), index_kind_name((enum index_kind)bd->kind),
+                        bd->kind_from);
+    if (index_builder_set_source(bd->b, where) < 0)
+        return diag_set(d, 0, "Out of memory.");
+    if (index_builder_add_index(bd->b, ix, bd->replace, d) < 0)
+        return -1;
+    index_close(ix);
+    bd->ix_open = 0;
+    return 0;
+}
+
+/* The name standard input goes by in messages (as cli_input_name). */
+#define STDIN_NAME "(standard input)"
+
+/* Add one input; bd->where names it after a failure. */
+int index_build_add(struct index_build *bd, const struct index_input *src, struct diag *d)
+{
+    if (strcmp(src->path, "-") == 0) {
+        bd->where = STDIN_NAME;
+        return add_index(bd, NULL, STDIN_NAME, d);
+    }
+    bd->where = src->path;
+    int is_index = is_index_file(src->path, d);
+    if (is_index < 0)
+        return -1;
+    if (is_index)
+        return add_index(bd, src->path, src->path, d);
+    return bd->windows ? add_window_file(bd, src, d) : add_vector_file(bd, src, d);
+}
+
+/* -a: the entries of the index being appended to. */
+int index_build_add_index(struct index_build *bd, const char *path, struct diag *d)
+{
+    bd->where = path;
+    return add_index(bd, path, path, d);
+}
+
+/* The last check, then the kind is recorded. */
+int index_build_finish(struct index_build *bd, struct diag *d)
+{
+    bd->where = bd->sim_from;
+    if (index_builder_sim(bd->b) == INDEX_SIM_ZCOS && bd->kind == INDEX_KIND_AXES)
+        return diag_set(d, 0, "The index records similarity zcos, which compares summary rows, "
+                        "but this build holds principal axes (%s); choose first, kwas or eros "
+                        "with -s.", bd->kind_from);
+    bd->where = NULL;
+    index_builder_set_kind(bd->b, (enum index_kind)bd->kind);
+    return 0;
+}
+
+/* Release everything the build holds. */
+void index_build_free(struct index_build *bd)
+{
+    if (bd->in_open)
+        input_close(&bd->in);
+    if (bd->ix_open)
+        index_close(&bd->ix);
+    matrix_free(&bd->axes);
+    matrix_free(&bd->shares);
+    matrix_free(&bd->extra);
+    if (bd->wvecs)
+        window_vectors_free(bd->wvecs, bd->nwvecs);
+    free(bd->name);
+    index_builder_free(bd->b);
+    memset(bd, 0, sizeof *bd);
+}
+
+/* ------------------------------------------------------------ showing */
+
+/* idxbuild --list: name, label and shares (or '-') of every entry. */
+int index_write_list(FILE *fp, const struct index *ix, struct diag *d)
+{
+    (void)d;
+    for (uint64_t i = 0; i < ix->count; i++) {
+        fprintf(fp, "%s\t%s\t", index_name(ix, i), index_label(ix, i));
+        if (!ix->has_shares)
+            fputs("-", fp);
+        for (uint32_t j = 0; ix->has_shares && j < ix->axes; j++)
+            fprintf(fp, "%s%.6g", j ? "," : "", ix->shares[i * ix->axes + j]);
+        fputc('\n', fp);
+    }
+    return 0;
+}
+
+/* The name of entry i of the index ctx, for window_table_init. */
+static const char *ix_name(const void *ctx, uint64_t i)
+{
+    return index_name(ctx, i);
+}
+
+/* idxbuild --info: counts, sizes, similarity, kind and, when some
+ * entries are windows (NAME@START-END), how many and of how many takes. */
+int index_write_info(FILE *fp, const struct index *ix, struct diag *d)
+{
+    struct window_table t;
+    uint64_t windows = 0;
+    fprintf(fp, "entries\t%llu\naxes\t%u\ndim\t%u\nsim\t%s\nshares\t%s\ncompressed\t%s\n"
+            "kind\t%s%s\n",
+            (unsigned long long)ix->count, ix->axes, ix->dim, index_sim_name(ix->sim),
+            ix->has_shares ? "yes" : "no", ix->compressed ? "yes" : "no",
+            index_kind_name(ix->kind), ix->kind_recorded ? "" : " (not recorded: format 1)");
+    if (window_table_init(&t, ix->count, ix_name, ix, d) < 0)
+        return -1;
+    for (uint64_t i = 0; i < ix->count; i++)
+        windows += t.take[i] >= 0;
+    if (windows)
+        fprintf(fp, "windows\t%llu\ntakes\t%zu\n", (unsigned long long)windows, t.ntakes);
+    window_table_free(&t);
+    return 0;
+}

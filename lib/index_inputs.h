@@ -1,0 +1,99 @@
+/* index_inputs.h - the inputs of an index build (idxbuild): the list of
+ * files to read, from operands, directories and FILE<TAB>LABEL lists, and
+ * the build itself, which reads each input (a vector file or an index,
+ * told apart by content) into an index_builder and decides the recorded
+ * similarity and kind; and what --list and --info print about an index.
+ * Pure: every failure is a struct diag, and index_build.where names the
+ * file it is about.
+ */
+#ifndef MOCAPIDX_INDEX_INPUTS_H
+#define MOCAPIDX_INDEX_INPUTS_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include "diag.h"
+#include "index.h"
+#include "io.h"
+#include "matrix.h"
+
+#define INDEX_LIST_MAX_LINE 8192   /* bytes in one line of a -f list */
+
+/* One input: its path (copied) and the label of its vector entries. */
+struct index_input {
+    char *path;
+    const char *label;          /* borrowed, or one of index_inputs.labels */
+};
+
+/* The inputs in command-line order, and the labels copied from lists. */
+struct index_inputs {
+    struct index_input *v;
+    size_t n, cap;
+    char **labels;
+    size_t nlabels;
+};
+
+/* Append path (copied) under label (borrowed: it must outlive s). */
+int index_inputs_add(struct index_inputs *s, const char *path, const char *label,
+                     struct diag *d);
+
+/* Append the vector files of directory dir (names ending in .vec, .npy,
+ * .vec.gz or .npy.gz, not hidden), in byte order of their names; a
+ * directory without any is an error saying how else to name the inputs. */
+int index_inputs_add_dir(struct index_inputs *s, const char *dir, const char *label,
+                         struct diag *d);
+
+/* Append the FILE<TAB>LABEL lines of in (blank lines and # comments
+ * skipped); a bad line is an error at its line (d->line). */
+int index_inputs_read_list(struct index_inputs *s, struct input *in, struct diag *d);
+
+/* Release the paths and the copied labels. */
+void index_inputs_free(struct index_inputs *s);
+
+/* A build in progress. */
+struct index_build {
+    struct index_builder *b;
+    int replace;                /* --replace */
+    int windows;                /* -W: vector files are window files */
+    int sim_given;              /* -s fixed the similarity */
+    const char *sim_from;       /* else the first index read, which decided it */
+    int kind;                   /* -1 until decided */
+    char kind_from[300];        /* what decided it, for messages */
+    const char *where;          /* after a failure: the file it is about, or NULL */
+    /* private: what is being read, freed by index_build_free */
+    struct input in;
+    int in_open;
+    struct matrix axes, shares, extra;
+    struct matrix *wvecs;       /* a window file's vectors */
+    size_t nwvecs;
+    char *name;
+    struct index ix;
+    int ix_open;
+};
+
+/* Start a build: sim and kind are -1 when not given (-s, --kind);
+ * sim_arg is -s's argument, for messages.  (-s zcos with --kind axes is
+ * the caller's usage error.) */
+int index_build_init(struct index_build *bd, int sim, int kind, const char *sim_arg,
+                     int replace, int windows, struct diag *d);
+
+/* Add one input: every entry of an index (path "-": an index on standard
+ * input), or the one entry of a vector file, named after it (with -W, the
+ * entries NAME@START-END of a window file's windows). */
+int index_build_add(struct index_build *bd, const struct index_input *src, struct diag *d);
+
+/* Add every entry of the index at path (idxbuild -a). */
+int index_build_add_index(struct index_build *bd, const char *path, struct diag *d);
+
+/* The last checks (zcos needs summary rows), the kind recorded; then
+ * index_builder_write(bd->b, ...) writes the index. */
+int index_build_finish(struct index_build *bd, struct diag *d);
+
+/* Release the build (safe after any failure). */
+void index_build_free(struct index_build *bd);
+
+/* What idxbuild --list and --info print about ix, as TSV to fp (a window
+ * table that cannot be built is an error). */
+int index_write_list(FILE *fp, const struct index *ix, struct diag *d);
+int index_write_info(FILE *fp, const struct index *ix, struct diag *d);
+
+#endif
