@@ -8,12 +8,13 @@
 #include "cli.h"
 #include "io.h"
 
+/* Everything the command line says. */
 struct options {
     const char *animation;      /* -a: name or index, NULL for the first */
     int list;                   /* --list */
     double fps;                 /* --fps, 0 for the keys' own rate */
-    const char *output;         /* -o */
-    const char *input;          /* FILE, NULL or "-" for standard input */
+    const char *out_path;       /* -o */
+    const char *in_path;        /* FILE, NULL or "-" for standard input */
 };
 
 /* Full help on stdout for --help (status 0), the hint otherwise. */
@@ -39,25 +40,22 @@ static void usage(int status)
            "                          (0.001 to %g; default: the keys' own rate when they\n"
            "                          lie on a uniform grid, else %g)\n"
            "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           "  -h, --help              show this help and exit\n"
-           "      --version           show the version and exit\n"
+           CLI_COMMON_HELP("           ")
            "\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program, ANIM_MAX_FPS, ANIM_DEFAULT_FPS);
     exit(0);
 }
 
-/* Fill o from the command line. */
-static void parse(int argc, char **argv, struct options *o)
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
-    enum { OPT_FPS = 256, OPT_VERSION };
+    enum { OPT_FPS = 256 };
     static const struct option longopts[] = {
         {"animation", required_argument, NULL, 'a'},
         {"list", no_argument, NULL, 'l'},
         {"fps", required_argument, NULL, OPT_FPS},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, OPT_VERSION},
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     int c;
@@ -73,19 +71,10 @@ static void parse(int argc, char **argv, struct options *o)
         case OPT_FPS:
             o->fps = cli_parse_double("--fps", optarg, 1e-3, ANIM_MAX_FPS);
             break;
-        case 'o':
-            o->output = optarg;
-            break;
-        case 'h':
-            usage(0);
-            break;
-        case OPT_VERSION:
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
-    o->input = cli_single_operand(argc, argv, optind);
+    o->in_path = cli_single_operand(argc, argv, optind);
     if (o->list && o->animation)
         cli_usage_error("--list lists every animation; it takes no -a.");
 }
@@ -134,7 +123,7 @@ static void convert(const struct options *o, const char *name, const struct anim
         cli_fail(name, &d);
     warn(name, b.warnings);
     if (anim_write_bvh(out->fp, &b, &d) < 0)
-        cli_fail(o->output, &d);
+        cli_fail(o->out_path, &d);
     anim_bvh_free(&b);
 }
 
@@ -147,17 +136,15 @@ int main(int argc, char **argv)
     struct diag d = {0, ""};
 
     cli_init(argc, argv);
-    parse(argc, argv, &o);
-    const char *name = cli_input_name(o.input);
-    if (anim_load(&f, o.input, &d) < 0)
+    parse_command_line(argc, argv, &o);
+    const char *name = cli_input_name(o.in_path);
+    if (anim_load(&f, o.in_path, &d) < 0)
         cli_fail(name, &d);
-    if (output_open(&out, o.output, &d) < 0)
-        cli_fail(o.output, &d);
+    cli_output_open(&out, o.out_path);
     int bad = o.list ? list(out.fp, &f, o.fps, &d) : (convert(&o, name, &f, &out), -1);
     if (bad >= 0)
         cli_die(name, 0, "Animation %d: %s", bad, d.msg);
     anim_close(&f);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(o.output, &d);
+    cli_output_commit(&out, o.out_path);
     return 0;
 }

@@ -177,18 +177,6 @@ static void print_names(const struct bvh *b, const struct bvh_column *cols, size
     bvh_free_names(names, nnames);
 }
 
-/* Warn about frame lines after the Frames: count (read but ignored). */
-static void warn_extra(const struct bvh *b, const char *name)
-{
-    if (b->extra_lines == 1)
-        cli_warn(name, b->extra_first, "Frames: says %llu but 1 more frame line follows; "
-                 "it is ignored.", b->frames_declared);
-    else if (b->extra_lines > 1)
-        cli_warn(name, b->extra_first, "Frames: says %llu but %llu more frame lines follow "
-                 "(lines %ld-%ld); they are ignored.", b->frames_declared, b->extra_lines,
-                 b->extra_first, b->extra_last);
-}
-
 /* bvh2ang's main: options, header, columns, then names or the streamed rows. */
 int main(int argc, char **argv)
 {
@@ -223,7 +211,7 @@ int main(int argc, char **argv)
         print_names(&b, cols, ncols, o.repr, out.fp, name);
     } else {
         stream_motion(&in, &b, &all, cols, ncols, &o, &out, name);
-        warn_extra(&b, name);
+        cli_bvh_warn_extra(name, &b);
     }
     input_close(&in);
     cli_output_commit(&out, o.out_path);

@@ -41,24 +41,24 @@ static void usage(int status)
            "      --channels          print the column names (JOINT.x ...), one per line,\n"
            "                          instead of the matrix\n"
            "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           "  -h, --help              show this help and exit\n"
-           "      --version           show the version and exit\n"
+           CLI_COMMON_HELP("           ")
            "\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program);
     exit(0);
 }
 
+/* Everything the command line says. */
 struct options {
     struct bvhpos_opts pos;
     const char *map_path, *out_path, *in_path;
     int channels;
 };
 
-enum { OPT_JOINTS = 256, OPT_FRAME, OPT_UP, OPT_SCALE, OPT_FPS, OPT_CHANNELS, OPT_VERSION };
+enum { OPT_JOINTS = 256, OPT_FRAME, OPT_UP, OPT_SCALE, OPT_FPS, OPT_CHANNELS };
 
 /* Fill o from the command line; usage errors exit 2. */
-static void parse_options(int argc, char **argv, struct options *o)
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"joints", required_argument, NULL, OPT_JOINTS},
@@ -68,9 +68,7 @@ static void parse_options(int argc, char **argv, struct options *o)
         {"scale", required_argument, NULL, OPT_SCALE},
         {"fps", required_argument, NULL, OPT_FPS},
         {"channels", no_argument, NULL, OPT_CHANNELS},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, OPT_VERSION},
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     int c;
@@ -107,16 +105,7 @@ static void parse_options(int argc, char **argv, struct options *o)
         case OPT_CHANNELS:
             o->channels = 1;
             break;
-        case 'o':
-            o->out_path = optarg;
-            break;
-        case 'h':
-            usage(0);
-            break;
-        case OPT_VERSION:
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);
@@ -127,7 +116,8 @@ static void read_map(const char *path, const struct bvh *b, skel_map map)
 {
     struct input in;
     struct diag d = {0, ""};
-    if (input_open(&in, path, &d) < 0 || skel_map_read(&in, b, map, &d) < 0)
+    cli_input_open(&in, path);
+    if (skel_map_read(&in, b, map, &d) < 0)
         cli_fail(cli_input_name(path), &d);
     input_close(&in);
 }
@@ -145,15 +135,10 @@ static void compute(struct input *in, struct bvh *b, const struct options *o, sk
             cli_die(name, 0, "%s", msg);
         cli_fail(name, &d);
     }
-    if (b->extra_lines == 1)
-        cli_warn(name, b->extra_first, "Frames: says %llu but 1 more frame line follows; "
-                 "it is ignored.", b->frames_declared);
-    else if (b->extra_lines > 1)
-        cli_warn(name, b->extra_first, "Frames: says %llu but %llu more frame lines follow "
-                 "(lines %ld-%ld); they are ignored.", b->frames_declared, b->extra_lines,
-                 b->extra_first, b->extra_last);
+    cli_bvh_warn_extra(name, b);
 }
 
+/* bvh2pos's main: options, header, map, then the names or the positions. */
 int main(int argc, char **argv)
 {
     struct options o;
@@ -164,30 +149,29 @@ int main(int argc, char **argv)
     skel_map map;
 
     cli_init(argc, argv);
-    parse_options(argc, argv, &o);
+    parse_command_line(argc, argv, &o);
     const char *name = cli_input_name(o.in_path);
     bvh_init(&b);
     skel_map_clear(map);
-    if (input_open(&in, o.in_path, &d) < 0 || bvh_read_header(&in, &b, &d) < 0)
+    cli_input_open(&in, o.in_path);
+    if (bvh_read_header(&in, &b, &d) < 0)
         cli_fail(name, &d);
     if (o.map_path)
         read_map(o.map_path, &b, map);
     struct matrix m = {0, 0, NULL};
     char **names = NULL;
     size_t nnames = 0;
-    if (o.channels ? bvhpos_column_names(&b, &o.pos, &names, &nnames, &d) < 0 : 0)
+    if (o.channels && bvhpos_column_names(&b, &o.pos, &names, &nnames, &d) < 0)
         cli_fail(name, &d);
     if (!o.channels)
         compute(&in, &b, &o, map, name, &m);
     input_close(&in);
-    if (output_open(&out, o.out_path, &d) < 0)
-        cli_fail(o.out_path, &d);
+    cli_output_open(&out, o.out_path);
     for (size_t i = 0; i < nnames; i++)
         fprintf(out.fp, "%s\n", names[i]);
     if (!o.channels)
         npy_write(out.fp, &m);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(o.out_path, &d);
+    cli_output_commit(&out, o.out_path);
     bvh_free_names(names, nnames);
     matrix_free(&m);
     bvh_free(&b);

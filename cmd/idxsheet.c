@@ -16,6 +16,7 @@
 
 #define MAX_DIRS 64
 
+/* Everything the command line says. */
 struct options {
     const char *dirs[MAX_DIRS];
     size_t ndirs;
@@ -46,31 +47,17 @@ static void usage(int status)
            "  -v, --view=VIEW         side (the default), front or top\n"
            "  -s, --size=WxH          pixels of one figure (default 90x150)\n"
            "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           "  -h, --help              show this help and exit\n"
-           "      --version           show the version and exit\n"
+           CLI_COMMON_HELP("           ")
            "\n"
            "A match whose file is missing or cannot be drawn is a row with a note.\n"
            "See idxsheet(1).\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program, MAX_DIRS);
     exit(0);
 }
 
-/* Parse --size's WxH, each 16..8192 pixels. */
-static void parse_size(const char *arg, struct svg_opts *o)
-{
-    const char *x = strchr(arg, 'x');
-    char w[32];
-    if (!x || (size_t)(x - arg) >= sizeof w)
-        cli_usage_error("--size takes WIDTHxHEIGHT in pixels, such as 90x150, not '%s'.", arg);
-    memcpy(w, arg, (size_t)(x - arg));
-    w[x - arg] = '\0';
-    o->cell_w = (double)cli_parse_long("--size's width", w, 16, 8192);
-    o->cell_h = (double)cli_parse_long("--size's height", x + 1, 16, 8192);
-}
-
-/* Fill the options from the command line. */
-static void parse_options(int argc, char **argv, struct options *op)
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"dir", required_argument, NULL, 'd'},
@@ -78,50 +65,37 @@ static void parse_options(int argc, char **argv, struct options *op)
         {"poses", required_argument, NULL, 'n'},
         {"view", required_argument, NULL, 'v'},
         {"size", required_argument, NULL, 's'},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    int c, view;
-    memset(op, 0, sizeof *op);
-    op->svg = (struct svg_opts){STICKFIG_SIDE, 8, 90, 150, 1 / 120.0, 0, 0, NULL, 0, 0};
+    int c;
+    memset(o, 0, sizeof *o);
+    o->svg = (struct svg_opts){STICKFIG_SIDE, 8, 90, 150, 1 / 120.0, 0, 0, NULL, 0, 0};
     while ((c = getopt_long(argc, argv, "d:l:n:v:s:o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'd':
-            if (op->ndirs == MAX_DIRS)
+            if (o->ndirs == MAX_DIRS)
                 cli_usage_error("At most %d directories (-d) are searched.", MAX_DIRS);
-            op->dirs[op->ndirs++] = optarg;
+            o->dirs[o->ndirs++] = optarg;
             break;
         case 'l':
-            op->list_path = optarg;
+            o->list_path = optarg;
             break;
         case 'n':
-            op->svg.n = (size_t)cli_parse_long("-n", optarg, 1, 1000);
+            o->svg.n = (size_t)cli_parse_long("-n", optarg, 1, 1000);
             break;
         case 'v':
-            if ((view = stickfig_view_parse(optarg)) < 0)
-                cli_usage_error("--view takes side, front or top, not '%s'.", optarg);
-            op->svg.view = view;
+            o->svg.view = (enum stickfig_view)cli_parse_view(optarg);
             break;
         case 's':
-            parse_size(optarg, &op->svg);
+            cli_parse_size(optarg, "90x150", &o->svg.cell_w, &o->svg.cell_h);
             break;
-        case 'o':
-            op->out_path = optarg;
-            break;
-        case 'h':
-            usage(0);
-            break;
-        case 'V':
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
-    if (op->ndirs == 0 && !op->list_path)
+    if (o->ndirs == 0 && !o->list_path)
         cli_usage_error("Give the motions' directory with -d DIR (or a list file with -l).");
-    op->in_path = cli_single_operand(argc, argv, optind);
+    o->in_path = cli_single_operand(argc, argv, optind);
 }
 
 /* sheet_positions_fn: the canonical-body positions of a BVH file, as
@@ -151,9 +125,10 @@ static int positions(void *ctx, const char *path, struct matrix *pos, double *fr
     return rc;
 }
 
+/* idxsheet's main: options, the list and the results, the page. */
 int main(int argc, char **argv)
 {
-    struct options op;
+    struct options o;
     struct sheet_entry *list = NULL;
     struct sheet_match *rows = NULL;
     size_t nlist = 0, nrows = 0;
@@ -162,21 +137,22 @@ int main(int argc, char **argv)
     struct diag d = {0, ""};
 
     cli_init(argc, argv);
-    parse_options(argc, argv, &op);
-    if (op.list_path && (input_open(&in, op.list_path, &d) < 0 ||
-                         sheet_read_list(&in, &list, &nlist, &d) < 0))
-        cli_fail(op.list_path, &d);
-    if (op.list_path)
+    parse_command_line(argc, argv, &o);
+    if (o.list_path) {
+        cli_input_open(&in, o.list_path);
+        if (sheet_read_list(&in, &list, &nlist, &d) < 0)
+            cli_fail(o.list_path, &d);
         input_close(&in);
-    const char *name = cli_input_name(op.in_path);
-    if (input_open(&in, op.in_path, &d) < 0 || sheet_read_tsv(&in, &rows, &nrows, &d) < 0)
-        cli_fail(name, &d);
+    }
+    cli_input_open(&in, o.in_path);
+    if (sheet_read_tsv(&in, &rows, &nrows, &d) < 0)
+        cli_fail(cli_input_name(o.in_path), &d);
     input_close(&in);
-    struct sheet_opts so = {op.dirs, op.ndirs, list, nlist, op.svg, positions, NULL};
-    if (output_open(&out, op.out_path, &d) < 0)
-        cli_fail(op.out_path, &d);
-    if (sheet_write(out.fp, rows, nrows, &so, &d) < 0 || output_commit(&out, &d) < 0)
-        cli_fail(op.out_path, &d);
+    struct sheet_opts so = {o.dirs, o.ndirs, list, nlist, o.svg, positions, NULL};
+    cli_output_open(&out, o.out_path);
+    if (sheet_write(out.fp, rows, nrows, &so, &d) < 0)
+        cli_fail(o.out_path, &d);
+    cli_output_commit(&out, o.out_path);
     sheet_free_matches(rows, nrows);
     sheet_free_list(list, nlist);
     return 0;

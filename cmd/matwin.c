@@ -13,6 +13,7 @@ struct duration {
     const char *option, *arg;   /* arg NULL: not given */
 };
 
+/* Everything the command line says. */
 struct options {
     struct duration length, hop;
     double frame_time;          /* 0: not given */
@@ -57,7 +58,7 @@ static void usage(int status)
 }
 
 /* Fill o from the command line; every bad option is a usage error. */
-static void parse_options(int argc, char **argv, struct options *o)
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"length", required_argument, NULL, 'l'},
@@ -119,9 +120,9 @@ static size_t duration_rows(const struct duration *du, const struct options *o, 
     if (o->frame_time == 0)
         cli_usage_error("%s '%s' is in seconds; give the frame time with --frame-time.",
                         du->option, du->arg);
-    char *num = strndup(du->arg, len - 1);
-    if (!num)
-        cli_die(NULL, 0, "Out of memory.");
+    char *num = cli_malloc(NULL, len);
+    memcpy(num, du->arg, len - 1);
+    num[len - 1] = '\0';
     double sec = cli_parse_double(du->option, num, 1e-9, 1e9);
     struct diag d = {0, ""};
     if (window_seconds_to_rows(sec, o->frame_time, o->stride, MATRIX_MAX_ELEMENTS, &rows, &d) < 0)
@@ -146,6 +147,7 @@ static void write_spans(struct output *sp, const char *path, const struct window
     matrix_free(&m);
 }
 
+/* matwin's main: options, the matrix, its windows (and their spans). */
 int main(int argc, char **argv)
 {
     struct options o;
@@ -156,7 +158,7 @@ int main(int argc, char **argv)
     size_t n;
 
     cli_init(argc, argv);
-    parse_options(argc, argv, &o);
+    parse_command_line(argc, argv, &o);
     size_t length = duration_rows(&o.length, &o, 60);
     size_t hop = duration_rows(&o.hop, &o, length / 4 > 0 ? length / 4 : 1);
     const char *name = cli_input_name(o.in_path);

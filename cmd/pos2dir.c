@@ -30,42 +30,29 @@ static void usage(int status)
            "      --channels          print the column names (BONE.x ...), one per\n"
            "                          line, instead of the matrix\n"
            "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           "  -h, --help              show this help and exit\n"
-           "      --version           show the version and exit\n"
+           CLI_COMMON_HELP("           ")
            "\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program);
     exit(0);
 }
 
 /* Fill o from the command line; usage errors exit 2. */
-static void parse_options(int argc, char **argv, struct options *o)
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"channels", no_argument, NULL, 'c'},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     int c;
-    o->in_path = o->out_path = NULL;
-    o->channels = 0;
+    *o = (struct options){0};
     while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'c':
             o->channels = 1;
             break;
-        case 'o':
-            o->out_path = optarg;
-            break;
-        case 'h':
-            usage(0);
-            break;
-        case 'V':
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);
@@ -73,12 +60,13 @@ static void parse_options(int argc, char **argv, struct options *o)
         cli_usage_error("--channels prints the fixed column names; it reads no FILE.");
 }
 
+/* pos2dir's main: options, then the column names or the directions. */
 int main(int argc, char **argv)
 {
     struct options o;
     struct diag d = {0, ""};
     cli_init(argc, argv);
-    parse_options(argc, argv, &o);
+    parse_command_line(argc, argv, &o);
     if (o.channels) {
         char name[32];
         for (int c = 0; c < BONEDIR_OUT_COLS; c++) {
@@ -95,11 +83,9 @@ int main(int argc, char **argv)
         cli_fail(cli_input_name(o.in_path), &d);
     matrix_free(&pos);
     struct output out;
-    if (output_open(&out, o.out_path, &d) < 0)
-        cli_fail(o.out_path, &d);
-    npy_write(out.fp, &dir);
-    if (output_commit(&out, &d) < 0)
-        cli_fail(o.out_path, &d);
+    cli_output_open(&out, o.out_path);
+    npy_write(out.fp, &dir);   /* a write error surfaces at the commit */
+    cli_output_commit(&out, o.out_path);
     matrix_free(&dir);
     return 0;
 }

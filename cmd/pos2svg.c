@@ -13,6 +13,7 @@
 
 #define DEFAULT_FPS 120.0
 
+/* Everything the command line says. */
 struct options {
     struct svg_opts svg;
     const char *in_path, *out_path;
@@ -42,30 +43,16 @@ static void usage(int status)
            "  -t, --frame-time=SEC    seconds per frame of FILE (instead of --fps)\n"
            "      --title=TEXT        the SVG's title (default: FILE's name)\n"
            "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           "  -h, --help              show this help and exit\n"
-           "      --version           show the version and exit\n"
+           CLI_COMMON_HELP("           ")
            "\n"
            "Left limbs red, right limbs blue.  See pos2svg(1).\n"
-           "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n",
+           CLI_EXIT_STATUS_HELP,
            cli_program, SVG_ANIMATE_KEYS_PER_SECOND, SVG_ANIMATE_MAX_KEYS, DEFAULT_FPS);
     exit(0);
 }
 
-/* Parse --size's WxH, each 16..8192 pixels. */
-static void parse_size(const char *arg, struct svg_opts *o)
-{
-    const char *x = strchr(arg, 'x');
-    char w[32];
-    if (!x || (size_t)(x - arg) >= sizeof w)
-        cli_usage_error("--size takes WIDTHxHEIGHT in pixels, such as 120x200, not '%s'.", arg);
-    memcpy(w, arg, (size_t)(x - arg));
-    w[x - arg] = '\0';
-    o->cell_w = (double)cli_parse_long("--size's width", w, 16, 8192);
-    o->cell_h = (double)cli_parse_long("--size's height", x + 1, 16, 8192);
-}
-
-/* Fill the options from the command line. */
-static void parse_options(int argc, char **argv, struct options *op)
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
 {
     enum { OPT_TITLE = 256 };
     static const struct option longopts[] = {
@@ -76,73 +63,61 @@ static void parse_options(int argc, char **argv, struct options *op)
         {"fps", required_argument, NULL, 'f'},
         {"frame-time", required_argument, NULL, 't'},
         {"title", required_argument, NULL, OPT_TITLE},
-        {"output", required_argument, NULL, 'o'},
-        {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},
+        CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    int c, view;
-    memset(op, 0, sizeof *op);
-    op->svg = (struct svg_opts){STICKFIG_SIDE, 0, 120, 200, 1 / DEFAULT_FPS, 0, 1, NULL, 0, 0};
+    int c;
+    memset(o, 0, sizeof *o);
+    o->svg = (struct svg_opts){STICKFIG_SIDE, 0, 120, 200, 1 / DEFAULT_FPS, 0, 1, NULL, 0, 0};
     while ((c = getopt_long(argc, argv, "n:v:s:af:t:o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'n':
-            op->svg.n = (size_t)cli_parse_long("-n", optarg, 1, 10000);
+            o->svg.n = (size_t)cli_parse_long("-n", optarg, 1, 10000);
             break;
         case 'v':
-            if ((view = stickfig_view_parse(optarg)) < 0)
-                cli_usage_error("--view takes side, front or top, not '%s'.", optarg);
-            op->svg.view = view;
+            o->svg.view = (enum stickfig_view)cli_parse_view(optarg);
             break;
         case 's':
-            parse_size(optarg, &op->svg);
+            cli_parse_size(optarg, "120x200", &o->svg.cell_w, &o->svg.cell_h);
             break;
         case 'a':
-            op->svg.animate = 1;
+            o->svg.animate = 1;
             break;
         case 'f':
-            op->svg.frame_time = 1 / cli_parse_double("--fps", optarg, 1e-3, 1e6);
+            o->svg.frame_time = 1 / cli_parse_double("--fps", optarg, 1e-3, 1e6);
             break;
         case 't':
-            op->svg.frame_time = cli_parse_double("--frame-time", optarg, 1e-6, 1e3);
+            o->svg.frame_time = cli_parse_double("--frame-time", optarg, 1e-6, 1e3);
             break;
         case OPT_TITLE:
-            op->svg.title = optarg;
+            o->svg.title = optarg;
             break;
-        case 'o':
-            op->out_path = optarg;
-            break;
-        case 'h':
-            usage(0);
-            break;
-        case 'V':
-            cli_version();
-        default:
-            usage(EXIT_USAGE);
+        CLI_FILTER_CASES(usage, o->out_path);
         }
     }
-    op->in_path = cli_single_operand(argc, argv, optind);
-    if (!op->svg.title)
-        op->svg.title = cli_input_name(op->in_path);
+    o->in_path = cli_single_operand(argc, argv, optind);
+    if (!o->svg.title)
+        o->svg.title = cli_input_name(o->in_path);
 }
 
+/* pos2svg's main: options, the positions, the SVG. */
 int main(int argc, char **argv)
 {
-    struct options op;
+    struct options o;
     struct matrix m;
     struct output out;
     struct diag d = {0, ""};
 
     cli_init(argc, argv);
-    parse_options(argc, argv, &op);
-    const char *name = cli_input_name(op.in_path);
-    npy_read_single(op.in_path, &m);
+    parse_command_line(argc, argv, &o);
+    const char *name = cli_input_name(o.in_path);
+    npy_read_single(o.in_path, &m);
     if (stickfig_check(&m, &d) < 0)
         cli_fail(name, &d);
-    if (output_open(&out, op.out_path, &d) < 0)
-        cli_fail(op.out_path, &d);
-    if (svg_write(out.fp, &m, &op.svg, &d) < 0 || output_commit(&out, &d) < 0)
-        cli_fail(op.out_path, &d);
+    cli_output_open(&out, o.out_path);
+    if (svg_write(out.fp, &m, &o.svg, &d) < 0)
+        cli_fail(o.out_path, &d);
+    cli_output_commit(&out, o.out_path);
     matrix_free(&m);
     return 0;
 }

@@ -10,6 +10,7 @@
 #include "config.h"
 #include "cli.h"
 #include "io.h"
+#include "stickfig.h"
 
 const char *cli_program = "mocapidx";
 
@@ -158,4 +159,26 @@ double cli_parse_double(const char *option, const char *arg, double min, double 
     if (v < min || v > max)
         cli_usage_error("%s must be between %g and %g, not '%s'.", option, min, max, arg);
     return v;
+}
+
+/* --size WxH of the programs that draw figures. */
+void cli_parse_size(const char *arg, const char *example, double *w, double *h)
+{
+    const char *x = strchr(arg, 'x');
+    char width[32];
+    if (!x || (size_t)(x - arg) >= sizeof width)
+        cli_usage_error("--size takes WIDTHxHEIGHT in pixels, such as %s, not '%s'.", example, arg);
+    memcpy(width, arg, (size_t)(x - arg));
+    width[x - arg] = '\0';
+    *w = (double)cli_parse_long("--size's width", width, 16, 8192);
+    *h = (double)cli_parse_long("--size's height", x + 1, 16, 8192);
+}
+
+/* --view of the programs that draw figures. */
+int cli_parse_view(const char *arg)
+{
+    int view = stickfig_view_parse(arg);
+    if (view < 0)
+        cli_usage_error("--view takes side, front or top, not '%s'.", arg);
+    return view;
 }

@@ -106,7 +106,22 @@ noreturn void cli_version(void);
 long cli_parse_long(const char *option, const char *arg, long min, long max);
 double cli_parse_double(const char *option, const char *arg, double min, double max);
 
+/* Parse --size's WIDTHxHEIGHT, whole pixels from 16 to 8192 each, into *w
+ * and *h (pos2svg, idxsheet); a bad one is a usage error quoting it, with
+ * example (the program's default, such as "120x200") as the right form. */
+void cli_parse_size(const char *arg, const char *example, double *w, double *h);
+
+/* Parse --view's side, front or top (an enum stickfig_view) for the same
+ * programs; anything else is a usage error quoting it. */
+int cli_parse_view(const char *arg);
+
 /* ---------------------------------------------------------- cli_io.c */
+
+struct bvh;
+
+/* Warn (for bvh2ang and bvh2pos) about the frame lines of b after its
+ * Frames: count, which were read but ignored; nothing when there are none. */
+void cli_bvh_warn_extra(const char *name, const struct bvh *b);
 
 /* Open the named input (NULL or "-": standard input) or fail naming it. */
 void cli_input_open(struct input *in, const char *path);

@@ -5,6 +5,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include "bvh.h"
 #include "cli.h"
 #include "npy.h"
 
@@ -117,4 +118,16 @@ void npy_read_single(const char *path, struct matrix *m)
     if (!at_end)
         cli_warn(name, 0, "more data follows the first array; only the first is used.");
     input_close(&in);
+}
+
+/* The frame lines after a BVH file's Frames: count, read but ignored. */
+void cli_bvh_warn_extra(const char *name, const struct bvh *b)
+{
+    if (b->extra_lines == 1)
+        cli_warn(name, b->extra_first, "Frames: says %llu but 1 more frame line follows; "
+                 "it is ignored.", b->frames_declared);
+    else if (b->extra_lines > 1)
+        cli_warn(name, b->extra_first, "Frames: says %llu but %llu more frame lines follow "
+                 "(lines %ld-%ld); they are ignored.", b->frames_declared, b->extra_lines,
+                 b->extra_first, b->extra_last);
 }
