@@ -40,6 +40,19 @@ static double key_weight(const char *base, size_t stride, long i, double tick,
     return u > 1 ? 1 : u;
 }
 
+/* The key to start from at time t: the last at or before it (the first
+ * when t comes before every key), and in *u the weight of the next key
+ * (0 at the last key); for both kinds of channel. */
+static long key_at(const char *base, size_t stride, unsigned n, double tick, double t,
+                   double tol, double *u)
+{
+    long i = key_find(base, stride, n, tick, t, tol);
+    if (i < 0)
+        i = 0;
+    *u = (size_t)i + 1 < n ? key_weight(base, stride, i, tick, t, tol) : 0;
+    return i;
+}
+
 /* A vector channel at time t: linear between keys, constant outside;
  * def when there are no keys. */
 static void eval_vec(const struct aiVectorKey *k, unsigned n, double tick, double t,
@@ -49,10 +62,8 @@ static void eval_vec(const struct aiVectorKey *k, unsigned n, double tick, doubl
         memcpy(v, def, 3 * sizeof *v);
         return;
     }
-    long i = key_find((const char *)k, sizeof *k, n, tick, t, tol);
-    if (i < 0)
-        i = 0;
-    double u = (size_t)i + 1 < n ? key_weight((const char *)k, sizeof *k, i, tick, t, tol) : 0;
+    double u;
+    long i = key_at((const char *)k, sizeof *k, n, tick, t, tol, &u);
     const struct aiVector3D *a = &k[i].mValue, *b = u > 0 ? &k[i + 1].mValue : a;
     v[0] = a->x + u * ((double)b->x - a->x);
     v[1] = a->y + u * ((double)b->y - a->y);
@@ -68,10 +79,8 @@ static void eval_quat(const struct aiQuatKey *k, unsigned n, double tick, double
         memcpy(q, def, 4 * sizeof *q);
         return;
     }
-    long i = key_find((const char *)k, sizeof *k, n, tick, t, tol);
-    if (i < 0)
-        i = 0;
-    double u = (size_t)i + 1 < n ? key_weight((const char *)k, sizeof *k, i, tick, t, tol) : 0;
+    double u;
+    long i = key_at((const char *)k, sizeof *k, n, tick, t, tol, &u);
     const struct aiQuaternion *a = &k[i].mValue;
     q[0] = a->w; q[1] = a->x; q[2] = a->y; q[3] = a->z;
     if (u <= 0)

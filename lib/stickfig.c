@@ -5,24 +5,10 @@
 #include <string.h>
 #include "stickfig.h"
 
-const char *const stickfig_joint_names[STICKFIG_JOINTS] = {
-    "hips", "chest", "neck", "head",
-    "lshoulder", "lelbow", "lwrist", "rshoulder", "relbow", "rwrist",
-    "lhip", "lknee", "lankle", "rhip", "rknee", "rankle",
-};
-
-const unsigned char stickfig_bones[STICKFIG_BONES][2] = {
-    {SF_HIPS, SF_CHEST}, {SF_CHEST, SF_NECK}, {SF_NECK, SF_HEAD},
-    {SF_CHEST, SF_LSHOULDER}, {SF_LSHOULDER, SF_LELBOW}, {SF_LELBOW, SF_LWRIST},
-    {SF_CHEST, SF_RSHOULDER}, {SF_RSHOULDER, SF_RELBOW}, {SF_RELBOW, SF_RWRIST},
-    {SF_HIPS, SF_LHIP}, {SF_LHIP, SF_LKNEE}, {SF_LKNEE, SF_LANKLE},
-    {SF_HIPS, SF_RHIP}, {SF_RHIP, SF_RKNEE}, {SF_RKNEE, SF_RANKLE},
-};
-
 /* Left or right by the child joint's name, for the bone colours. */
 enum stickfig_side stickfig_bone_side(int b)
 {
-    const char *name = stickfig_joint_names[stickfig_bones[b][1]];
+    const char *name = canon_names[canon_bones[b][1]];
     return name[0] == 'l' ? STICKFIG_LEFT : name[0] == 'r' ? STICKFIG_RIGHT : STICKFIG_CENTRE;
 }
 
@@ -41,8 +27,8 @@ int stickfig_view_parse(const char *s)
 /* Length of bone b in row r of m. */
 static double bone_length(const struct matrix *m, size_t r, int b)
 {
-    const double *p = MATRIX_ROW(m, r) + 3 * stickfig_bones[b][0];
-    const double *q = MATRIX_ROW(m, r) + 3 * stickfig_bones[b][1];
+    const double *p = MATRIX_ROW(m, r) + 3 * canon_bones[b][0];
+    const double *q = MATRIX_ROW(m, r) + 3 * canon_bones[b][1];
     return sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
                 (p[2] - q[2]) * (p[2] - q[2]));
 }
@@ -78,8 +64,8 @@ int stickfig_check(const struct matrix *m, struct diag *d)
                 return diag_set(d, 0, "Bone %s-%s is %.4g long in frame %zu but %.4g on "
                                 "average (more than %.0f%% off): not canonical-body joint "
                                 "positions; make them with bvh2pos first.",
-                                stickfig_joint_names[stickfig_bones[b][0]],
-                                stickfig_joint_names[stickfig_bones[b][1]], len, r + 1,
+                                canon_names[canon_bones[b][0]],
+                                canon_names[canon_bones[b][1]], len, r + 1,
                                 mean[b], STICKFIG_BONE_TOLERANCE * 100);
         }
     }
@@ -92,12 +78,12 @@ static void project_pose(const struct matrix *m, size_t r, enum stickfig_view vi
                          double uv[STICKFIG_JOINTS][2])
 {
     const double *p = MATRIX_ROW(m, r);
-    double hx = p[3 * SF_HIPS], hz = p[3 * SF_HIPS + 2];
+    double hx = p[3 * CANON_HIPS], hz = p[3 * CANON_HIPS + 2];
     /* Heading from the hip joints, else the shoulders. */
-    double vx = p[3 * SF_LHIP] - p[3 * SF_RHIP], vz = p[3 * SF_LHIP + 2] - p[3 * SF_RHIP + 2];
+    double vx = p[3 * CANON_LHIP] - p[3 * CANON_RHIP], vz = p[3 * CANON_LHIP + 2] - p[3 * CANON_RHIP + 2];
     if (hypot(vx, vz) < 1e-12) {
-        vx = p[3 * SF_LSHOULDER] - p[3 * SF_RSHOULDER];
-        vz = p[3 * SF_LSHOULDER + 2] - p[3 * SF_RSHOULDER + 2];
+        vx = p[3 * CANON_LSHOULDER] - p[3 * CANON_RSHOULDER];
+        vz = p[3 * CANON_LSHOULDER + 2] - p[3 * CANON_RSHOULDER + 2];
     }
     double len = hypot(vx, vz);
     double c = len < 1e-12 ? 1 : vx / len, s = len < 1e-12 ? 0 : vz / len;
@@ -165,7 +151,7 @@ int stickfig_layout(const struct matrix *m, size_t first, size_t count, size_t n
             vlow = fmin(vlow, L->xy[k][j][1]);
         }
         if (L->has_ground)
-            ground = fmin(ground, fmin(L->xy[k][SF_LANKLE][1], L->xy[k][SF_RANKLE][1]));
+            ground = fmin(ground, fmin(L->xy[k][CANON_LANKLE][1], L->xy[k][CANON_RANKLE][1]));
     }
     double span = vmax - vlow;
     double sw = umax > 0 ? (cell_w / 2 - STICKFIG_PAD) / umax : INFINITY;

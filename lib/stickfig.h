@@ -15,10 +15,13 @@
 #include <stddef.h>
 #include "diag.h"
 #include "matrix.h"
+#include "skeleton.h"
 
-#define STICKFIG_JOINTS 16
+/* The joints (CANON_*) and bones (canon_names, canon_bones: parent joint
+ * then child joint) are skeleton.h's. */
+#define STICKFIG_JOINTS CANON_JOINTS
 #define STICKFIG_COLS (3 * STICKFIG_JOINTS)
-#define STICKFIG_BONES 15
+#define STICKFIG_BONES CANON_BONES
 
 /* A bone may change length by at most this fraction of its mean length
  * over the frames of a take (linear resampling and rounding stay far below
@@ -33,15 +36,6 @@
 enum stickfig_view { STICKFIG_SIDE, STICKFIG_FRONT, STICKFIG_TOP };
 enum stickfig_side { STICKFIG_CENTRE, STICKFIG_LEFT, STICKFIG_RIGHT };
 
-enum {
-    SF_HIPS, SF_CHEST, SF_NECK, SF_HEAD,
-    SF_LSHOULDER, SF_LELBOW, SF_LWRIST, SF_RSHOULDER, SF_RELBOW, SF_RWRIST,
-    SF_LHIP, SF_LKNEE, SF_LANKLE, SF_RHIP, SF_RKNEE, SF_RANKLE
-};
-
-extern const char *const stickfig_joint_names[STICKFIG_JOINTS];
-/* The bones, parent joint then child joint, in drawing order. */
-extern const unsigned char stickfig_bones[STICKFIG_BONES][2];
 
 /* Which side of the body bone b belongs to (for its colour). */
 enum stickfig_side stickfig_bone_side(int b);

@@ -110,9 +110,9 @@ static void figure(FILE *fp, const struct stickfig_layout *L, size_t k, double x
 {
     for (int i = 0; i < STICKFIG_BONES; i++) {
         int b = bone_at(i);
-        const double *p = L->xy[k][stickfig_bones[b][0]], *q = L->xy[k][stickfig_bones[b][1]];
-        fprintf(fp, "<line data-bone=\"%s-%s\" x1=\"", stickfig_joint_names[stickfig_bones[b][0]],
-                stickfig_joint_names[stickfig_bones[b][1]]);
+        const double *p = L->xy[k][canon_bones[b][0]], *q = L->xy[k][canon_bones[b][1]];
+        fprintf(fp, "<line data-bone=\"%s-%s\" x1=\"", canon_names[canon_bones[b][0]],
+                canon_names[canon_bones[b][1]]);
         put_num(fp, x0 + p[0], 2);
         fputs("\" y1=\"", fp);
         put_num(fp, p[1], 2);
@@ -123,9 +123,9 @@ static void figure(FILE *fp, const struct stickfig_layout *L, size_t k, double x
         fprintf(fp, "\" stroke=\"%s\"/>\n", bone_colour(b));
     }
     fputs("<circle class=\"head\" cx=\"", fp);
-    put_num(fp, x0 + L->xy[k][SF_HEAD][0], 2);
+    put_num(fp, x0 + L->xy[k][CANON_HEAD][0], 2);
     fputs("\" cy=\"", fp);
-    put_num(fp, L->xy[k][SF_HEAD][1], 2);
+    put_num(fp, L->xy[k][CANON_HEAD][1], 2);
     fputs("\" r=\"", fp);
     put_num(fp, L->head_r, 2);
     fprintf(fp, "\" fill=\"#ffffff\" stroke=\"%s\" stroke-width=\"2\"/>\n", SVG_COLOUR_CENTRE);
@@ -176,8 +176,8 @@ static void animation(FILE *fp, const struct stickfig_layout *L, const struct sv
     fprintf(fp, "<g class=\"pose animated\" data-frame=\"%zu\" data-keys=\"%zu\">\n",
             L->frames[0], L->n);
     for (int i = 0; i < STICKFIG_BONES; i++) {
-        int b = bone_at(i), p = stickfig_bones[b][0], q = stickfig_bones[b][1];
-        fprintf(fp, "<line data-bone=\"%s-%s\" x1=\"", stickfig_joint_names[p], stickfig_joint_names[q]);
+        int b = bone_at(i), p = canon_bones[b][0], q = canon_bones[b][1];
+        fprintf(fp, "<line data-bone=\"%s-%s\" x1=\"", canon_names[p], canon_names[q]);
         put_num(fp, L->xy[0][p][0], 2);
         fputs("\" y1=\"", fp);
         put_num(fp, L->xy[0][p][1], 2);
@@ -195,16 +195,16 @@ static void animation(FILE *fp, const struct stickfig_layout *L, const struct sv
         fputs("</line>\n", fp);
     }
     fputs("<circle class=\"head\" cx=\"", fp);
-    put_num(fp, L->xy[0][SF_HEAD][0], 2);
+    put_num(fp, L->xy[0][CANON_HEAD][0], 2);
     fputs("\" cy=\"", fp);
-    put_num(fp, L->xy[0][SF_HEAD][1], 2);
+    put_num(fp, L->xy[0][CANON_HEAD][1], 2);
     fputs("\" r=\"", fp);
     put_num(fp, L->head_r, 2);
     fprintf(fp, "\" fill=\"#ffffff\" stroke=\"%s\" stroke-width=\"2\">%s", SVG_COLOUR_CENTRE,
             moving ? "\n" : "");
     if (moving) {
-        animate(fp, L, "cx", SF_HEAD, 0, dur);
-        animate(fp, L, "cy", SF_HEAD, 1, dur);
+        animate(fp, L, "cx", CANON_HEAD, 0, dur);
+        animate(fp, L, "cy", CANON_HEAD, 1, dur);
     }
     fputs("</circle>\n", fp);
     char t[64];
