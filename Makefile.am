@@ -63,15 +63,17 @@ matwin_SOURCES = cmd/matwin.c
 # Man pages.  Those with a .in file get their .TH date and version from
 # configure (MAN_DATE, PACKAGE_VERSION in configure.ac); the rest are
 # distributed as they are (phase 2 of issue 15 converts them).
+# man/anim2bvh.1 is generated too, but installed only with HAVE_ASSIMP (below).
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
-	man/mocapidx-npy.5 man/mocapidx.7 man/matwin.1
+	man/mocapidx-npy.5 man/mocapidx.7 man/matwin.1 man/bvh2pos.1 man/pos2dir.1 \
+	man/pos2svg.1 man/idxsheet.1
 man_MANS = $(GEN_MANS)
-dist_man_MANS = man/bvh2pos.1 man/pos2dir.1 man/pos2svg.1 man/idxsheet.1 man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
-$(GEN_MANS): %: %.in Makefile
+dist_man_MANS = man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/mocapidx-index.5
+$(GEN_MANS) man/anim2bvh.1: %: %.in Makefile
 	@mkdir -p man
 	$(AM_V_GEN)sed -e 's|@MAN_DATE[@]|$(MAN_DATE)|g' \
 	  -e 's|@PACKAGE_VERSION[@]|$(PACKAGE_VERSION)|g' $< > $@-t && mv $@-t $@
-CLEANFILES = $(GEN_MANS)
+CLEANFILES = $(GEN_MANS) man/anim2bvh.1
 EXTRA_DIST = $(GEN_MANS:=.in)
 
 # ---------------------------------------------------------------- tests
@@ -143,12 +145,15 @@ anim2bvh_SOURCES = $(ANIM2BVH_SOURCES)
 anim2bvh_CPPFLAGS = $(AM_CPPFLAGS) $(ASSIMP_CFLAGS)
 anim2bvh_LDADD = $(LDADD) $(ASSIMP_LIBS)
 man_MANS += man/anim2bvh.1
+else
+# Not installed, but built all the same: tests/cli.bats lints every page.
+noinst_DATA = man/anim2bvh.1
 endif
 # Suppressions for libassimp's own reports under make check-valgrind (the
 # file says which; LeakSanitizer's are in tests/valgrind/assimp.lsan, which
 # tests/anim2bvh.bats sets).
 VALGRIND_SUPPRESSIONS = --suppressions='$(abs_top_srcdir)/tests/valgrind/assimp.supp'
-EXTRA_DIST += $(ANIM2BVH_SOURCES) man/anim2bvh.1 tests/valgrind/assimp.supp \
+EXTRA_DIST += $(ANIM2BVH_SOURCES) man/anim2bvh.1.in tests/valgrind/assimp.supp \
 	tests/valgrind/assimp.lsan tests/bvhfk.py tests/gltfgen.py
 
 # ---------------------------------------------------------------- bench

@@ -365,7 +365,7 @@ bad_input() {
     diff <(anim2bvh -h) <(anim2bvh --help)
     run anim2bvh --version
     expect_status 0 "anim2bvh (mocapidx) "
-    local opt man=$MOCAPIDX_SRCDIR/man/anim2bvh.1
+    local opt man; man=$(man_page anim2bvh.1)
     for opt in $(anim2bvh --help | grep -o -- '--[a-z][a-z-]*' | sort -u); do
         grep -q -- "${opt//-/\\\\-}" "$man" || { echo "$opt is not in $man"; return 1; }
     done

@@ -109,9 +109,11 @@ PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2
 }
 
 @test "cli: every number --help gives as a default is the default the man page gives" {
-    # Programs whose pages are generated from man/*.in (the idx* pages
-    # follow in phase 2 of issue 15).
-    for p in bvh2ang somtrain pcavec mat2txt txt2mat matwin; do
+    # Programs whose pages are generated from man/*.in (idxbuild, idxquery
+    # and idxeval follow in phase 2 of issue 15); anim2bvh when it is built.
+    local progs="bvh2ang somtrain pcavec mat2txt txt2mat matwin bvh2pos pos2dir pos2svg idxsheet"
+    [ -x "$MOCAPIDX_BUILDDIR/anim2bvh" ] && progs="$progs anim2bvh"
+    for p in $progs; do
         local page
         page=$(sed -e 's/\\-/-/g' -e 's/\\f[BIRP]//g' -e 's/\\(em//g' "$(man_page "$p.1")")
         "$p" --help | PAGE=$page awk -v prog="$p" '
