@@ -141,7 +141,7 @@ int main(int argc, char **argv)
     if (o.list_path) {
         cli_input_open(&in, o.list_path);
         if (sheet_read_list(&in, &list, &nlist, &d) < 0)
-            cli_fail(o.list_path, &d);
+            cli_fail(cli_input_name(o.list_path), &d);
         input_close(&in);
     }
     cli_input_open(&in, o.in_path);
