@@ -14,7 +14,7 @@
 #
 # PIPELINE chooses how a motion becomes a vector:
 #   recommended (the default)  examples/pipeline (6d rotations, no root, the
-#                              map's column means and deviations); the index
+#                              frames' column means and deviations); the index
 #                              is built with the idxbuild options the script
 #                              prints with -I (the similarity it records)
 #   paper                      bvh2ang | somtrain | pcavec with the programs'
@@ -22,7 +22,9 @@
 #                              README.md); BVH2ANG_FLAGS, SOMTRAIN_FLAGS and
 #                              PCAVEC_FLAGS pass options to its stages, e.g.
 #                              SOMTRAIN_FLAGS='-x 12 -y 12' (examples/evaluate.sh
-#                              explores configurations this way)
+#                              explores configurations this way); MAP=no
+#                              leaves somtrain out (bvh2ang | pcavec: pcavec
+#                              summarises the frames, as examples/pipeline does)
 # Changing PIPELINE or those flags remakes the vectors of OUT.
 # IDXBUILD_FLAGS, IDXQUERY_FLAGS and IDXEVAL_FLAGS pass options to the index
 # stages with either pipeline.
@@ -43,6 +45,7 @@ PIPELINE ?= recommended
 BVH2ANG_FLAGS ?=
 SOMTRAIN_FLAGS ?=
 PCAVEC_FLAGS ?=
+MAP ?= yes
 IDXBUILD_FLAGS ?=
 IDXQUERY_FLAGS ?= -H -k 5
 IDXEVAL_FLAGS ?=
@@ -68,10 +71,17 @@ PIPELINE_IDXBUILD_FLAGS = $(shell $(PIPELINE_SCRIPT) -I)
 PIPELINE_ID = recommended
 PIPELINE_NOTE = the recommended pipeline (make demo PIPELINE=paper: the paper's method)
 else ifeq ($(PIPELINE),paper)
+ifeq ($(MAP),yes)
 to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2)
+PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | somtrain $(SOMTRAIN_FLAGS) | pcavec $(PCAVEC_FLAGS)
+else ifeq ($(MAP),no)
+to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2)
+PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | pcavec $(PCAVEC_FLAGS)
+else
+$(error examples/Makefile: MAP is 'yes' (the default) or 'no', not '$(MAP)')
+endif
 PIPELINE_IDXBUILD_FLAGS =
 PIPELINE_NOTE = the paper's method (PIPELINE=paper)
-PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | somtrain $(SOMTRAIN_FLAGS) | pcavec $(PCAVEC_FLAGS)
 else
 $(error examples/Makefile: PIPELINE is 'recommended' (the default) or 'paper', not '$(PIPELINE)')
 endif

@@ -25,7 +25,8 @@
 #
 # A configuration line has tab-separated fields:
 #   NAME  BVH2ANG_FLAGS  SOMTRAIN_FLAGS  PCAVEC_FLAGS  IDXBUILD_FLAGS  IDXEVAL_FLAGS
-# ('-' for none; '#' starts a comment).  Indexes built for a configuration
+# ('-' for none; SOMTRAIN_FLAGS 'nomap' leaves somtrain out, so pcavec
+# summarises the frames: examples/Makefile MAP=no; '#' starts a comment).  Indexes built for a configuration
 # are kept under WORKDIR/NAME (default ./eval-out), so a rerun only redoes
 # what changed.
 set -euo pipefail
@@ -67,8 +68,10 @@ while IFS=$'\t' read -r name b2a som pca ib ie; do
     case $name in ''|'#'*) continue ;; esac
     out=$work/$name
     start=$(date +%s.%N)
+    map=yes
+    if [ "$som" = nomap ]; then map=no som=-; fi
     make -s -j"$jobs" -f "$here/Makefile" PIPELINE=paper MOTIONS="$motions" OUT="$out" BIN="$bin" \
-        BVH2ANG_FLAGS="$(dash "$b2a")" SOMTRAIN_FLAGS="$(dash "$som")" \
+        MAP="$map" BVH2ANG_FLAGS="$(dash "$b2a")" SOMTRAIN_FLAGS="$(dash "$som")" \
         PCAVEC_FLAGS="$(dash "$pca")" IDXBUILD_FLAGS="$(dash "$ib")" >&2
     end=$(date +%s.%N)
     # shellcheck disable=SC2046

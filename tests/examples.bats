@@ -89,6 +89,24 @@ few_motions() {
     cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
 }
 
+@test "examples: MAP=no leaves somtrain out: PIPELINE=paper MAP=no with the pipeline's flags is examples/pipeline" {
+    not_under_valgrind
+    few_motions
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper MAP=no \
+        BVH2ANG_FLAGS='--no-root-rotation --repr 6d' PCAVEC_FLAGS='--summary=mean,std' IDXBUILD_FLAGS='-s zcos' all
+    expect_status 0
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/rec.vec"
+    cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
+    bvh2ang --no-root-rotation --repr 6d "$T/m/07_02.bvh.gz" | pcavec --summary=mean,std > "$T/nomap.vec"
+    cmp "$T/nomap.vec" "$T/out/vec/07_02.vec"
+    # the frames' summary, not a map's: 2 rows of 6 x 30 joints
+    [ "$(mat2txt "$T/out/vec/07_02.vec" | awk '{ print NF }' | tr '\n' ' ')" = "180 180 " ]
+    run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out2" MOTIONS="$T/m" PIPELINE=paper MAP=maybe all
+    [ "$status" -ne 0 ]
+    [[ "$output" == *"MAP is 'yes' (the default) or 'no', not 'maybe'"* ]]
+    [ ! -e "$T/out2" ]
+}
+
 @test "examples: an unknown PIPELINE is an error naming the choices" {
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" PIPELINE=fast all
     [ "$status" -ne 0 ]

@@ -305,9 +305,9 @@ mk_queries() {
     EX=$BATS_TEST_DIRNAME/../examples
     # the configuration is examples/pipeline's stages
     grep -q 'bvh2ang" --no-root-rotation --repr 6d ' "$EX/pipeline"
-    grep -q 'somtrain" --normalize=none ' "$EX/pipeline"
+    ! grep -q '"${bin}somtrain"' "$EX/pipeline"
     grep -q 'pcavec" --summary=mean,std ' "$EX/pipeline"
-    printf 'recommended\t--no-root-rotation --repr 6d\t--normalize=none\t--summary=mean,std\t-s zcos\t-\n' > "$T/c.tsv"
+    printf 'recommended\t--no-root-rotation --repr 6d\tnomap\t--summary=mean,std\t-s zcos\t-\n' > "$T/c.tsv"
     run "$EX/evaluate.sh" -d "$CMU" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/c.tsv"
     expect_status 0
     row=$(grep '^| recommended |' <<<"$output")

@@ -1,9 +1,9 @@
 #!/bin/sh
 # pipeline.sh - benchmark (not a test): the time to turn every CMU motion
-# into its index vector (bvh2ang | somtrain | pcavec, the defaults) with
-# examples/Makefile and make -j2, then to build the index and evaluate it,
-# for the paper's default pipeline and for the recommended one
-# (examples/pipeline's options).  Best of $BENCH_REPEAT runs (default 2).
+# into its index vector with examples/Makefile and make -j2, then to build
+# the index and evaluate it, for the paper's default pipeline (bvh2ang |
+# somtrain | pcavec, the defaults) and for the recommended one
+# (examples/pipeline's stages: bvh2ang | pcavec, MAP=no).  Best of $BENCH_REPEAT runs (default 2).
 set -eu
 shared="${MOCAPIDX_SHARED:-${MOCAPIDX_SRCDIR:-.}/../shared}"
 cmu="$shared/data/cmu"
@@ -42,7 +42,7 @@ make -s -f "$ex/Makefile" MOTIONS="$cmu" OUT="$tmp/out" BIN="$bin" >/dev/null
 t1=$(now)
 idxeval --min-class 3 "$tmp/out/motions.idx" > "$tmp/eval.tsv"
 t2=$(now)
-t_rec=$(time_build BVH2ANG_FLAGS='--no-root-rotation --repr 6d' SOMTRAIN_FLAGS='--normalize=none' PCAVEC_FLAGS='--summary=mean,std')
+t_rec=$(time_build BVH2ANG_FLAGS='--no-root-rotation --repr 6d' MAP=no PCAVEC_FLAGS='--summary=mean,std')
 
 echo "pipeline bench: $n CMU motions -> index vectors, make -j2 (best of $repeat)"
 awk -v t="$t_paper" -v n="$n" 'BEGIN { printf "  paper default (bvh2ang | somtrain | pcavec): %6.2f s  (%.3f s per motion)\n", t, t / n }'
