@@ -20,31 +20,26 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Write one animation of FILE (FBX, glTF/GLB, Collada, BVH and the other\n"
-           "formats libassimp reads; standard input when FILE is absent or '-') as BVH\n"
-           "text: the animated nodes and mesh bones with their ancestors as the\n"
-           "skeleton, rotations as Zrotation Yrotation Xrotation in degrees, position\n"
-           "channels on the root and on joints whose translation moves.\n"
-           "\n"
-           "  -a, --animation=NAME|INDEX  convert the animation of that name, else that\n"
-           "                          0-based index (default: the first)\n"
-           "  -l, --list              list the animations instead: index, duration in\n"
-           "                          seconds, frames and frame rate anim2bvh would\n"
-           "                          write, 'keys' or 'resampled', name (tab-separated)\n"
-           "      --fps=N             sample the animation at N frames per second\n"
-           "                          (0.001 to %g; default: the keys' own rate when they\n"
-           "                          lie on a uniform grid, else %g)\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, ANIM_MAX_FPS, ANIM_DEFAULT_FPS);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Write one animation of FILE (FBX, glTF/GLB, Collada, BVH and the other\n"
+        "formats libassimp reads; standard input when FILE is absent or '-') as BVH\n"
+        "text: the animated nodes and mesh bones with their ancestors as the\n"
+        "skeleton, rotations as Zrotation Yrotation Xrotation in degrees, position\n"
+        "channels on the root and on joints whose translation moves.\n"
+        "\n"
+        "  -a, --animation=NAME|INDEX  convert the animation of that name, else that\n"
+        "                          0-based index (default: the first)\n"
+        "  -l, --list              list the animations instead: index, duration in\n"
+        "                          seconds, frames and frame rate anim2bvh would\n"
+        "                          write, 'keys' or 'resampled', name (tab-separated)\n"
+        "      --fps=N             sample the animation at N frames per second\n"
+        "                          (0.001 to %g; default: the keys' own rate when they\n"
+        "                          lie on a uniform grid, else %g)\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, ANIM_MAX_FPS, ANIM_DEFAULT_FPS);
 }
 
 /* Fill o from the command line; usage errors exit 2. */

@@ -21,37 +21,32 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Write the rotation channels of the BVH motion FILE (standard input when\n"
-           "FILE is absent or '-'; gzip is read transparently) as a .npy matrix: one\n"
-           "row per frame, one column per rotation channel in file order, each\n"
-           "joint's channels in its own order; every position channel is dropped.\n"
-           "\n"
-           "      --channels          print the column names (JOINT.Xrotation ...), one\n"
-           "                          per line, instead of the matrix\n"
-           "      --radians           angles in radians (default: degrees, as in BVH)\n"
-           "      --no-root-rotation  drop the rotation channels of the body root (the\n"
-           "                          first joint whose positions change) and above\n"
-           "  -x, --exclude=JOINT     drop JOINT's rotation channels (repeatable)\n"
-           "      --stride=N          keep every Nth frame, starting at the first\n"
-           "                          (default 1: every frame)\n"
-           "      --repr=REPR         rotation representation: euler (default: the\n"
-           "                          file's angles), unwrap (euler without 360-degree\n"
-           "                          jumps over time), expmap (3 per joint, radians),\n"
-           "                          quat (4 per joint: w x y z), 6d (6 per joint: the\n"
-           "                          first two columns of the rotation matrix)\n"
-           "      --strict            frame lines after the Frames: count are an error\n"
-           "                          (default: a warning; the first Frames: are read)\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Write the rotation channels of the BVH motion FILE (standard input when\n"
+        "FILE is absent or '-'; gzip is read transparently) as a .npy matrix: one\n"
+        "row per frame, one column per rotation channel in file order, each\n"
+        "joint's channels in its own order; every position channel is dropped.\n"
+        "\n"
+        "      --channels          print the column names (JOINT.Xrotation ...), one\n"
+        "                          per line, instead of the matrix\n"
+        "      --radians           angles in radians (default: degrees, as in BVH)\n"
+        "      --no-root-rotation  drop the rotation channels of the body root (the\n"
+        "                          first joint whose positions change) and above\n"
+        "  -x, --exclude=JOINT     drop JOINT's rotation channels (repeatable)\n"
+        "      --stride=N          keep every Nth frame, starting at the first\n"
+        "                          (default 1: every frame)\n"
+        "      --repr=REPR         rotation representation: euler (default: the\n"
+        "                          file's angles), unwrap (euler without 360-degree\n"
+        "                          jumps over time), expmap (3 per joint, radians),\n"
+        "                          quat (4 per joint: w x y z), 6d (6 per joint: the\n"
+        "                          first two columns of the rotation matrix)\n"
+        "      --strict            frame lines after the Frames: count are an error\n"
+        "                          (default: a warning; the first Frames: are read)\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program);
 }
 
 enum { OPT_CHANNELS = 256, OPT_RADIANS, OPT_NO_ROOT, OPT_STRIDE, OPT_STRICT, OPT_REPR };

@@ -27,33 +27,28 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... -d DIR [FILE]\n"
-           "Write the contact sheet of idxquery's output FILE (TSV, with or without -H;\n"
-           "standard input when FILE is absent or '-'): one self-contained HTML page with,\n"
-           "for each query, the query's stick-figure strip, then a row per match with its\n"
-           "rank, name, label, similarity, strip and a figure that plays the motion.\n"
-           "Motion NAME is the file NAME.bvh or NAME.bvh.gz in a directory given by -d.\n"
-           "\n"
-           "  -d, --dir=DIR           look for motion files in DIR (repeatable, searched\n"
-           "                          in order; at most %d)\n"
-           "  -l, --list=FILE         motion files listed in FILE, one path a line (a\n"
-           "                          motion's name is its file name without .bvh or\n"
-           "                          .bvh.gz); looked up before the directories\n"
-           "  -n, --poses=N           poses per strip (default 8)\n"
-           "  -v, --view=VIEW         side (the default), front or top\n"
-           "  -s, --size=WxH          pixels of one figure (default 90x150)\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           "A match whose file is missing or cannot be drawn is a row with a note.\n"
-           "See idxsheet(1).\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, MAX_DIRS);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... -d DIR [FILE]\n"
+        "Write the contact sheet of idxquery's output FILE (TSV, with or without -H;\n"
+        "standard input when FILE is absent or '-'): one self-contained HTML page with,\n"
+        "for each query, the query's stick-figure strip, then a row per match with its\n"
+        "rank, name, label, similarity, strip and a figure that plays the motion.\n"
+        "Motion NAME is the file NAME.bvh or NAME.bvh.gz in a directory given by -d.\n"
+        "\n"
+        "  -d, --dir=DIR           look for motion files in DIR (repeatable, searched\n"
+        "                          in order; at most %d)\n"
+        "  -l, --list=FILE         motion files listed in FILE, one path a line (a\n"
+        "                          motion's name is its file name without .bvh or\n"
+        "                          .bvh.gz); looked up before the directories\n"
+        "  -n, --poses=N           poses per strip (default 8)\n"
+        "  -v, --view=VIEW         side (the default), front or top\n"
+        "  -s, --size=WxH          pixels of one figure (default 90x150)\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        "A match whose file is missing or cannot be drawn is a row with a note.\n"
+        "See idxsheet(1).\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, MAX_DIRS);
 }
 
 /* Fill o from the command line; usage errors exit 2. */

@@ -18,24 +18,19 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Print the matrices of the .npy stream FILE (standard input when FILE is\n"
-           "absent or '-'; gzip is read transparently) as text: one row per line,\n"
-           "numbers separated by one space, a blank line between matrices.\n"
-           "\n"
-           "  -p, --precision=DIGITS  significant digits, 1..%d (default %d: every\n"
-           "                          number reads back exactly)\n"
-           "  -d, --delimiter=SEP     put SEP between numbers (default ' '; '\\t' is a tab)\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, TEXT_DIGITS_MAX, TEXT_DIGITS_DEFAULT);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Print the matrices of the .npy stream FILE (standard input when FILE is\n"
+        "absent or '-'; gzip is read transparently) as text: one row per line,\n"
+        "numbers separated by one space, a blank line between matrices.\n"
+        "\n"
+        "  -p, --precision=DIGITS  significant digits, 1..%d (default %d: every\n"
+        "                          number reads back exactly)\n"
+        "  -d, --delimiter=SEP     put SEP between numbers (default ' '; '\\t' is a tab)\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, TEXT_DIGITS_MAX, TEXT_DIGITS_DEFAULT);
 }
 
 /* Fill o from the command line; usage errors exit 2. */

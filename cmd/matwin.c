@@ -25,36 +25,31 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Cut the frames x n .npy matrix FILE (standard input when FILE is absent\n"
-           "or '-'; gzip read transparently) into overlapping windows of its rows and\n"
-           "write them as a .npy stream: one array per window, in order.\n"
-           "\n"
-           "  -l, --length=LEN    window length: N rows, or Ts seconds (e.g. 2s);\n"
-           "                      default 60 rows\n"
-           "  -p, --hop=LEN       distance between window starts, N rows or Ts\n"
-           "                      seconds; default a quarter of the length (at least 1)\n"
-           "  -t, --frame-time=S  seconds between source frames (the BVH Frame Time);\n"
-           "                      needed for lengths in seconds\n"
-           "      --stride=K      each row is every Kth source frame (bvh2ang\n"
-           "                      --stride K): spans are in source frames, and a row\n"
-           "                      lasts K frame times (default 1)\n"
-           "      --last=RULE     the frames after the last whole window: end (one\n"
-           "                      more whole window ending at the last frame; the\n"
-           "                      default), drop (left out) or short (one shorter window)\n"
-           "  -s, --spans=FILE    write the windows' spans to FILE (atomically): an\n"
-           "                      N x 2 .npy matrix of [start, end) source frames\n"
-           "  -o, --output=FILE   write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("       ")
-           "\n"
-           "A motion no longer than one window gives one window: the whole motion.\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Cut the frames x n .npy matrix FILE (standard input when FILE is absent\n"
+        "or '-'; gzip read transparently) into overlapping windows of its rows and\n"
+        "write them as a .npy stream: one array per window, in order.\n"
+        "\n"
+        "  -l, --length=LEN    window length: N rows, or Ts seconds (e.g. 2s);\n"
+        "                      default 60 rows\n"
+        "  -p, --hop=LEN       distance between window starts, N rows or Ts\n"
+        "                      seconds; default a quarter of the length (at least 1)\n"
+        "  -t, --frame-time=S  seconds between source frames (the BVH Frame Time);\n"
+        "                      needed for lengths in seconds\n"
+        "      --stride=K      each row is every Kth source frame (bvh2ang\n"
+        "                      --stride K): spans are in source frames, and a row\n"
+        "                      lasts K frame times (default 1)\n"
+        "      --last=RULE     the frames after the last whole window: end (one\n"
+        "                      more whole window ending at the last frame; the\n"
+        "                      default), drop (left out) or short (one shorter window)\n"
+        "  -s, --spans=FILE    write the windows' spans to FILE (atomically): an\n"
+        "                      N x 2 .npy matrix of [start, end) source frames\n"
+        CLI_FILTER_HELP("   ")
+        "\n"
+        "A motion no longer than one window gives one window: the whole motion.\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program);
 }
 
 /* Fill o from the command line; every bad option is a usage error. */

@@ -51,35 +51,30 @@ static size_t parse_summary(const char *arg, enum block *order)
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Centre the rows of the r x n .npy matrix FILE (standard input when FILE\n"
-           "is absent or '-'; gzip read transparently), and write its first K\n"
-           "principal axes (right singular vectors, unit length, largest variance\n"
-           "first, largest-magnitude component positive) as a K x n .npy matrix;\n"
-           "with --summary, other summaries of the rows instead of or beside them.\n"
-           "A stream of several matrices is a stream of motions: one result each,\n"
-           "written in order.\n"
-           "\n"
-           "  -k, --axes=K        write K axes (default 1); K may not exceed the\n"
-           "                      number of directions the input varies along\n"
-           "  -s, --shares        append a second array to the output: the 1 x K\n"
-           "                      matrix of the axes' shares of the variance (only\n"
-           "                      with the default --summary=axes)\n"
-           "      --summary=LIST  rows to write, a comma list in output order of:\n"
-           "                      axes (the K principal axes; the default), mean\n"
-           "                      (the 1 x n column means) and std (the 1 x n\n"
-           "                      column standard deviations, divisor r)\n"
-           "  -v, --verbose       print each axis' share of the variance on stderr\n"
-           "  -o, --output=FILE   write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("       ")
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Centre the rows of the r x n .npy matrix FILE (standard input when FILE\n"
+        "is absent or '-'; gzip read transparently), and write its first K\n"
+        "principal axes (right singular vectors, unit length, largest variance\n"
+        "first, largest-magnitude component positive) as a K x n .npy matrix;\n"
+        "with --summary, other summaries of the rows instead of or beside them.\n"
+        "A stream of several matrices is a stream of motions: one result each,\n"
+        "written in order.\n"
+        "\n"
+        "  -k, --axes=K        write K axes (default 1); K may not exceed the\n"
+        "                      number of directions the input varies along\n"
+        "  -s, --shares        append a second array to the output: the 1 x K\n"
+        "                      matrix of the axes' shares of the variance (only\n"
+        "                      with the default --summary=axes)\n"
+        "      --summary=LIST  rows to write, a comma list in output order of:\n"
+        "                      axes (the K principal axes; the default), mean\n"
+        "                      (the 1 x n column means) and std (the 1 x n\n"
+        "                      column standard deviations, divisor r)\n"
+        "  -v, --verbose       print each axis' share of the variance on stderr\n"
+        CLI_FILTER_HELP("   ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program);
 }
 
 /* Fill o from the command line; usage errors exit 2. */

@@ -23,32 +23,27 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Draw the canonical-body joint positions in FILE (.npy, frames x 48, as\n"
-           "bvh2pos writes them; standard input when FILE is absent or '-') as one SVG:\n"
-           "a strip of evenly spaced poses, all in one camera and scale, facing one\n"
-           "way, with the ground line and each pose's time under it.\n"
-           "\n"
-           "  -n, --poses=N           draw N poses (default 8); with --animate, N\n"
-           "                          keyframes (default %d per second, at most %d)\n"
-           "  -v, --view=VIEW         side (from the actor's right, the default), front\n"
-           "                          or top\n"
-           "  -s, --size=WxH          pixels of one figure (default 120x200)\n"
-           "  -a, --animate           one figure that plays the motion (SMIL, no script)\n"
-           "  -f, --fps=RATE          frames per second of FILE (default %g)\n"
-           "  -t, --frame-time=SEC    seconds per frame of FILE (instead of --fps)\n"
-           "      --title=TEXT        the SVG's title (default: FILE's name)\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           "Left limbs red, right limbs blue.  See pos2svg(1).\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, SVG_ANIMATE_KEYS_PER_SECOND, SVG_ANIMATE_MAX_KEYS, DEFAULT_FPS);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Draw the canonical-body joint positions in FILE (.npy, frames x 48, as\n"
+        "bvh2pos writes them; standard input when FILE is absent or '-') as one SVG:\n"
+        "a strip of evenly spaced poses, all in one camera and scale, facing one\n"
+        "way, with the ground line and each pose's time under it.\n"
+        "\n"
+        "  -n, --poses=N           draw N poses (default 8); with --animate, N\n"
+        "                          keyframes (default %d per second, at most %d)\n"
+        "  -v, --view=VIEW         side (from the actor's right, the default), front\n"
+        "                          or top\n"
+        "  -s, --size=WxH          pixels of one figure (default 120x200)\n"
+        "  -a, --animate           one figure that plays the motion (SMIL, no script)\n"
+        "  -f, --fps=RATE          frames per second of FILE (default %g)\n"
+        "  -t, --frame-time=SEC    seconds per frame of FILE (instead of --fps)\n"
+        "      --title=TEXT        the SVG's title (default: FILE's name)\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        "Left limbs red, right limbs blue.  See pos2svg(1).\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, SVG_ANIMATE_KEYS_PER_SECOND, SVG_ANIMATE_MAX_KEYS, DEFAULT_FPS);
 }
 
 /* Fill o from the command line; usage errors exit 2. */

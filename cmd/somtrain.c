@@ -22,41 +22,35 @@ struct options {
 /* Full help on stdout (exit 0) or the hint on stderr. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n", cli_program);
-    printf("Train a self-organizing map on the rows of the .npy matrix FILE (standard\n"
-           "input when FILE is absent or -) and write its weights as an (A*B) x n .npy\n"
-           "matrix: row y*A+x is node (x, y).  A stream of several matrices is a\n"
-           "stream of motions: one map each, written in order.\n\n");
-    printf("  -x, --width=A          map columns (default %d)\n", SOM_DEFAULT_A);
-    printf("  -y, --height=B         map rows (default %d); A*B at most %u nodes\n",
-           SOM_DEFAULT_B, SOM_MAX_NODES);
-    printf("  -e, --epochs=E         train for E passes over the rows: t_m = E * rows\n"
-           "                         (default: %d epochs but at least %d presentations;\n"
-           "                         batch: E epochs, default %d)\n",
-           SOM_DEFAULT_EPOCHS, SOM_DEFAULT_MIN_STEPS, SOM_DEFAULT_EPOCHS);
-    printf("  -t, --steps=T          train for T presentations instead (batch: T/rows\n"
-           "                         epochs, rounded up)\n");
-    printf("      --order=ORDER      shuffled (default): a fresh random permutation of\n"
-           "                         the rows each epoch, or sequential: rows in order\n");
-    printf("      --seed=N           seed of the random numbers (default %lu)\n",
-           SOM_DEFAULT_SEED);
-    printf("      --init=INIT        midpoint ((min+max)/2 of each column; the default),\n"
-           "                         random (uniform within each column's range) or\n"
-           "                         linear (spanned by the first two principal axes;\n"
-           "                         the default with --batch)\n");
-    printf("      --normalize=NORM   zscore, range, unit or none (default %s);\n"
-           "                         the weights are written in the normalised space\n",
-           som_norm_name(SOM_DEFAULT_NORM));
-    printf("      --batch            the batch SOM instead of the online one\n");
-    printf("  -v, --verbose          quantization and topographic error on stderr,\n"
-           "                         before and after training\n");
-    printf("  -o, --output=FILE      write to FILE (atomically) instead of stdout\n");
-    printf(CLI_COMMON_HELP("          "));
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Train a self-organizing map on the rows of the .npy matrix FILE (standard\n"
+        "input when FILE is absent or -) and write its weights as an (A*B) x n .npy\n"
+        "matrix: row y*A+x is node (x, y).  A stream of several matrices is a\n"
+        "stream of motions: one map each, written in order.\n\n"
+        "  -x, --width=A          map columns (default %d)\n"
+        "  -y, --height=B         map rows (default %d); A*B at most %u nodes\n"
+        "  -e, --epochs=E         train for E passes over the rows: t_m = E * rows\n"
+        "                         (default: %d epochs but at least %d presentations;\n"
+        "                         batch: E epochs, default %d)\n"
+        "  -t, --steps=T          train for T presentations instead (batch: T/rows\n"
+        "                         epochs, rounded up)\n"
+        "      --order=ORDER      shuffled (default): a fresh random permutation of\n"
+        "                         the rows each epoch, or sequential: rows in order\n"
+        "      --seed=N           seed of the random numbers (default %lu)\n"
+        "      --init=INIT        midpoint ((min+max)/2 of each column; the default),\n"
+        "                         random (uniform within each column's range) or\n"
+        "                         linear (spanned by the first two principal axes;\n"
+        "                         the default with --batch)\n"
+        "      --normalize=NORM   zscore, range, unit or none (default %s);\n"
+        "                         the weights are written in the normalised space\n"
+        "      --batch            the batch SOM instead of the online one\n"
+        "  -v, --verbose          quantization and topographic error on stderr,\n"
+        "                         before and after training\n"
+        "  -o, --output=FILE      write to FILE (atomically) instead of stdout\n"
+        CLI_COMMON_HELP("          "),
+        cli_program, SOM_DEFAULT_A, SOM_DEFAULT_B, SOM_MAX_NODES, SOM_DEFAULT_EPOCHS,
+        SOM_DEFAULT_MIN_STEPS, SOM_DEFAULT_EPOCHS, SOM_DEFAULT_SEED, som_norm_name(SOM_DEFAULT_NORM));
 }
 
 enum { OPT_ORDER = 256, OPT_SEED, OPT_INIT, OPT_NORMALIZE, OPT_BATCH };

@@ -16,25 +16,20 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Read a matrix written as text (one row per line, numbers separated by\n"
-           "spaces or tabs, '#' starting a comment, blank lines skipped) from FILE or\n"
-           "standard input (gzip read transparently) and write it as one .npy array.\n"
-           "\n"
-           "  -s, --split         a blank line ends a matrix: write one array per block\n"
-           "                      of rows, as a .npy stream (what mat2txt prints)\n"
-           "  -o, --output=FILE   write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("       ")
-           "\n"
-           "Every row must hold as many numbers as the first; NaN, infinities and\n"
-           "input without any number are errors.\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Read a matrix written as text (one row per line, numbers separated by\n"
+        "spaces or tabs, '#' starting a comment, blank lines skipped) from FILE or\n"
+        "standard input (gzip read transparently) and write it as one .npy array.\n"
+        "\n"
+        "  -s, --split         a blank line ends a matrix: write one array per block\n"
+        "                      of rows, as a .npy stream (what mat2txt prints)\n"
+        CLI_FILTER_HELP("   ")
+        "\n"
+        "Every row must hold as many numbers as the first; NaN, infinities and\n"
+        "input without any number are errors.\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program);
 }
 
 /* Fill o from the command line; usage errors exit 2. */

@@ -109,6 +109,22 @@ void cli_try_help(void)
     fprintf(stderr, "Try '%s --help' for more information.\n", cli_program);
 }
 
+/* Every program's usage(status): for 0 (--help) the help, a printf format
+ * and its arguments, on stdout and exit 0; otherwise the hint on stderr and
+ * exit with status. */
+void cli_usage(int status, const char *help, ...)
+{
+    if (status != 0) {
+        cli_try_help();
+        exit(status);
+    }
+    va_list ap;
+    va_start(ap, help);
+    vprintf(help, ap);
+    va_end(ap);
+    exit(0);
+}
+
 /* Report a usage error with the hint and exit 2. */
 void cli_usage_error(const char *fmt, ...)
 {

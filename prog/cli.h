@@ -58,6 +58,11 @@ extern const char *cli_program;   /* base name of argv[0] */
 #define CLI_COMMON_HELP(PAD) \
     "  -h, --help   " PAD "show this help and exit\n" \
     "      --version" PAD "show the version and exit\n"
+/* CLI_FILTER_HELP(PAD): a filter's -o line, then CLI_COMMON_HELP's lines,
+ * every description at column 19 + strlen(PAD). */
+#define CLI_FILTER_HELP(PAD) \
+    "  -o, --output=FILE" PAD "write FILE (atomically) instead of standard output\n" \
+    CLI_COMMON_HELP(PAD "    ")
 #define CLI_EXIT_STATUS_HELP \
     "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n"
 
@@ -93,6 +98,20 @@ void cli_warn(const char *file, long line, const char *fmt, ...)
  * stderr; exit 2. */
 noreturn void cli_usage_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)));
+
+/* What every program's usage(status) does: for status 0 (--help), print
+ * help, a printf format (its first argument normally cli_program), on
+ * stdout and exit 0; for any other status, print the hint below on stderr
+ * and exit with that status:
+ *
+ *     static void usage(int status)
+ *     {
+ *         cli_usage(status, "Usage: %s [OPTION]... [FILE]\n" ...
+ *                   CLI_FILTER_HELP("   ") "\n" CLI_EXIT_STATUS_HELP, cli_program);
+ *     }
+ */
+noreturn void cli_usage(int status, const char *help, ...)
+    __attribute__((format(printf, 2, 3)));
 
 /* Print "Try 'PROGRAM --help' for more information." to stderr. */
 void cli_try_help(void);
