@@ -172,35 +172,43 @@ static void print_names(const struct bvh *b, const struct bvh_column *cols, size
     bvh_free_names(names, nnames);
 }
 
+/* The columns bvh2ang writes, chosen by o from the header in b; when the
+ * body root can only be found from the motion, its frames are read into
+ * *all first (else *all stays empty). */
+static void choose_columns(struct input *in, struct bvh *b, const struct options *o,
+                           const char *name, struct matrix *all, struct bvh_column **cols,
+                           size_t *ncols)
+{
+    struct diag d = {0, ""};
+    *all = (struct matrix){0, 0, NULL};
+    if (o->no_root && bvh_body_root_needs_motion(b)) {
+        if (bvh_all_columns(b, cols, ncols, &d) < 0 ||
+            bvh_read_motion(in, b, *cols, *ncols, 1, o->strict, all, &d) < 0)
+            cli_fail(name, &d);
+        free(*cols);
+        if (bvh_body_root_columns(b, bvh_body_root(b, all), o->exclude, o->nexclude,
+                                  cols, ncols, &d) < 0)
+            cli_fail(name, &d);
+    } else if (bvh_rotation_columns(b, o->no_root, o->exclude, o->nexclude, cols, ncols, &d) < 0)
+        cli_fail(name, &d);
+}
+
 /* bvh2ang's main: options, header, columns, then names or the streamed rows. */
 int main(int argc, char **argv)
 {
     struct options o;
     struct input in;
     struct output out;
-    struct diag d = {0, ""};
     struct bvh b;
+    struct matrix all;          /* the frames, when the body root needs them */
     struct bvh_column *cols;
     size_t ncols;
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
     const char *name = cli_input_name(o.in_path);
-    bvh_init(&b);
-    cli_input_open(&in, o.in_path);
-    if (bvh_read_header(&in, &b, &d) < 0)
-        cli_fail(name, &d);
-    struct matrix all = {0, 0, NULL};   /* the frames, when the body root needs them */
-    if (o.no_root && bvh_body_root_needs_motion(&b)) {
-        if (bvh_all_columns(&b, &cols, &ncols, &d) < 0 ||
-            bvh_read_motion(&in, &b, cols, ncols, 1, o.strict, &all, &d) < 0)
-            cli_fail(name, &d);
-        free(cols);
-        if (bvh_body_root_columns(&b, bvh_body_root(&b, &all), o.exclude, o.nexclude,
-                                  &cols, &ncols, &d) < 0)
-            cli_fail(name, &d);
-    } else if (bvh_rotation_columns(&b, o.no_root, o.exclude, o.nexclude, &cols, &ncols, &d) < 0)
-        cli_fail(name, &d);
+    cli_bvh_open(&in, &b, o.in_path);
+    choose_columns(&in, &b, &o, name, &all, &cols, &ncols);
     cli_output_open(&out, o.out_path);
     if (o.channels) {
         print_names(&b, cols, ncols, o.repr, out.fp, name);

@@ -53,33 +53,40 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 
-/* txt2mat's main: the text's matrix (or, with -s, each block) as .npy. */
-int main(int argc, char **argv)
+/* Read the text's matrix (with split, each block of rows) from in, the
+ * input named name, and write each as a .npy array to fp; fail (exit 1)
+ * on bad text or when there is no number at all. */
+static void convert(struct input *in, FILE *fp, int split, const char *name)
 {
-    struct options o;
-    struct input in;
-    struct output out;
     struct diag d = {0, ""};
     struct matrix m;
     long count = 0;
     int rc;
-
-    cli_init(argc, argv);
-    parse_command_line(argc, argv, &o);
-    const char *name = cli_input_name(o.in_path);
-    cli_input_open(&in, o.in_path);
-    cli_output_open(&out, o.out_path);
-    while ((rc = text_read(&in, &m, o.split, &d)) == 1) {
-        int wrc = npy_write(out.fp, &m);
+    while ((rc = text_read(in, &m, split, &d)) == 1) {
+        int wrc = npy_write(fp, &m);
         matrix_free(&m);
         count++;
-        if (wrc < 0 || !o.split)
+        if (wrc < 0 || !split)
             break;      /* output_commit reports a write error */
     }
     if (rc < 0)
         cli_fail(name, &d);
     if (count == 0)
         cli_die(name, 0, "The input holds no numbers; there is no matrix to write.");
+}
+
+/* txt2mat's main: the text's matrix (or, with -s, each block) as .npy. */
+int main(int argc, char **argv)
+{
+    struct options o;
+    struct input in;
+    struct output out;
+
+    cli_init(argc, argv);
+    parse_command_line(argc, argv, &o);
+    cli_input_open(&in, o.in_path);
+    cli_output_open(&out, o.out_path);
+    convert(&in, out.fp, o.split, cli_input_name(o.in_path));
     input_close(&in);
     cli_output_commit(&out, o.out_path);
     return 0;

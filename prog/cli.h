@@ -138,6 +138,12 @@ int cli_parse_view(const char *arg);
 
 struct bvh;
 
+/* For bvh2ang and bvh2pos: bvh_init b, open the BVH file path (NULL or
+ * "-": standard input) and read its header into b, leaving in at the first
+ * frame line; fail naming it (exit 1).  Close in with input_close and free
+ * b with bvh_free. */
+void cli_bvh_open(struct input *in, struct bvh *b, const char *path);
+
 /* Warn (for bvh2ang and bvh2pos) about the frame lines of b after its
  * Frames: count, which were read but ignored; nothing when there are none. */
 void cli_bvh_warn_extra(const char *name, const struct bvh *b);

@@ -120,6 +120,17 @@ void npy_read_single(const char *path, struct matrix *m)
     input_close(&in);
 }
 
+/* Read the header of the BVH file path (NULL or "-": standard input) into
+ * b, leaving in at the first frame line; fail naming it (bvh2ang, bvh2pos). */
+void cli_bvh_open(struct input *in, struct bvh *b, const char *path)
+{
+    struct diag d = {0, ""};
+    bvh_init(b);
+    cli_input_open(in, path);
+    if (bvh_read_header(in, b, &d) < 0)
+        cli_fail(cli_input_name(path), &d);
+}
+
 /* The frame lines after a BVH file's Frames: count, read but ignored. */
 void cli_bvh_warn_extra(const char *name, const struct bvh *b)
 {
