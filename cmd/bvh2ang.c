@@ -49,18 +49,18 @@ static void usage(int status)
         cli_program);
 }
 
-enum { OPT_CHANNELS = 256, OPT_RADIANS, OPT_NO_ROOT, OPT_STRIDE, OPT_STRICT, OPT_REPR };
+enum { OPT_STRIDE = 256, OPT_REPR };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
-    static const struct option longopts[] = {
-        {"channels", no_argument, NULL, OPT_CHANNELS},
-        {"radians", no_argument, NULL, OPT_RADIANS},
-        {"no-root-rotation", no_argument, NULL, OPT_NO_ROOT},
+    const struct option longopts[] = {      /* the flags set o's ints themselves */
+        {"channels", no_argument, &o->channels, 1},
+        {"radians", no_argument, &o->radians, 1},
+        {"no-root-rotation", no_argument, &o->no_root, 1},
         {"exclude", required_argument, NULL, 'x'},
         {"stride", required_argument, NULL, OPT_STRIDE},
-        {"strict", no_argument, NULL, OPT_STRICT},
+        {"strict", no_argument, &o->strict, 1},
         {"repr", required_argument, NULL, OPT_REPR},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -70,23 +70,11 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     int c;
     while ((c = getopt_long(argc, argv, "x:o:h", longopts, NULL)) != -1) {
         switch (c) {
-        case OPT_CHANNELS:
-            o->channels = 1;
-            break;
-        case OPT_RADIANS:
-            o->radians = 1;
-            break;
-        case OPT_NO_ROOT:
-            o->no_root = 1;
-            break;
         case 'x':
             o->exclude[o->nexclude++] = optarg;
             break;
         case OPT_STRIDE:
             o->stride = (size_t)cli_parse_long("--stride", optarg, 1, 1000000000L);
-            break;
-        case OPT_STRICT:
-            o->strict = 1;
             break;
         case OPT_REPR:
             if ((o->repr = bvh_repr_parse(optarg)) < 0)

@@ -53,7 +53,7 @@ static void usage(int status)
         SOM_DEFAULT_MIN_STEPS, SOM_DEFAULT_EPOCHS, SOM_DEFAULT_SEED, som_norm_name(SOM_DEFAULT_NORM));
 }
 
-enum { OPT_ORDER = 256, OPT_SEED, OPT_INIT, OPT_NORMALIZE, OPT_BATCH };
+enum { OPT_ORDER = 256, OPT_SEED, OPT_INIT, OPT_NORMALIZE };
 
 /* Parse a name-valued option through its table lookup; usage error if unknown. */
 static int parse_name(const char *option, const char *arg, int (*parse)(const char *),
@@ -68,7 +68,7 @@ static int parse_name(const char *option, const char *arg, int (*parse)(const ch
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
-    static const struct option longopts[] = {
+    const struct option longopts[] = {      /* --batch sets o->som.batch itself */
         {"width", required_argument, NULL, 'x'},
         {"height", required_argument, NULL, 'y'},
         {"epochs", required_argument, NULL, 'e'},
@@ -77,7 +77,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"seed", required_argument, NULL, OPT_SEED},
         {"init", required_argument, NULL, OPT_INIT},
         {"normalize", required_argument, NULL, OPT_NORMALIZE},
-        {"batch", no_argument, NULL, OPT_BATCH},
+        {"batch", no_argument, &o->som.batch, 1},
         {"verbose", no_argument, NULL, 'v'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -116,9 +116,6 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case OPT_NORMALIZE:
             o->norm = parse_name("--normalize", optarg, som_norm_parse,
                                  "none, zscore, range or unit");
-            break;
-        case OPT_BATCH:
-            so->batch = 1;
             break;
         case 'v':
             o->verbose = 1;

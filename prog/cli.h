@@ -30,6 +30,10 @@ extern const char *cli_program;   /* base name of argv[0] */
  *     switch (c) { ... CLI_COMMON_CASES(usage); }
  *     printf(... CLI_COMMON_HELP("   ") ...);
  *
+ * A long option that only sets an int may name it in its flag field,
+ * {"batch", no_argument, &o->batch, 1}: it needs no case of its own (the
+ * table is then not static, since it points into the options).
+ *
  * CLI_COMMON_HELP(PAD): the -h and --version lines, their descriptions at
  * column 15 + strlen(PAD), so each program keeps its own alignment. */
 #define CLI_OPT_VERSION 0x7000
@@ -37,6 +41,8 @@ extern const char *cli_program;   /* base name of argv[0] */
     {"help", no_argument, NULL, 'h'}, \
     {"version", no_argument, NULL, CLI_OPT_VERSION}
 #define CLI_COMMON_CASES(usage_fn) \
+    case 0:     /* a long option whose flag field getopt_long has set */ \
+        break; \
     case 'h': \
         usage_fn(EXIT_SUCCESS); \
         break; \
