@@ -53,15 +53,11 @@ static long key_at(const char *base, size_t stride, unsigned n, double tick, dou
     return i;
 }
 
-/* A vector channel at time t: linear between keys, constant outside;
- * def when there are no keys. */
+/* A vector channel of n > 0 keys at time t: linear between keys,
+ * constant outside. */
 static void eval_vec(const struct aiVectorKey *k, unsigned n, double tick, double t,
-                     double tol, const double def[3], double v[3])
+                     double tol, double v[3])
 {
-    if (n == 0) {
-        memcpy(v, def, 3 * sizeof *v);
-        return;
-    }
     double u;
     long i = key_at((const char *)k, sizeof *k, n, tick, t, tol, &u);
     const struct aiVector3D *a = &k[i].mValue, *b = u > 0 ? &k[i + 1].mValue : a;
@@ -70,15 +66,11 @@ static void eval_vec(const struct aiVectorKey *k, unsigned n, double tick, doubl
     v[2] = a->z + u * ((double)b->z - a->z);
 }
 
-/* A rotation channel at time t: slerp between keys (the shorter way),
- * constant outside; def when there are no keys. */
+/* A rotation channel of n > 0 keys at time t: slerp between keys (the
+ * shorter way), constant outside. */
 static void eval_quat(const struct aiQuatKey *k, unsigned n, double tick, double t,
-                      double tol, const double def[4], double q[4])
+                      double tol, double q[4])
 {
-    if (n == 0) {
-        memcpy(q, def, 4 * sizeof *q);
-        return;
-    }
     double u;
     long i = key_at((const char *)k, sizeof *k, n, tick, t, tol, &u);
     const struct aiQuaternion *a = &k[i].mValue;
@@ -90,20 +82,23 @@ static void eval_quat(const struct aiQuatKey *k, unsigned n, double tick, double
     quat_slerp(qa, qb, u, q);
 }
 
-/* A node's translation, rotation and scale at time t (seconds). */
+/* A node's translation, rotation and scale at time t (seconds): the
+ * node's own, each replaced by its channel's keys where it has any. */
 void anim_eval_node(const struct node *nd, double tick, double t, double tol,
                       double tr[3], double q[4], double s[3])
 {
     const struct aiNodeAnim *c = nd->ch;
-    if (!c) {
-        if (tr) memcpy(tr, nd->t, sizeof nd->t);
-        if (q) memcpy(q, nd->q, sizeof nd->q);
-        if (s) memcpy(s, nd->s, sizeof nd->s);
+    if (tr) memcpy(tr, nd->t, sizeof nd->t);
+    if (q) memcpy(q, nd->q, sizeof nd->q);
+    if (s) memcpy(s, nd->s, sizeof nd->s);
+    if (!c)
         return;
-    }
-    if (tr) eval_vec(c->mPositionKeys, c->mNumPositionKeys, tick, t, tol, nd->t, tr);
-    if (q) eval_quat(c->mRotationKeys, c->mNumRotationKeys, tick, t, tol, nd->q, q);
-    if (s) eval_vec(c->mScalingKeys, c->mNumScalingKeys, tick, t, tol, nd->s, s);
+    if (tr && c->mNumPositionKeys)
+        eval_vec(c->mPositionKeys, c->mNumPositionKeys, tick, t, tol, tr);
+    if (q && c->mNumRotationKeys)
+        eval_quat(c->mRotationKeys, c->mNumRotationKeys, tick, t, tol, q);
+    if (s && c->mNumScalingKeys)
+        eval_vec(c->mScalingKeys, c->mNumScalingKeys, tick, t, tol, s);
 }
 
 /* Print n tabs. */
