@@ -192,19 +192,18 @@ static int train_online_hot(const struct matrix *x, struct matrix *w, unsigned a
     if (tm == 0)
         return 0;
     double r = som_grid_radius(a, b), dtm = (double)tm;
-    double *g = malloc(side * sizeof *g);
-    double *dist = malloc(nodes * sizeof *dist);
+    int shuffled = order == SOM_ORDER_SHUFFLED;
+    double *g = malloc((side + nodes) * sizeof *g);                 /* then dist */
     unsigned char *moved = calloc(nodes, 1);
-    size_t *last = malloc(m * sizeof *last);     /* each row's last BMU */
-    size_t *perm = order == SOM_ORDER_SHUFFLED ? malloc(m * sizeof *perm) : NULL;
-    if (!g || !dist || !moved || !last || (order == SOM_ORDER_SHUFFLED && !perm)) {
-        free(last);
+    size_t *last = malloc((shuffled ? 2 * m : m) * sizeof *last);   /* then perm */
+    if (!g || !moved || !last) {
         free(g);
-        free(dist);
         free(moved);
-        free(perm);
+        free(last);
         return diag_set(d, 0, "Out of memory for training on %zu rows.", m);
     }
+    double *dist = g + side;
+    size_t *perm = shuffled ? last + m : NULL;   /* last: each row's last BMU */
     size_t i = presented(0, m, perm, rng);
     size_t bmu = bmu_hot(w->data, nodes, n, MATRIX_ROW(x, i), 0);
     last[i] = bmu;
@@ -253,11 +252,9 @@ static int train_online_hot(const struct matrix *x, struct matrix *w, unsigned a
         memset(moved, 0, nodes);
         i = inext;
     }
-    free(g);
-    free(dist);
+    free(g);        /* and dist */
     free(moved);
-    free(last);
-    free(perm);
+    free(last);     /* and perm */
     return 0;
 }
 
@@ -304,17 +301,14 @@ static int train_batch_hot(const struct matrix *x, struct matrix *w, unsigned a,
     if (epochs == 0)
         return 0;
     double r = som_grid_radius(a, b);
-    double *acc = calloc(nodes * width, sizeof *acc);
-    double *tmp = calloc(nodes * width, sizeof *tmp);
-    double *g = malloc(side * sizeof *g);
+    double *acc = calloc(2 * nodes * width + side, sizeof *acc);    /* then tmp, g */
     size_t *prev = calloc(m, sizeof *prev);
-    if (!acc || !tmp || !g || !prev) {
+    if (!acc || !prev) {
         free(acc);
-        free(tmp);
-        free(g);
         free(prev);
         return diag_set(d, 0, "Out of memory for batch training of %zu nodes.", nodes);
     }
+    double *tmp = acc + nodes * width, *g = tmp + nodes * width;
     for (uint64_t e = 0; e < epochs; e++) {
         memset(acc, 0, nodes * width * sizeof *acc);
         for (size_t i = 0; i < m; i++) {
@@ -342,9 +336,7 @@ static int train_batch_hot(const struct matrix *x, struct matrix *w, unsigned a,
             }
         }
     }
-    free(acc);
-    free(tmp);
-    free(g);
+    free(acc);      /* and tmp and g */
     free(prev);
     return 0;
 }
