@@ -18,14 +18,11 @@
 /* The defaults somtrain starts from. */
 void som_options_default(struct som_options *opts)
 {
-    memset(opts, 0, sizeof *opts);
-    opts->a = SOM_DEFAULT_A;
-    opts->b = SOM_DEFAULT_B;
-    opts->init = SOM_INIT_MIDPOINT;
-    opts->order = SOM_DEFAULT_ORDER;
-    opts->seed = SOM_DEFAULT_SEED;
-    opts->epochs = SOM_DEFAULT_EPOCHS;
-    opts->min_steps = SOM_DEFAULT_MIN_STEPS;
+    *opts = (struct som_options){
+        .a = SOM_DEFAULT_A, .b = SOM_DEFAULT_B,
+        .init = SOM_INIT_MIDPOINT, .order = SOM_DEFAULT_ORDER, .seed = SOM_DEFAULT_SEED,
+        .epochs = SOM_DEFAULT_EPOCHS, .min_steps = SOM_DEFAULT_MIN_STEPS,
+    };
 }
 
 /* r = 0.5 sqrt((a-1)^2 + (b-1)^2): half the grid's diagonal. */

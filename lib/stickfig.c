@@ -105,14 +105,12 @@ static void project_pose(const struct matrix *m, size_t r, enum stickfig_view vi
     }
 }
 
-/* Free a layout's arrays. */
+/* Free a layout's arrays and leave it empty (zero poses, no arrays). */
 void stickfig_layout_free(struct stickfig_layout *L)
 {
     free(L->frames);
     free(L->xy);
-    L->frames = NULL;
-    L->xy = NULL;
-    L->n = 0;
+    memset(L, 0, sizeof *L);
 }
 
 /* See stickfig.h.  Scale: the largest s such that every pose's widest
