@@ -31,6 +31,42 @@ typedef double v2d __attribute__((vector_size(16)));
 #define LOAD2(v, p) memcpy(&(v), (p), sizeof(v2d))
 #define STORE2(p, v) memcpy((p), &(v), sizeof(v2d))
 
+/* The two steps both kernel widths share, written once for a vector of V
+ * doubles that LOAD / STORE move (LOAD2, STORE2 or LOAD4, STORE4): so the
+ * two-double and four-double kernels perform the same operations in the
+ * same order by construction.  They work on the caller's scratch vectors,
+ * p0, p1, q0, q1 and w0, w1, q0, q1.
+ *
+ * ADD_SQUARES: (p - q)^2 over the 2 V values at p and q, the first V added
+ * to A0, the next V to A1. */
+#define ADD_SQUARES(LOAD, V, A0, A1, p, q) do { \
+        LOAD(p0, (p)); \
+        LOAD(p1, (p) + (V)); \
+        LOAD(q0, (q)); \
+        LOAD(q1, (q) + (V)); \
+        p0 -= q0; \
+        p1 -= q1; \
+        (A0) += p0 * p0; \
+        (A1) += p1 * p1; \
+    } while (0)
+
+/* MOVE_AND_DIFF: the 2 V values of w at j moved toward x by hv (w0, w1)
+ * and stored, and their differences from xn left in q0, q1. */
+#define MOVE_AND_DIFF(LOAD, STORE, V, w, x, xn, j, hv) do { \
+        LOAD(w0, (w) + (j)); \
+        LOAD(w1, (w) + (j) + (V)); \
+        LOAD(q0, (x) + (j)); \
+        LOAD(q1, (x) + (j) + (V)); \
+        w0 += (hv) * (q0 - w0); \
+        w1 += (hv) * (q1 - w1); \
+        STORE((w) + (j), w0); \
+        STORE((w) + (j) + (V), w1); \
+        LOAD(q0, (xn) + (j)); \
+        LOAD(q1, (xn) + (j) + (V)); \
+        q0 = w0 - q0; \
+        q1 = w1 - q1; \
+    } while (0)
+
 /* Eight running sums of squares, lanes j % 8 of a row, in four pairs. */
 struct sums {
     v2d s0, s1, s2, s3;
@@ -62,14 +98,7 @@ static inline ALWAYS_INLINE void sums_add8(struct sums *a, const double *p, cons
 static inline ALWAYS_INLINE void sums_add4(struct sums *a, const double *p, const double *q)
 {
     v2d p0, p1, q0, q1;
-    LOAD2(p0, p);
-    LOAD2(p1, p + 2);
-    LOAD2(q0, q);
-    LOAD2(q1, q + 2);
-    p0 -= q0;
-    p1 -= q1;
-    a->s0 += p0 * p0;
-    a->s1 += p1 * p1;
+    ADD_SQUARES(LOAD2, 2, a->s0, a->s1, p, q);
 }
 
 /* The one order in which every squared distance is summed: the eight
@@ -136,18 +165,7 @@ static inline ALWAYS_INLINE double move_toward2(double *restrict w, const double
     }
     struct sums a = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
     for (; j + 4 <= n; j += 4) {
-        LOAD2(w0, w + j);
-        LOAD2(w1, w + j + 2);
-        LOAD2(q0, x + j);
-        LOAD2(q1, x + j + 2);
-        w0 += hv * (q0 - w0);
-        w1 += hv * (q1 - w1);
-        STORE2(w + j, w0);
-        STORE2(w + j + 2, w1);
-        LOAD2(q0, xn + j);
-        LOAD2(q1, xn + j + 2);
-        q0 = w0 - q0;
-        q1 = w1 - q1;
+        MOVE_AND_DIFF(LOAD2, STORE2, 2, w, x, xn, j, hv);
         /* lanes j % 8 < 4 go to s0, s1; the others to s2, s3 */
         if (j % 8 == 0) {
             a.s0 += q0 * q0;
@@ -195,30 +213,14 @@ static inline ALWAYS_INLINE double dist2_bounded4(const double *restrict w,
     v4d a0 = {0, 0, 0, 0}, a1 = a0, p0, p1, q0, q1;
     size_t j = 0;
     while (j + 16 <= n) {
-        for (size_t e = j + 16; j < e; j += 8) {
-            LOAD4(p0, w + j);
-            LOAD4(p1, w + j + 4);
-            LOAD4(q0, x + j);
-            LOAD4(q1, x + j + 4);
-            p0 -= q0;
-            p1 -= q1;
-            a0 += p0 * p0;
-            a1 += p1 * p1;
-        }
+        for (size_t e = j + 16; j < e; j += 8)
+            ADD_SQUARES(LOAD4, 4, a0, a1, w + j, x + j);
         double p = fold4(&a0, &a1, 0.0);
         if (p > limit)
             return p;
     }
-    for (; j + 8 <= n; j += 8) {
-        LOAD4(p0, w + j);
-        LOAD4(p1, w + j + 4);
-        LOAD4(q0, x + j);
-        LOAD4(q1, x + j + 4);
-        p0 -= q0;
-        p1 -= q1;
-        a0 += p0 * p0;
-        a1 += p1 * p1;
-    }
+    for (; j + 8 <= n; j += 8)
+        ADD_SQUARES(LOAD4, 4, a0, a1, w + j, x + j);
     if (j + 4 <= n) {
         LOAD4(p0, w + j);
         LOAD4(q0, x + j);
@@ -251,18 +253,7 @@ static inline ALWAYS_INLINE double move_toward4(double *restrict w, const double
         return 0;
     }
     for (; j + 8 <= n; j += 8) {
-        LOAD4(w0, w + j);
-        LOAD4(w1, w + j + 4);
-        LOAD4(q0, x + j);
-        LOAD4(q1, x + j + 4);
-        w0 += hv * (q0 - w0);
-        w1 += hv * (q1 - w1);
-        STORE4(w + j, w0);
-        STORE4(w + j + 4, w1);
-        LOAD4(q0, xn + j);
-        LOAD4(q1, xn + j + 4);
-        q0 = w0 - q0;
-        q1 = w1 - q1;
+        MOVE_AND_DIFF(LOAD4, STORE4, 4, w, x, xn, j, hv);
         a0 += q0 * q0;
         a1 += q1 * q1;
     }
