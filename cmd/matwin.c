@@ -52,6 +52,8 @@ static void usage(int status)
         cli_program);
 }
 
+enum { OPT_STRIDE = 256, OPT_LAST };
+
 /* Fill o from the command line; every bad option is a usage error. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
@@ -59,8 +61,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"length", required_argument, NULL, 'l'},
         {"hop", required_argument, NULL, 'p'},
         {"frame-time", required_argument, NULL, 't'},
-        {"stride", required_argument, NULL, 'S'},
-        {"last", required_argument, NULL, 'L'},
+        {"stride", required_argument, NULL, OPT_STRIDE},
+        {"last", required_argument, NULL, OPT_LAST},
         {"spans", required_argument, NULL, 's'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -82,10 +84,10 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 't':
             o->frame_time = cli_parse_double("--frame-time", optarg, 1e-9, 3600);
             break;
-        case 'S':
+        case OPT_STRIDE:
             o->stride = (size_t)cli_parse_long("--stride", optarg, 1, 1000000);
             break;
-        case 'L':
+        case OPT_LAST:
             for (c = 0; c < 3 && strcmp(optarg, rules[c]) != 0; c++)
                 ;
             if (c == 3)

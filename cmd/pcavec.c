@@ -77,13 +77,15 @@ static void usage(int status)
         cli_program);
 }
 
+enum { OPT_SUMMARY = 256 };
+
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"axes", required_argument, NULL, 'k'},
         {"shares", no_argument, NULL, 's'},
-        {"summary", required_argument, NULL, 'S'},
+        {"summary", required_argument, NULL, OPT_SUMMARY},
         {"verbose", no_argument, NULL, 'v'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -98,7 +100,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 's':
             o->shares = 1;
             break;
-        case 'S':
+        case OPT_SUMMARY:
             o->nblocks = parse_summary(optarg, o->order);
             break;
         case 'v':
