@@ -46,6 +46,7 @@ static void usage(int status)
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
     enum { OPT_FPS = 256 };
+    int c;
     static const struct option longopts[] = {
         {"animation", required_argument, NULL, 'a'},
         {"list", no_argument, NULL, 'l'},
@@ -53,7 +54,6 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    int c;
     memset(o, 0, sizeof *o);
     while ((c = getopt_long(argc, argv, "a:lo:h", longopts, NULL)) != -1) {
         switch (c) {
@@ -126,15 +126,15 @@ static void convert(const struct options *o, const char *name, const struct anim
 int main(int argc, char **argv)
 {
     struct options o;
-    struct anim_file f;
-    struct output out;
-    struct diag d = {0, ""};
-
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
+
     const char *name = cli_input_name(o.in_path);
+    struct anim_file f;
+    struct diag d = {0, ""};
     if (anim_load(&f, o.in_path, &d) < 0)
         cli_fail(name, &d);
+    struct output out;
     cli_output_open(&out, o.out_path);
     int bad = o.list ? list(out.fp, &f, o.fps, &d) : (convert(&o, name, &f, &out), -1);
     if (bad >= 0)

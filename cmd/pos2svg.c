@@ -61,9 +61,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
+    *o = (struct options){ .svg = {STICKFIG_SIDE, 0, 120, 200, 1 / DEFAULT_FPS, 0, 1, NULL, 0, 0} };
     int c;
-    memset(o, 0, sizeof *o);
-    o->svg = (struct svg_opts){STICKFIG_SIDE, 0, 120, 200, 1 / DEFAULT_FPS, 0, 1, NULL, 0, 0};
     while ((c = getopt_long(argc, argv, "n:v:s:af:t:o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'n':
@@ -99,16 +98,15 @@ static void parse_command_line(int argc, char **argv, struct options *o)
 int main(int argc, char **argv)
 {
     struct options o;
-    struct matrix m;
-    struct output out;
-    struct diag d = {0, ""};
-
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    const char *name = cli_input_name(o.in_path);
+
+    struct matrix m;            /* frames x 48: the positions */
+    struct diag d = {0, ""};
     npy_read_single(o.in_path, &m);
     if (stickfig_check(&m, &d) < 0)
-        cli_fail(name, &d);
+        cli_fail(cli_input_name(o.in_path), &d);
+    struct output out;
     cli_output_open(&out, o.out_path);
     if (svg_write(out.fp, &m, &o.svg, &d) < 0)
         cli_fail(o.out_path, &d);
