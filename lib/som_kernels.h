@@ -31,7 +31,7 @@ typedef double v2d __attribute__((vector_size(16)));
 #define LOAD2(v, p) memcpy(&(v), (p), sizeof(v2d))
 #define STORE2(p, v) memcpy((p), &(v), sizeof(v2d))
 
-/* The two steps both kernel widths share, written once for a vector of V
+/* The steps both kernel widths share, written once for a vector of V
  * doubles that LOAD / STORE move (LOAD2, STORE2 or LOAD4, STORE4): so the
  * two-double and four-double kernels perform the same operations in the
  * same order by construction.  They work on the caller's scratch vectors,
@@ -48,6 +48,14 @@ typedef double v2d __attribute__((vector_size(16)));
         p1 -= q1; \
         (A0) += p0 * p0; \
         (A1) += p1 * p1; \
+    } while (0)
+
+/* MOVE: the V values of w at j moved toward x by hv (in w0) and stored. */
+#define MOVE(LOAD, STORE, w, x, j, hv) do { \
+        LOAD(w0, (w) + (j)); \
+        LOAD(q0, (x) + (j)); \
+        w0 += (hv) * (q0 - w0); \
+        STORE((w) + (j), w0); \
     } while (0)
 
 /* MOVE_AND_DIFF: the 2 V values of w at j moved toward x by hv (w0, w1)
@@ -153,12 +161,8 @@ static inline ALWAYS_INLINE double move_toward2(double *restrict w, const double
     v2d hv = {h, h}, w0, w1, q0, q1;
     size_t j = 0;
     if (!xn) {
-        for (; j + 2 <= n; j += 2) {
-            LOAD2(w0, w + j);
-            LOAD2(q0, x + j);
-            w0 += hv * (q0 - w0);
-            STORE2(w + j, w0);
-        }
+        for (; j + 2 <= n; j += 2)
+            MOVE(LOAD2, STORE2, w, x, j, hv);
         for (; j < n; j++)
             w[j] += h * (x[j] - w[j]);
         return 0.0;
@@ -242,12 +246,8 @@ static inline ALWAYS_INLINE double move_toward4(double *restrict w, const double
     v4d hv = {h, h, h, h}, a0 = {0, 0, 0, 0}, a1 = a0, w0, w1, q0, q1;
     size_t j = 0;
     if (!xn) {
-        for (; j + 4 <= n; j += 4) {
-            LOAD4(w0, w + j);
-            LOAD4(q0, x + j);
-            w0 += hv * (q0 - w0);
-            STORE4(w + j, w0);
-        }
+        for (; j + 4 <= n; j += 4)
+            MOVE(LOAD4, STORE4, w, x, j, hv);
         for (; j < n; j++)
             w[j] += h * (x[j] - w[j]);
         return 0;
