@@ -20,37 +20,33 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Write one animation of FILE (FBX, glTF/GLB, Collada, BVH and the other\n"
-           "formats libassimp reads; standard input when FILE is absent or '-') as BVH\n"
-           "text: the animated nodes and mesh bones with their ancestors as the\n"
-           "skeleton, rotations as Zrotation Yrotation Xrotation in degrees, position\n"
-           "channels on the root and on joints whose translation moves.\n"
-           "\n"
-           "  -a, --animation=NAME|INDEX  convert the animation of that name, else that\n"
-           "                          0-based index (default: the first)\n"
-           "  -l, --list              list the animations instead: index, duration in\n"
-           "                          seconds, frames and frame rate anim2bvh would\n"
-           "                          write, 'keys' or 'resampled', name (tab-separated)\n"
-           "      --fps=N             sample the animation at N frames per second\n"
-           "                          (0.001 to %g; default: the keys' own rate when they\n"
-           "                          lie on a uniform grid, else %g)\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, ANIM_MAX_FPS, ANIM_DEFAULT_FPS);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Write one animation of FILE (FBX, glTF/GLB, Collada, BVH and the other\n"
+        "formats libassimp reads; standard input when FILE is absent or '-') as BVH\n"
+        "text: the animated nodes and mesh bones with their ancestors as the\n"
+        "skeleton, rotations as Zrotation Yrotation Xrotation in degrees, position\n"
+        "channels on the root and on joints whose translation moves.\n"
+        "\n"
+        "  -a, --animation=NAME|INDEX  convert the animation of that name, else that\n"
+        "                          0-based index (default: the first)\n"
+        "  -l, --list              list the animations instead: index, duration in\n"
+        "                          seconds, frames and frame rate anim2bvh would\n"
+        "                          write, 'keys' or 'resampled', name (tab-separated)\n"
+        "      --fps=N             sample the animation at N frames per second\n"
+        "                          (0.001 to %g; default: the keys' own rate when they\n"
+        "                          lie on a uniform grid, else %g)\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, ANIM_MAX_FPS, ANIM_DEFAULT_FPS);
 }
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
     enum { OPT_FPS = 256 };
+    int c;
     static const struct option longopts[] = {
         {"animation", required_argument, NULL, 'a'},
         {"list", no_argument, NULL, 'l'},
@@ -58,7 +54,6 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    int c;
     memset(o, 0, sizeof *o);
     while ((c = getopt_long(argc, argv, "a:lo:h", longopts, NULL)) != -1) {
         switch (c) {
@@ -131,15 +126,15 @@ static void convert(const struct options *o, const char *name, const struct anim
 int main(int argc, char **argv)
 {
     struct options o;
-    struct anim_file f;
-    struct output out;
-    struct diag d = {0, ""};
-
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
+
     const char *name = cli_input_name(o.in_path);
+    struct anim_file f;
+    struct diag d = {0, ""};
     if (anim_load(&f, o.in_path, &d) < 0)
         cli_fail(name, &d);
+    struct output out;
     cli_output_open(&out, o.out_path);
     int bad = o.list ? list(out.fp, &f, o.fps, &d) : (convert(&o, name, &f, &out), -1);
     if (bad >= 0)

@@ -21,51 +21,46 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Write the rotation channels of the BVH motion FILE (standard input when\n"
-           "FILE is absent or '-'; gzip is read transparently) as a .npy matrix: one\n"
-           "row per frame, one column per rotation channel in file order, each\n"
-           "joint's channels in its own order; every position channel is dropped.\n"
-           "\n"
-           "      --channels          print the column names (JOINT.Xrotation ...), one\n"
-           "                          per line, instead of the matrix\n"
-           "      --radians           angles in radians (default: degrees, as in BVH)\n"
-           "      --no-root-rotation  drop the rotation channels of the body root (the\n"
-           "                          first joint whose positions change) and above\n"
-           "  -x, --exclude=JOINT     drop JOINT's rotation channels (repeatable)\n"
-           "      --stride=N          keep every Nth frame, starting at the first\n"
-           "                          (default 1: every frame)\n"
-           "      --repr=REPR         rotation representation: euler (default: the\n"
-           "                          file's angles), unwrap (euler without 360-degree\n"
-           "                          jumps over time), expmap (3 per joint, radians),\n"
-           "                          quat (4 per joint: w x y z), 6d (6 per joint: the\n"
-           "                          first two columns of the rotation matrix)\n"
-           "      --strict            frame lines after the Frames: count are an error\n"
-           "                          (default: a warning; the first Frames: are read)\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Write the rotation channels of the BVH motion FILE (standard input when\n"
+        "FILE is absent or '-'; gzip is read transparently) as a .npy matrix: one\n"
+        "row per frame, one column per rotation channel in file order, each\n"
+        "joint's channels in its own order; every position channel is dropped.\n"
+        "\n"
+        "      --channels          print the column names (JOINT.Xrotation ...), one\n"
+        "                          per line, instead of the matrix\n"
+        "      --radians           angles in radians (default: degrees, as in BVH)\n"
+        "      --no-root-rotation  drop the rotation channels of the body root (the\n"
+        "                          first joint whose positions change) and above\n"
+        "  -x, --exclude=JOINT     drop JOINT's rotation channels (repeatable)\n"
+        "      --stride=N          keep every Nth frame, starting at the first\n"
+        "                          (default 1: every frame)\n"
+        "      --repr=REPR         rotation representation: euler (default: the\n"
+        "                          file's angles), unwrap (euler without 360-degree\n"
+        "                          jumps over time), expmap (3 per joint, radians),\n"
+        "                          quat (4 per joint: w x y z), 6d (6 per joint: the\n"
+        "                          first two columns of the rotation matrix)\n"
+        "      --strict            frame lines after the Frames: count are an error\n"
+        "                          (default: a warning; the first Frames: are read)\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program);
 }
 
-enum { OPT_CHANNELS = 256, OPT_RADIANS, OPT_NO_ROOT, OPT_STRIDE, OPT_STRICT, OPT_REPR };
+enum { OPT_STRIDE = 256, OPT_REPR };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
-    static const struct option longopts[] = {
-        {"channels", no_argument, NULL, OPT_CHANNELS},
-        {"radians", no_argument, NULL, OPT_RADIANS},
-        {"no-root-rotation", no_argument, NULL, OPT_NO_ROOT},
+    const struct option longopts[] = {      /* the flags set o's ints themselves */
+        {"channels", no_argument, &o->channels, 1},
+        {"radians", no_argument, &o->radians, 1},
+        {"no-root-rotation", no_argument, &o->no_root, 1},
         {"exclude", required_argument, NULL, 'x'},
         {"stride", required_argument, NULL, OPT_STRIDE},
-        {"strict", no_argument, NULL, OPT_STRICT},
+        {"strict", no_argument, &o->strict, 1},
         {"repr", required_argument, NULL, OPT_REPR},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -75,23 +70,11 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     int c;
     while ((c = getopt_long(argc, argv, "x:o:h", longopts, NULL)) != -1) {
         switch (c) {
-        case OPT_CHANNELS:
-            o->channels = 1;
-            break;
-        case OPT_RADIANS:
-            o->radians = 1;
-            break;
-        case OPT_NO_ROOT:
-            o->no_root = 1;
-            break;
         case 'x':
             o->exclude[o->nexclude++] = optarg;
             break;
         case OPT_STRIDE:
             o->stride = (size_t)cli_parse_long("--stride", optarg, 1, 1000000000L);
-            break;
-        case OPT_STRICT:
-            o->strict = 1;
             break;
         case OPT_REPR:
             if ((o->repr = bvh_repr_parse(optarg)) < 0)
@@ -177,35 +160,43 @@ static void print_names(const struct bvh *b, const struct bvh_column *cols, size
     bvh_free_names(names, nnames);
 }
 
+/* The columns bvh2ang writes, chosen by o from the header in b; when the
+ * body root can only be found from the motion, its frames are read into
+ * *all first (else *all stays empty). */
+static void choose_columns(struct input *in, struct bvh *b, const struct options *o,
+                           const char *name, struct matrix *all, struct bvh_column **cols,
+                           size_t *ncols)
+{
+    struct diag d = {0, ""};
+    *all = (struct matrix){0, 0, NULL};
+    if (o->no_root && bvh_body_root_needs_motion(b)) {
+        if (bvh_all_columns(b, cols, ncols, &d) < 0 ||
+            bvh_read_motion(in, b, *cols, *ncols, 1, o->strict, all, &d) < 0)
+            cli_fail(name, &d);
+        free(*cols);
+        if (bvh_body_root_columns(b, bvh_body_root(b, all), o->exclude, o->nexclude,
+                                  cols, ncols, &d) < 0)
+            cli_fail(name, &d);
+    } else if (bvh_rotation_columns(b, o->no_root, o->exclude, o->nexclude, cols, ncols, &d) < 0)
+        cli_fail(name, &d);
+}
+
 /* bvh2ang's main: options, header, columns, then names or the streamed rows. */
 int main(int argc, char **argv)
 {
     struct options o;
     struct input in;
     struct output out;
-    struct diag d = {0, ""};
     struct bvh b;
+    struct matrix all;          /* the frames, when the body root needs them */
     struct bvh_column *cols;
     size_t ncols;
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
     const char *name = cli_input_name(o.in_path);
-    bvh_init(&b);
-    cli_input_open(&in, o.in_path);
-    if (bvh_read_header(&in, &b, &d) < 0)
-        cli_fail(name, &d);
-    struct matrix all = {0, 0, NULL};   /* the frames, when the body root needs them */
-    if (o.no_root && bvh_body_root_needs_motion(&b)) {
-        if (bvh_all_columns(&b, &cols, &ncols, &d) < 0 ||
-            bvh_read_motion(&in, &b, cols, ncols, 1, o.strict, &all, &d) < 0)
-            cli_fail(name, &d);
-        free(cols);
-        if (bvh_body_root_columns(&b, bvh_body_root(&b, &all), o.exclude, o.nexclude,
-                                  &cols, &ncols, &d) < 0)
-            cli_fail(name, &d);
-    } else if (bvh_rotation_columns(&b, o.no_root, o.exclude, o.nexclude, &cols, &ncols, &d) < 0)
-        cli_fail(name, &d);
+    cli_bvh_open(&in, &b, o.in_path);
+    choose_columns(&in, &b, &o, name, &all, &cols, &ncols);
     cli_output_open(&out, o.out_path);
     if (o.channels) {
         print_names(&b, cols, ncols, o.repr, out.fp, name);

@@ -25,37 +25,34 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Cut the frames x n .npy matrix FILE (standard input when FILE is absent\n"
-           "or '-'; gzip read transparently) into overlapping windows of its rows and\n"
-           "write them as a .npy stream: one array per window, in order.\n"
-           "\n"
-           "  -l, --length=LEN    window length: N rows, or Ts seconds (e.g. 2s);\n"
-           "                      default 60 rows\n"
-           "  -p, --hop=LEN       distance between window starts, N rows or Ts\n"
-           "                      seconds; default a quarter of the length (at least 1)\n"
-           "  -t, --frame-time=S  seconds between source frames (the BVH Frame Time);\n"
-           "                      needed for lengths in seconds\n"
-           "      --stride=K      each row is every Kth source frame (bvh2ang\n"
-           "                      --stride K): spans are in source frames, and a row\n"
-           "                      lasts K frame times (default 1)\n"
-           "      --last=RULE     the frames after the last whole window: end (one\n"
-           "                      more whole window ending at the last frame; the\n"
-           "                      default), drop (left out) or short (one shorter window)\n"
-           "  -s, --spans=FILE    write the windows' spans to FILE (atomically): an\n"
-           "                      N x 2 .npy matrix of [start, end) source frames\n"
-           "  -o, --output=FILE   write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("       ")
-           "\n"
-           "A motion no longer than one window gives one window: the whole motion.\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Cut the frames x n .npy matrix FILE (standard input when FILE is absent\n"
+        "or '-'; gzip read transparently) into overlapping windows of its rows and\n"
+        "write them as a .npy stream: one array per window, in order.\n"
+        "\n"
+        "  -l, --length=LEN    window length: N rows, or Ts seconds (e.g. 2s);\n"
+        "                      default 60 rows\n"
+        "  -p, --hop=LEN       distance between window starts, N rows or Ts\n"
+        "                      seconds; default a quarter of the length (at least 1)\n"
+        "  -t, --frame-time=S  seconds between source frames (the BVH Frame Time);\n"
+        "                      needed for lengths in seconds\n"
+        "      --stride=K      each row is every Kth source frame (bvh2ang\n"
+        "                      --stride K): spans are in source frames, and a row\n"
+        "                      lasts K frame times (default 1)\n"
+        "      --last=RULE     the frames after the last whole window: end (one\n"
+        "                      more whole window ending at the last frame; the\n"
+        "                      default), drop (left out) or short (one shorter window)\n"
+        "  -s, --spans=FILE    write the windows' spans to FILE (atomically): an\n"
+        "                      N x 2 .npy matrix of [start, end) source frames\n"
+        CLI_FILTER_HELP("   ")
+        "\n"
+        "A motion no longer than one window gives one window: the whole motion.\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program);
 }
+
+enum { OPT_STRIDE = 256, OPT_LAST };
 
 /* Fill o from the command line; every bad option is a usage error. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -64,8 +61,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"length", required_argument, NULL, 'l'},
         {"hop", required_argument, NULL, 'p'},
         {"frame-time", required_argument, NULL, 't'},
-        {"stride", required_argument, NULL, 'S'},
-        {"last", required_argument, NULL, 'L'},
+        {"stride", required_argument, NULL, OPT_STRIDE},
+        {"last", required_argument, NULL, OPT_LAST},
         {"spans", required_argument, NULL, 's'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -87,10 +84,10 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 't':
             o->frame_time = cli_parse_double("--frame-time", optarg, 1e-9, 3600);
             break;
-        case 'S':
+        case OPT_STRIDE:
             o->stride = (size_t)cli_parse_long("--stride", optarg, 1, 1000000);
             break;
-        case 'L':
+        case OPT_LAST:
             for (c = 0; c < 3 && strcmp(optarg, rules[c]) != 0; c++)
                 ;
             if (c == 3)

@@ -23,32 +23,27 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Draw the canonical-body joint positions in FILE (.npy, frames x 48, as\n"
-           "bvh2pos writes them; standard input when FILE is absent or '-') as one SVG:\n"
-           "a strip of evenly spaced poses, all in one camera and scale, facing one\n"
-           "way, with the ground line and each pose's time under it.\n"
-           "\n"
-           "  -n, --poses=N           draw N poses (default 8); with --animate, N\n"
-           "                          keyframes (default %d per second, at most %d)\n"
-           "  -v, --view=VIEW         side (from the actor's right, the default), front\n"
-           "                          or top\n"
-           "  -s, --size=WxH          pixels of one figure (default 120x200)\n"
-           "  -a, --animate           one figure that plays the motion (SMIL, no script)\n"
-           "  -f, --fps=RATE          frames per second of FILE (default %g)\n"
-           "  -t, --frame-time=SEC    seconds per frame of FILE (instead of --fps)\n"
-           "      --title=TEXT        the SVG's title (default: FILE's name)\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           "Left limbs red, right limbs blue.  See pos2svg(1).\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, SVG_ANIMATE_KEYS_PER_SECOND, SVG_ANIMATE_MAX_KEYS, DEFAULT_FPS);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Draw the canonical-body joint positions in FILE (.npy, frames x 48, as\n"
+        "bvh2pos writes them; standard input when FILE is absent or '-') as one SVG:\n"
+        "a strip of evenly spaced poses, all in one camera and scale, facing one\n"
+        "way, with the ground line and each pose's time under it.\n"
+        "\n"
+        "  -n, --poses=N           draw N poses (default 8); with --animate, N\n"
+        "                          keyframes (default %d per second, at most %d)\n"
+        "  -v, --view=VIEW         side (from the actor's right, the default), front\n"
+        "                          or top\n"
+        "  -s, --size=WxH          pixels of one figure (default 120x200)\n"
+        "  -a, --animate           one figure that plays the motion (SMIL, no script)\n"
+        "  -f, --fps=RATE          frames per second of FILE (default %g)\n"
+        "  -t, --frame-time=SEC    seconds per frame of FILE (instead of --fps)\n"
+        "      --title=TEXT        the SVG's title (default: FILE's name)\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        "Left limbs red, right limbs blue.  See pos2svg(1).\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, SVG_ANIMATE_KEYS_PER_SECOND, SVG_ANIMATE_MAX_KEYS, DEFAULT_FPS);
 }
 
 /* Fill o from the command line; usage errors exit 2. */
@@ -66,9 +61,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
+    *o = (struct options){ .svg = {STICKFIG_SIDE, 0, 120, 200, 1 / DEFAULT_FPS, 0, 1, NULL, 0, 0} };
     int c;
-    memset(o, 0, sizeof *o);
-    o->svg = (struct svg_opts){STICKFIG_SIDE, 0, 120, 200, 1 / DEFAULT_FPS, 0, 1, NULL, 0, 0};
     while ((c = getopt_long(argc, argv, "n:v:s:af:t:o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'n':
@@ -104,16 +98,15 @@ static void parse_command_line(int argc, char **argv, struct options *o)
 int main(int argc, char **argv)
 {
     struct options o;
-    struct matrix m;
-    struct output out;
-    struct diag d = {0, ""};
-
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    const char *name = cli_input_name(o.in_path);
+
+    struct matrix m;            /* frames x 48: the positions */
+    struct diag d = {0, ""};
     npy_read_single(o.in_path, &m);
     if (stickfig_check(&m, &d) < 0)
-        cli_fail(name, &d);
+        cli_fail(cli_input_name(o.in_path), &d);
+    struct output out;
     cli_output_open(&out, o.out_path);
     if (svg_write(out.fp, &m, &o.svg, &d) < 0)
         cli_fail(o.out_path, &d);

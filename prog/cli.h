@@ -30,6 +30,10 @@ extern const char *cli_program;   /* base name of argv[0] */
  *     switch (c) { ... CLI_COMMON_CASES(usage); }
  *     printf(... CLI_COMMON_HELP("   ") ...);
  *
+ * A long option that only sets an int may name it in its flag field,
+ * {"batch", no_argument, &o->batch, 1}: it needs no case of its own (the
+ * table is then not static, since it points into the options).
+ *
  * CLI_COMMON_HELP(PAD): the -h and --version lines, their descriptions at
  * column 15 + strlen(PAD), so each program keeps its own alignment. */
 #define CLI_OPT_VERSION 0x7000
@@ -37,6 +41,8 @@ extern const char *cli_program;   /* base name of argv[0] */
     {"help", no_argument, NULL, 'h'}, \
     {"version", no_argument, NULL, CLI_OPT_VERSION}
 #define CLI_COMMON_CASES(usage_fn) \
+    case 0:     /* a long option whose flag field getopt_long has set */ \
+        break; \
     case 'h': \
         usage_fn(EXIT_SUCCESS); \
         break; \
@@ -58,6 +64,11 @@ extern const char *cli_program;   /* base name of argv[0] */
 #define CLI_COMMON_HELP(PAD) \
     "  -h, --help   " PAD "show this help and exit\n" \
     "      --version" PAD "show the version and exit\n"
+/* CLI_FILTER_HELP(PAD): a filter's -o line, then CLI_COMMON_HELP's lines,
+ * every description at column 19 + strlen(PAD). */
+#define CLI_FILTER_HELP(PAD) \
+    "  -o, --output=FILE" PAD "write FILE (atomically) instead of standard output\n" \
+    CLI_COMMON_HELP(PAD "    ")
 #define CLI_EXIT_STATUS_HELP \
     "Exit status: 0 success, 1 bad input or failed write, 2 usage error.\n"
 
@@ -94,6 +105,20 @@ void cli_warn(const char *file, long line, const char *fmt, ...)
 noreturn void cli_usage_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)));
 
+/* What every program's usage(status) does: for status 0 (--help), print
+ * help, a printf format (its first argument normally cli_program), on
+ * stdout and exit 0; for any other status, print the hint below on stderr
+ * and exit with that status:
+ *
+ *     static void usage(int status)
+ *     {
+ *         cli_usage(status, "Usage: %s [OPTION]... [FILE]\n" ...
+ *                   CLI_FILTER_HELP("   ") "\n" CLI_EXIT_STATUS_HELP, cli_program);
+ *     }
+ */
+noreturn void cli_usage(int status, const char *help, ...)
+    __attribute__((format(printf, 2, 3)));
+
 /* Print "Try 'PROGRAM --help' for more information." to stderr. */
 void cli_try_help(void);
 
@@ -118,6 +143,12 @@ int cli_parse_view(const char *arg);
 /* ---------------------------------------------------------- cli_io.c */
 
 struct bvh;
+
+/* For bvh2ang and bvh2pos: bvh_init b, open the BVH file path (NULL or
+ * "-": standard input) and read its header into b, leaving in at the first
+ * frame line; fail naming it (exit 1).  Close in with input_close and free
+ * b with bvh_free. */
+void cli_bvh_open(struct input *in, struct bvh *b, const char *path);
 
 /* Warn (for bvh2ang and bvh2pos) about the frame lines of b after its
  * Frames: count, which were read but ignored; nothing when there are none. */
