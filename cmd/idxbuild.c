@@ -10,7 +10,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include "cli.h"
 #include "index.h"
 #include "index_inputs.h"
@@ -32,61 +31,54 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s -o INDEX [OPTION]... [-l LABEL] FILE|DIR... [-l LABEL FILE...]\n"
-           "   or: %s --list INDEX\n"
-           "   or: %s --info INDEX\n"
-           "Build one index from vector files (a k x n .npy matrix of unit axes, such\n"
-           "as pcavec writes, optionally followed by its 1 x k variance shares; gzip\n"
-           "read transparently) and from other indexes (merged entry by entry, with\n"
-           "their own names and labels; '-': an index on standard input).  A file is\n"
-           "recognised as an index by its content, not its name.  A directory stands\n"
-           "for its vector files: the names ending in .vec, .npy, .vec.gz or .npy.gz,\n"
-           "not starting with '.', in byte order.  Entries keep the order of the\n"
-           "command line.\n"
-           "\n"
-           "  -o, --output=INDEX  the index to write (required), atomically: a\n"
-           "                      failed or killed build leaves any old INDEX as it was\n"
-           "  -l, --label=LABEL   label the vector files that follow (default '-')\n"
-           "  -f, --files=LIST    read 'FILE<TAB>LABEL' lines from LIST ('-': standard\n"
-           "                      input); blank lines and lines starting with # are skipped\n"
-           "  -a, --append        start from the entries of INDEX (if it exists)\n"
-           "      --replace       a name already present is replaced in place instead\n"
-           "                      of being an error\n"
-           "  -s, --sim=SIM       record the similarity queries default to: first\n"
-           "                      (default), kwas, eros or zcos; without -s, the similarity\n"
-           "                      recorded in the first index read is kept\n"
-           "  -k, --kind=KIND     what the vectors are: axes (principal axes, pcavec) or\n"
-           "                      summary (pcavec --summary); default summary with -s\n"
-           "                      zcos, axes otherwise, or the first index read's kind\n"
-           "  -W, --windows       the vector files are window files (examples/windows):\n"
-           "                      N window vectors, then their N x 2 [start, end)\n"
-           "                      frames; window i becomes the entry NAME@START-END\n"
-           "  -z, --gzip          write the index gzip-compressed\n"
-           "      --list          print each entry of INDEX: name, label, shares (TSV)\n"
-           "      --info          print INDEX's entry count, sizes, similarity, kind and,\n"
-           "                      if any, its window entries (NAME@START-END) and takes\n"
-           CLI_COMMON_HELP("       ")
-           "\n"
-           "An entry is named after its file, without directory and without .gz, .vec\n"
-           "and .npy suffixes (walk01.vec.gz: walk01).\n"
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, cli_program, cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s -o INDEX [OPTION]... [-l LABEL] FILE|DIR... [-l LABEL FILE...]\n"
+        "   or: %s --list INDEX\n"
+        "   or: %s --info INDEX\n"
+        "Build one index from vector files (a k x n .npy matrix of unit axes, such\n"
+        "as pcavec writes, optionally followed by its 1 x k variance shares; gzip\n"
+        "read transparently) and from other indexes (merged entry by entry, with\n"
+        "their own names and labels; '-': an index on standard input).  A file is\n"
+        "recognised as an index by its content, not its name.  A directory stands\n"
+        "for its vector files: the names ending in .vec, .npy, .vec.gz or .npy.gz,\n"
+        "not starting with '.', in byte order.  Entries keep the order of the\n"
+        "command line.\n"
+        "\n"
+        "  -o, --output=INDEX  the index to write (required), atomically: a\n"
+        "                      failed or killed build leaves any old INDEX as it was\n"
+        "  -l, --label=LABEL   label the vector files that follow (default '-')\n"
+        "  -f, --files=LIST    read 'FILE<TAB>LABEL' lines from LIST ('-': standard\n"
+        "                      input); blank lines and lines starting with # are skipped\n"
+        "  -a, --append        start from the entries of INDEX (if it exists)\n"
+        "      --replace       a name already present is replaced in place instead\n"
+        "                      of being an error\n"
+        "  -s, --sim=SIM       record the similarity queries default to: first\n"
+        "                      (default), kwas, eros or zcos; without -s, the similarity\n"
+        "                      recorded in the first index read is kept\n"
+        "  -k, --kind=KIND     what the vectors are: axes (principal axes, pcavec) or\n"
+        "                      summary (pcavec --summary); default summary with -s\n"
+        "                      zcos, axes otherwise, or the first index read's kind\n"
+        "  -W, --windows       the vector files are window files (examples/windows):\n"
+        "                      N window vectors, then their N x 2 [start, end)\n"
+        "                      frames; window i becomes the entry NAME@START-END\n"
+        "  -z, --gzip          write the index gzip-compressed\n"
+        "      --list          print each entry of INDEX: name, label, shares (TSV)\n"
+        "      --info          print INDEX's entry count, sizes, similarity, kind and,\n"
+        "                      if any, its window entries (NAME@START-END) and takes\n"
+        CLI_COMMON_HELP("       ")
+        "\n"
+        "An entry is named after its file, without directory and without .gz, .vec\n"
+        "and .npy suffixes (walk01.vec.gz: walk01).\n"
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, cli_program, cli_program);
 }
 
-/* An operand: a directory stands for its vector files. */
+/* An operand: a file, or a directory standing for its vector files. */
 static void add_operand(struct index_inputs *s, const char *path, const char *label)
 {
     struct diag d = {0, ""};
-    struct stat sb;
-    int rc = stat(path, &sb) == 0 && S_ISDIR(sb.st_mode) ? index_inputs_add_dir(s, path, label, &d)
-                                                          : index_inputs_add(s, path, label, &d);
-    if (rc < 0)
+    if (index_inputs_add_operand(s, path, label, &d) < 0)
         cli_fail(path, &d);
 }
 
@@ -223,17 +215,12 @@ static void build(const struct options *o)
     struct index_build bd;
     struct diag d = {0, ""};
     struct output out;
-    struct stat sb;
     if (index_build_init(&bd, o->sim, o->kind, o->sim_arg, o->replace, o->windows, &d) < 0)
         cli_fail(NULL, &d);
     /* The temporary file exists from here on; any failure removes it. */
     cli_output_open(&out, o->out_path);
-    if (o->append && stat(o->out_path, &sb) == 0) {
-        if (index_build_add_index(&bd, o->out_path, &d) < 0)
-            cli_fail(bd.where, &d);
-    } else if (o->append && errno != ENOENT) {
-        cli_die(o->out_path, 0, "Cannot read the index to append to: %s.", strerror(errno));
-    }
+    if (o->append && index_build_append(&bd, o->out_path, &d) < 0)
+        cli_fail(bd.where, &d);
     for (size_t i = 0; i < o->inputs.n; i++)
         if (index_build_add(&bd, &o->inputs.v[i], &d) < 0)
             cli_fail(bd.where, &d);

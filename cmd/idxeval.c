@@ -20,7 +20,7 @@
 
 #define DEFAULT_AT_K 5
 
-enum { OPT_SIM = 256, OPT_MIN_CLASS, OPT_SWEEP };
+enum { OPT_SIM = 256, OPT_MIN_CLASS };
 
 /* Everything the command line says. */
 struct options {
@@ -35,51 +35,47 @@ struct options {
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [INDEX]\n"
-           "Retrieval quality of a labelled index (standard input when INDEX is absent\n"
-           "or '-').  Leave-one-out: every entry queries all the others.  With\n"
-           "--queries, the entries of a second labelled index query INDEX instead.\n"
-           "Relevant answers are the entries with the query's label.\n"
-           "\n"
-           "  -q, --queries=QIDX    held out: the entries of the index QIDX (built by\n"
-           "                        idxbuild from the same pipeline; '-': standard\n"
-           "                        input) are the queries\n"
-           "  -e, --epsilon=SWEEP   FROM:TO:STEP or a comma list of epsilons in [0, 1]\n"
-           "                        (default %s); an entry is retrieved when\n"
-           "                        1 - similarity <= epsilon\n"
-           "  -k, --at=K            precision at rank K (default %d)\n"
-           "      --sweep           print the whole epsilon sweep, not the summary\n"
-           "      --sim=NAME        similarity: first, kwas, eros or zcos (default:\n"
-           "                        the one the index records)\n"
-           "      --min-class=N     evaluate only labels with at least N entries in\n"
-           "                        INDEX (default 2; the others still compete as answers)\n"
-           "  -o, --output=FILE     write to FILE instead of standard output\n"
-           CLI_COMMON_HELP("         ")
-           "\n"
-           "Output (TSV): per class its best-F1 epsilon with precision, recall and F1,\n"
-           "precision at K and mAP; 'macro' and 'all' rows; then the hubness line: the\n"
-           "entry that is the top hit of the most queries and their share.  With\n"
-           "--sweep: 'sweep', 'best' and 'map' sections, then the hubness line.\n"
-           "Entries labelled '-' never query.  A progress line goes to a terminal's\n"
-           "standard error when the work takes long.  See idxeval(1).\n"
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, DEFAULT_SWEEP, DEFAULT_AT_K);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [INDEX]\n"
+        "Retrieval quality of a labelled index (standard input when INDEX is absent\n"
+        "or '-').  Leave-one-out: every entry queries all the others.  With\n"
+        "--queries, the entries of a second labelled index query INDEX instead.\n"
+        "Relevant answers are the entries with the query's label.\n"
+        "\n"
+        "  -q, --queries=QIDX    held out: the entries of the index QIDX (built by\n"
+        "                        idxbuild from the same pipeline; '-': standard\n"
+        "                        input) are the queries\n"
+        "  -e, --epsilon=SWEEP   FROM:TO:STEP or a comma list of epsilons in [0, 1]\n"
+        "                        (default %s); an entry is retrieved when\n"
+        "                        1 - similarity <= epsilon\n"
+        "  -k, --at=K            precision at rank K (default %d)\n"
+        "      --sweep           print the whole epsilon sweep, not the summary\n"
+        "      --sim=NAME        similarity: first, kwas, eros or zcos (default:\n"
+        "                        the one the index records)\n"
+        "      --min-class=N     evaluate only labels with at least N entries in\n"
+        "                        INDEX (default 2; the others still compete as answers)\n"
+        "  -o, --output=FILE     write to FILE instead of standard output\n"
+        CLI_COMMON_HELP("         ")
+        "\n"
+        "Output (TSV): per class its best-F1 epsilon with precision, recall and F1,\n"
+        "precision at K and mAP; 'macro' and 'all' rows; then the hubness line: the\n"
+        "entry that is the top hit of the most queries and their share.  With\n"
+        "--sweep: 'sweep', 'best' and 'map' sections, then the hubness line.\n"
+        "Entries labelled '-' never query.  A progress line goes to a terminal's\n"
+        "standard error when the work takes long.  See idxeval(1).\n"
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, DEFAULT_SWEEP, DEFAULT_AT_K);
 }
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
-    static const struct option longopts[] = {
+    const struct option longopts[] = {      /* --sweep sets o->sweep itself */
         {"epsilon", required_argument, NULL, 'e'},
         {"queries", required_argument, NULL, 'q'},
         {"at", required_argument, NULL, 'k'},
-        {"sweep", no_argument, NULL, OPT_SWEEP},
+        {"sweep", no_argument, &o->sweep, 1},
         {"sim", required_argument, NULL, OPT_SIM},
         {"min-class", required_argument, NULL, OPT_MIN_CLASS},
         CLI_FILTER_LONGOPTS,
@@ -102,9 +98,6 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             break;
         case 'k':
             o->at_k = cli_parse_long("-k", optarg, 1, 2147483647L);
-            break;
-        case OPT_SWEEP:
-            o->sweep = 1;
             break;
         case OPT_MIN_CLASS:
             o->min_class = cli_parse_long("--min-class", optarg, 2, 2147483647L);

@@ -34,41 +34,37 @@ struct options {
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... INDEX [QUERY]...\n"
-           "Rank the entries of INDEX ('-': standard input) against the query vectors\n"
-           "in each QUERY file (.npy, plain or gzip; standard input when there is none\n"
-           "or for '-').\n"
-           "\n"
-           "  -e, --epsilon=EPS   match when 1 - similarity <= EPS (default %g; %g\n"
-           "                      with zcos)\n"
-           "  -a, --angle=DEG     match when the angle acos(similarity) <= DEG degrees\n"
-           "  -k, --top=K         keep the K best: alone, whatever epsilon; with -e or -a,\n"
-           "                      the K best of the matches\n"
-           "      --suppress      keep only the best window of each run of overlapping\n"
-           "                      window entries (NAME@START-END) of the same take;\n"
-           "                      -k then counts the windows kept\n"
-           "  -H, --header        print a header line first\n"
-           "      --sim=NAME      similarity: first, kwas, eros or zcos (default: the\n"
-           "                      one the index records)\n"
-           "  -o, --output=FILE   write to FILE instead of standard output\n"
-           CLI_COMMON_HELP("       ")
-           "\n"
-           "Output, tab-separated, best first: query rank name label cos angle_deg.\n"
-           "A query is named by its file as idxbuild names entries (walk02.vec: walk02),\n"
-           "with ':N' after it when the file holds several queries (walk02:2); queries\n"
-           "from standard input are numbered 1, 2, ...  With an index of one axis per\n"
-           "entry every row of a query's (orthogonal) axes is a query; otherwise each\n"
-           "matrix (optionally followed by its 1 x k variance shares) is one query.\n"
-           "A query must come from the same pipeline and skeleton as the index: its\n"
-           "shape and kind are checked.  See idxquery(1).\n"
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program, DEFAULT_EPS, DEFAULT_EPS_ZCOS);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... INDEX [QUERY]...\n"
+        "Rank the entries of INDEX ('-': standard input) against the query vectors\n"
+        "in each QUERY file (.npy, plain or gzip; standard input when there is none\n"
+        "or for '-').\n"
+        "\n"
+        "  -e, --epsilon=EPS   match when 1 - similarity <= EPS (default %g; %g\n"
+        "                      with zcos)\n"
+        "  -a, --angle=DEG     match when the angle acos(similarity) <= DEG degrees\n"
+        "  -k, --top=K         keep the K best: alone, whatever epsilon; with -e or -a,\n"
+        "                      the K best of the matches\n"
+        "      --suppress      keep only the best window of each run of overlapping\n"
+        "                      window entries (NAME@START-END) of the same take;\n"
+        "                      -k then counts the windows kept\n"
+        "  -H, --header        print a header line first\n"
+        "      --sim=NAME      similarity: first, kwas, eros or zcos (default: the\n"
+        "                      one the index records)\n"
+        "  -o, --output=FILE   write to FILE instead of standard output\n"
+        CLI_COMMON_HELP("       ")
+        "\n"
+        "Output, tab-separated, best first: query rank name label cos angle_deg.\n"
+        "A query is named by its file as idxbuild names entries (walk02.vec: walk02),\n"
+        "with ':N' after it when the file holds several queries (walk02:2); queries\n"
+        "from standard input are numbered 1, 2, ...  With an index of one axis per\n"
+        "entry every row of a query's (orthogonal) axes is a query; otherwise each\n"
+        "matrix (optionally followed by its 1 x k variance shares) is one query.\n"
+        "A query must come from the same pipeline and skeleton as the index: its\n"
+        "shape and kind are checked.  See idxquery(1).\n"
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, DEFAULT_EPS, DEFAULT_EPS_ZCOS);
 }
 
 /* 1 when an operand names standard input (absent or "-"). */

@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "index_inputs.h"
 #include "npy.h"
 #include "window.h"
@@ -105,6 +106,16 @@ int index_inputs_add_dir(struct index_inputs *s, const char *dir, const char *la
     }
     free_names(names, n);
     return rc;
+}
+
+/* An operand: a directory stands for its vector files (index_inputs.h). */
+int index_inputs_add_operand(struct index_inputs *s, const char *path, const char *label,
+                             struct diag *d)
+{
+    struct stat sb;
+    if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
+        return index_inputs_add_dir(s, path, label, d);
+    return index_inputs_add(s, path, label, d);
 }
 
 /* Read FILE<TAB>LABEL lines; the labels are copied into s->labels. */
@@ -357,9 +368,15 @@ int index_build_add(struct index_build *bd, const struct index_input *src, struc
 }
 
 /* -a: the entries of the index being appended to. */
-int index_build_add_index(struct index_build *bd, const char *path, struct diag *d)
+int index_build_append(struct index_build *bd, const char *path, struct diag *d)
 {
+    struct stat sb;
     bd->where = path;
+    if (stat(path, &sb) != 0) {
+        if (errno == ENOENT)
+            return 0;
+        return diag_set(d, 0, "Cannot read the index to append to: %s.", strerror(errno));
+    }
     return add_index(bd, path, path, d);
 }
 

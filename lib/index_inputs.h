@@ -42,6 +42,11 @@ int index_inputs_add(struct index_inputs *s, const char *path, const char *label
 int index_inputs_add_dir(struct index_inputs *s, const char *dir, const char *label,
                          struct diag *d);
 
+/* Append an operand: the vector files of path when it is a directory
+ * (index_inputs_add_dir), else path itself (index_inputs_add). */
+int index_inputs_add_operand(struct index_inputs *s, const char *path, const char *label,
+                             struct diag *d);
+
 /* Append the FILE<TAB>LABEL lines of in (blank lines and # comments
  * skipped); a bad line is an error at its line (d->line). */
 int index_inputs_read_list(struct index_inputs *s, struct input *in, struct diag *d);
@@ -81,8 +86,10 @@ int index_build_init(struct index_build *bd, int sim, int kind, const char *sim_
  * entries NAME@START-END of a window file's windows). */
 int index_build_add(struct index_build *bd, const struct index_input *src, struct diag *d);
 
-/* Add every entry of the index at path (idxbuild -a). */
-int index_build_add_index(struct index_build *bd, const char *path, struct diag *d);
+/* idxbuild -a: add every entry of the index at path if it exists (none
+ * when it does not); a path that exists but cannot be examined is an
+ * error. */
+int index_build_append(struct index_build *bd, const char *path, struct diag *d);
 
 /* The last checks (zcos needs summary rows), the kind recorded; then
  * index_builder_write(bd->b, ...) writes the index. */

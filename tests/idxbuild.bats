@@ -228,6 +228,14 @@ list() {
     cmp db.idx before.idx
 }
 
+@test "idxbuild: -a on a path that cannot be examined is an error naming it, no output" {
+    ln -s loop loop
+    run idxbuild -a -o loop walk01.vec
+    expect_error 1 "idxbuild: loop: Cannot read the index to append to: Too many levels of symbolic links."
+    [ "$(readlink loop)" = loop ]
+    [ "$(ls)" = "$(printf 'loop\nrun01.npy\nrun02.vec.gz\nwalk01.vec\nwalk02.vec')" ]
+}
+
 @test "idxbuild: -a on a corrupt index is an error naming it" {
     echo junk > db.idx
     run idxbuild -a -o db.idx walk01.vec
