@@ -14,6 +14,7 @@
 #include "index.h"
 #include "index_format.h"
 #include "io.h"
+#include "matrix.h"
 
 
 /* A fuzzer cannot forge CRCs, so a fuzzing build (tests/fuzz, make fuzz)
@@ -184,23 +185,6 @@ static int check_ref(const struct index *ix, uint64_t i, uint64_t off, uint32_t 
     return 0;
 }
 
-/* Sum of squares of n doubles, four partial sums at a time: the norm check
- * runs over every vector of an index each time one is opened. */
-static double sum_squares(const double *v, uint32_t n)
-{
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    uint32_t j = 0;
-    for (; j + 4 <= n; j += 4) {
-        s0 += v[j] * v[j];
-        s1 += v[j + 1] * v[j + 1];
-        s2 += v[j + 2] * v[j + 2];
-        s3 += v[j + 3] * v[j + 3];
-    }
-    for (; j < n; j++)
-        s0 += v[j] * v[j];
-    return (s0 + s1) + (s2 + s3);
-}
-
 /* Validate an index image: everything index.h promises. */
 int index_open_memory(struct index *ix, const void *data, size_t len, struct diag *d)
 {
@@ -263,7 +247,8 @@ int index_open_memory(struct index *ix, const void *data, size_t len, struct dia
                                 (unsigned long long)(i % h.axes) + 1, s);
         }
     for (uint64_t i = 0; i < h.count * h.axes; i++) {
-        double norm = sqrt(sum_squares(ix->vectors + i * h.dim, h.dim));
+        const double *v = ix->vectors + i * h.dim;     /* checked on every open: SIMD-friendly */
+        double norm = sqrt(vec_dot(v, v, h.dim));
         if (!(fabs(norm - 1.0) <= NORM_TOLERANCE))
             return diag_set(d, 0, "The vectors section is invalid: entry %s's axis %llu has "
                             "length %.9g, not 1.", index_name(ix, i / h.axes),

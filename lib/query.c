@@ -12,29 +12,6 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-/* Dot product of two n-vectors, for every similarity's inner loop.  Eight
- * independent partial sums let the compiler keep several multiply-adds in
- * flight (and pack them into SIMD registers at -O2) without -ffast-math;
- * the fixed summation order keeps results reproducible. */
-static inline double dot(const double *restrict a, const double *restrict b, size_t n)
-{
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
-    size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-        s0 += a[i] * b[i];
-        s1 += a[i + 1] * b[i + 1];
-        s2 += a[i + 2] * b[i + 2];
-        s3 += a[i + 3] * b[i + 3];
-        s4 += a[i + 4] * b[i + 4];
-        s5 += a[i + 5] * b[i + 5];
-        s6 += a[i + 6] * b[i + 6];
-        s7 += a[i + 7] * b[i + 7];
-    }
-    for (; i < n; i++)
-        s0 += a[i] * b[i];
-    return ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7));
-}
-
 /* Clamp a similarity into [0, 1] (rounding can push |cos| past 1). */
 static inline double clamp01(double x)
 {
@@ -196,7 +173,7 @@ static inline double zcos_against(const struct query_sim *s, const double *v, co
     double sum = 0;
     for (uint32_t j = 0; j < s->k; j++)
         if (vn[j] > 0)
-            sum += (dot(v + j * n, s->scratch + j * n, n) - s->scratch[s->k * n + j]) / vn[j];
+            sum += (vec_dot(v + j * n, s->scratch + j * n, n) - s->scratch[s->k * n + j]) / vn[j];
     sum /= s->k;
     return sum > 1.0 ? 1.0 : (sum < -1.0 ? -1.0 : sum);
 }
@@ -211,17 +188,17 @@ static inline double sim_core(const struct query_sim *s, const double *a, size_t
 {
     size_t n = s->dim;
     if (s->sim == INDEX_SIM_FIRST || s->k == 1)
-        return clamp01(fabs(dot(a, b, n)));
+        return clamp01(fabs(vec_dot(a, b, n)));
     double sum = 0;
     if (s->sim == INDEX_SIM_EROS) {
         for (uint32_t j = 0; j < s->k; j++)
-            sum += s->weights[j] * fabs(dot(a + j * a_stride, b + j * b_stride, n));
+            sum += s->weights[j] * fabs(vec_dot(a + j * a_stride, b + j * b_stride, n));
         return clamp01(sum);
     }
     double bw[INDEX_MAX_AXES];
     normalise_shares(bs, s->k, bw);
     for (uint32_t j = 0; j < s->k; j++)
-        sum += 0.5 * (aw[j] + bw[j]) * fabs(dot(a + j * a_stride, b + j * b_stride, n));
+        sum += 0.5 * (aw[j] + bw[j]) * fabs(vec_dot(a + j * a_stride, b + j * b_stride, n));
     return clamp01(sum);
 }
 
@@ -374,7 +351,7 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
         if (s->sim == INDEX_SIM_ZCOS)
             sim = zcos_against(s, v, s->znorm + i * s->k);
         else if (s->k == 1)
-            sim = clamp01(fabs(dot(q->axes, v, n)));
+            sim = clamp01(fabs(vec_dot(q->axes, v, n)));
         else
             sim = sim_core(s, q->axes, n, qw, v, n, vs ? vs + i * s->share_stride : NULL);
         if (o->threshold) {
@@ -478,7 +455,7 @@ static int list_motion(struct query_list *ql, size_t mi, const double *shares, s
         return -1;
     for (size_t i = 0; i < m->rows; i++) {
         double *row = MATRIX_ROW(m, i);
-        double norm = sqrt(dot(row, row, m->cols));
+        double norm = sqrt(vec_dot(row, row, m->cols));
         if (!(norm > 0))
             return diag_set(d, 0, "Query array %zu, row %zu, is a zero vector; a query axis needs a direction.",
                             arr, i + 1);
