@@ -19,12 +19,21 @@
 #include "bvh.h"
 #include "diag.h"
 
+/* One joint's channels, sorted once by fk_init (private to fk.c). */
+struct fk_plan {
+    int nrot, npos;
+    int inner;          /* 1: a computed joint's parent (its W_j is needed) */
+    unsigned char rot_axis[BVH_MAX_CHANNELS], pos_axis[BVH_MAX_CHANNELS];
+    size_t rot_col[BVH_MAX_CHANNELS], pos_col[BVH_MAX_CHANNELS];
+};
+
 struct fk {
     const struct bvh *b;        /* borrowed: must outlive the fk */
     size_t njoints;
     size_t nneed;               /* joints computed, in file order ... */
     size_t *need;               /* ... their indexes (parents come first) */
     double *rot;                /* scratch: 9 per joint, world rotations */
+    struct fk_plan *plan;       /* per joint: its channels, sorted */
 };
 
 /* Prepare forward kinematics for b.  want (njoints flags, or NULL for every
