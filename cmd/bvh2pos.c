@@ -1,6 +1,6 @@
 /* bvh2pos - the joint positions of a BVH motion by forward kinematics, on
  * the canonical 16-joint body or every joint, as a frames x (3 x joints)
- * .npy matrix, or its column names. */
+ * .npy matrix (or the canonical bones' directions), or its column names. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,8 +38,11 @@ static void usage(int status)
            "                          spine along the bones) or none (the file's units)\n"
            "      --fps=N             resample to N frames per second, by linear\n"
            "                          interpolation of positions (default: the file's)\n"
-           "      --channels          print the column names (JOINT.x ...), one per line,\n"
-           "                          instead of the matrix\n"
+           "      --bones             write the 15 canonical bones' unit directions\n"
+           "                          (frames x 45, as pos2dir makes them) instead of\n"
+           "                          the positions; not with --joints all\n"
+           "      --channels          print the column names (JOINT.x ..., or BONE.x ...\n"
+           "                          with --bones), one per line, instead of the matrix\n"
            "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
            CLI_COMMON_HELP("           ")
            "\n"
@@ -55,7 +58,7 @@ struct options {
     int channels;
 };
 
-enum { OPT_JOINTS = 256, OPT_FRAME, OPT_UP, OPT_SCALE, OPT_FPS, OPT_CHANNELS };
+enum { OPT_JOINTS = 256, OPT_FRAME, OPT_UP, OPT_SCALE, OPT_FPS, OPT_BONES, OPT_CHANNELS };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -67,6 +70,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"up", required_argument, NULL, OPT_UP},
         {"scale", required_argument, NULL, OPT_SCALE},
         {"fps", required_argument, NULL, OPT_FPS},
+        {"bones", no_argument, NULL, OPT_BONES},
         {"channels", no_argument, NULL, OPT_CHANNELS},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -102,12 +106,18 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case OPT_FPS:
             o->pos.fps = cli_parse_double("--fps", optarg, 1e-3, 1e6);
             break;
+        case OPT_BONES:
+            o->pos.bones = 1;
+            break;
         case OPT_CHANNELS:
             o->channels = 1;
             break;
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }
+    if (o->pos.bones && o->pos.all_joints)
+        cli_usage_error("--bones gives the canonical bones' directions, so it cannot be "
+                        "used with --joints all.");
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 

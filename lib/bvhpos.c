@@ -6,11 +6,13 @@
 #include <string.h>
 #include "bodyframe.h"
 #include "bodyroot.h"
+#include "bonedir.h"
 #include "bvhpos.h"
 #include "fk.h"
 #include "resample.h"
 
-/* Canonical joints, body frame, detected up, body scale, file rate. */
+/* Canonical joints, body frame, detected up, body scale, file rate,
+ * positions. */
 void bvhpos_defaults(struct bvhpos_opts *o)
 {
     o->all_joints = 0;
@@ -18,6 +20,7 @@ void bvhpos_defaults(struct bvhpos_opts *o)
     o->up = BODY_UP_DETECT;
     o->scale_body = 1;
     o->fps = 0;
+    o->bones = 0;
 }
 
 /* Only --joints all --frame world --scale none needs no mapping. */
@@ -119,6 +122,9 @@ static int prepare(const struct bvh *b, const struct bvhpos_opts *o, skel_map ma
                    unsigned *missing, struct collector *c, struct diag *d)
 {
     *missing = 0;
+    if (o->bones && o->all_joints)
+        return diag_set(d, 0, "The bone directions are those of the canonical joints, "
+                        "not of every joint.");
     if (bvhpos_needs_map(o) && skel_map_rules(b, map, missing, d) < 0)
         return -1;
     if (o->fps > 0 && !(b->frame_time > 0))
@@ -168,6 +174,11 @@ static int finish(const struct bvh *b, const struct bvhpos_opts *o, const skel_m
         body_frame(&pos, &r);
     if (o->scale_body)
         body_scale(&pos, size);
+    if (o->bones) {
+        int rc = bonedir_compute(&pos, out, d);
+        matrix_free(&pos);
+        return rc;
+    }
     *out = pos;
     return 0;
 }
@@ -217,11 +228,20 @@ int bvhpos_read(struct input *in, struct bvh *b, const struct bvhpos_opts *o,
 int bvhpos_column_names(const struct bvh *b, const struct bvhpos_opts *o,
                         char ***names, size_t *nnames, struct diag *d)
 {
-    size_t nj = o->all_joints ? b->njoints : CANON_JOINTS;
+    size_t nj = o->bones ? CANON_BONES : o->all_joints ? b->njoints : CANON_JOINTS;
     *nnames = 0;
     if (!(*names = calloc(3 * nj + 1, sizeof **names)))
         return diag_set(d, 0, "Out of memory for %zu column names.", 3 * nj);
-    for (size_t j = 0; j < nj; j++) {
+    for (size_t c = 0; o->bones && c < 3 * nj; c++) {
+        char buf[32];
+        bonedir_column_name((int)c, buf, sizeof buf);
+        if (!((*names)[c] = strdup(buf))) {
+            bvh_free_names(*names, *nnames);
+            return diag_set(d, 0, "Out of memory for %zu column names.", 3 * nj);
+        }
+        *nnames = c + 1;
+    }
+    for (size_t j = 0; !o->bones && j < nj; j++) {
         const char *jn = o->all_joints ? b->joints[j].name : canon_names[j];
         for (int a = 0; a < 3; a++) {
             size_t len = strlen(jn) + 3;

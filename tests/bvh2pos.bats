@@ -43,7 +43,7 @@ expect_close() {
 @test "bvh2pos: --help lists every option, --version prints the version" {
     run bvh2pos --help
     expect_status 0 "Usage: bvh2pos"
-    for o in --joints --map --frame --up --scale --fps --channels --output --help --version; do
+    for o in --joints --map --frame --up --scale --fps --bones --channels --output --help --version; do
         [[ "$output" == *"$o"* ]]
     done
     run bvh2pos -h
@@ -66,6 +66,14 @@ expect_close() {
     [[ "$output" == *"--up takes y or z, not 'x'."* ]]
     run bvh2pos --scale cm
     [[ "$output" == *"--scale takes body or none, not 'cm'."* ]]
+    # --bones needs the canonical joints, in either order of the options,
+    # with --channels too.
+    for args in "--bones --joints all" "--joints all --bones" "--channels --bones --joints all"; do
+        run --separate-stderr bvh2pos $args "$B/humanoid.bvh"
+        [ "$status" -eq 2 ] && [ -z "$output" ]
+        [ "${stderr_lines[0]}" = "bvh2pos: --bones gives the canonical bones' directions, so it cannot be used with --joints all." ]
+        [ "${stderr_lines[1]}" = "Try 'bvh2pos --help' for more information." ]
+    done
 }
 
 @test "bvh2pos: the library checks (forward kinematics, body root, resampling, rules, body frame)" {
@@ -112,6 +120,48 @@ Leg.z" ]
     run bvh2pos --channels --joints all -o "$BATS_TEST_TMPDIR/c.txt" "$B/small.bvh"
     expect_status 0
     [ "$(sed -n 4p "$BATS_TEST_TMPDIR/c.txt")" = "Chest.x" ]
+}
+
+@test "bvh2pos: --bones --channels prints pos2dir's 45 bone column names" {
+    run bvh2pos --bones --channels "$B/small.bvh"
+    expect_status 0
+    [ "${#lines[@]}" -eq 45 ]
+    [ "${lines[0]} ${lines[44]}" = "hips-chest.x rknee-rankle.z" ]
+    [ "$output" = "$(pos2dir --channels)" ]
+}
+
+@test "bvh2pos: --bones writes exactly what pos2dir makes of the positions, for every option" {
+    # The humanoid with its Neck moved 0.5 up from Spine1 (where it sits,
+    # making chest-neck of length 0), a CMU take and two other exporters'.
+    sed '/JOINT Neck/,/CHANNELS/s/OFFSET 0 0 0/OFFSET 0 0.5 0/' "$B/humanoid.bvh" > "$BATS_TEST_TMPDIR/h.bvh"
+    files="$BATS_TEST_TMPDIR/h.bvh"
+    [ -d "$CMU" ] && files="$files $CMU/02_01.bvh.gz"
+    [ -d "$EDGE" ] && files="$files $EDGE/pybvh-mixed_orders.bvh $EDGE/bvhpython-mixamo.bvh"
+    for f in $files; do
+        for opts in "" "--fps 30" "--frame world" "--scale none" "--up y --fps 47.5 --frame world --scale none"; do
+            bvh2pos $opts "$f" | pos2dir > "$BATS_TEST_TMPDIR/want.npy"
+            bvh2pos --bones $opts "$f" > "$BATS_TEST_TMPDIR/got.npy"
+            cmp "$BATS_TEST_TMPDIR/want.npy" "$BATS_TEST_TMPDIR/got.npy"
+        done
+    done
+    run sh -c "head -c 128 '$BATS_TEST_TMPDIR/got.npy'"
+    [[ "$output" == *", 45)"* ]]
+    # -o and standard input as for the positions.
+    bvh2pos --bones -o "$BATS_TEST_TMPDIR/o.npy" < "$BATS_TEST_TMPDIR/h.bvh"
+    bvh2pos "$BATS_TEST_TMPDIR/h.bvh" | pos2dir | cmp - "$BATS_TEST_TMPDIR/o.npy"
+}
+
+@test "bvh2pos: --bones with a bone of length 0 fails with pos2dir's message, and no output file" {
+    # humanoid.bvh's Neck has OFFSET 0 0 0 on Spine1: the chest and the
+    # neck are at one place.
+    run --separate-stderr bvh2pos --bones -o "$BATS_TEST_TMPDIR/b.npy" "$B/humanoid.bvh"
+    [ "$status" -eq 1 ] && [ -z "$output" ]
+    [ "$stderr" = "bvh2pos: $B/humanoid.bvh: Frame 1: the bone chest-neck has length 0, so no direction (its two joints are at one place)." ]
+    [ ! -e "$BATS_TEST_TMPDIR/b.npy" ]
+    # The mapping is checked first, as without --bones.
+    need_edge
+    run bvh2pos --bones "$EDGE/pybvh-full_precision_frame_time.bvh"
+    expect_error 1 "its joints are 'Hips', 'Head'; give the missing ones with --map FILE"
 }
 
 @test "bvh2pos: a position channel on a non-root joint replaces its offset" {
@@ -186,6 +236,8 @@ Leg.z" ]
     awk '/^Frames:/ { print "Frames: 0"; print "Frame Time: 0.1"; exit } { print }' "$B/humanoid.bvh" > "$BATS_TEST_TMPDIR/h0.bvh"
     run sh -c "bvh2pos --fps 30 '$BATS_TEST_TMPDIR/h0.bvh' | head -c 128"
     [[ "$output" == *"'shape': (0, 48)"* ]]
+    run sh -c "bvh2pos --bones '$BATS_TEST_TMPDIR/h0.bvh' | head -c 128"
+    [[ "$output" == *"'shape': (0, 45)"* ]]
 }
 
 @test "bvh2pos: a skeleton without the canonical joints: one line listing them, its joints, and --map" {
