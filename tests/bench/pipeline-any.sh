@@ -35,10 +35,13 @@ timed() {
 }
 
 # Every CMU file through "$@" FILE, 2 at a time, each output to a file of
-# its own under $tmp/out (bvh2ang's to /dev/null).
+# its own under $tmp/out (bvh2ang's to /dev/null).  The sh -c that does the
+# redirection names the output without basename and execs the script, so
+# each motion starts the script alone, as in a user's loop (for f in ...;
+# do pipeline-any "$f" > ...; done).
 each2() {
     rm -rf "$tmp/out"; mkdir "$tmp/out"
-    ls "$cmu"/*.bvh.gz | xargs -P 2 -I '{}' sh -c '"$@" "{}" > "$0/$(basename "{}" .bvh.gz).vec"' "$tmp/out" "$@"
+    ls "$cmu"/*.bvh.gz | xargs -P 2 -I '{}' sh -c 'f="{}"; f=${f##*/}; exec "$@" "{}" > "$0/${f%.bvh.gz}.vec"' "$tmp/out" "$@"
 }
 ang2() {
     ls "$cmu"/*.bvh.gz | xargs -P 2 -n 1 bvh2ang > /dev/null
