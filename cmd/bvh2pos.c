@@ -16,39 +16,34 @@
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Write the joint positions of the BVH motion FILE (standard input when FILE\n"
-           "is absent or '-'; gzip is read transparently), computed by forward\n"
-           "kinematics, as a .npy matrix: one row per frame, x y z per joint, y up.\n"
-           "\n"
-           "      --joints=SET        canonical (default: hips chest neck head lshoulder\n"
-           "                          lelbow lwrist rshoulder relbow rwrist lhip lknee\n"
-           "                          lankle rhip rknee rankle) or all (every joint in\n"
-           "                          file order)\n"
-           "  -m, --map=FILE          CANONICAL<TAB>JOINT lines that override the\n"
-           "                          built-in rules finding the canonical joints\n"
-           "      --frame=FRAME       body (default: origin at the hips and the floor,\n"
-           "                          heading removed) or world (the file's place)\n"
-           "      --up=AXIS           the file's up axis, y or z (default: detected)\n"
-           "      --scale=SCALE       body (default: divide by the body size, legs plus\n"
-           "                          spine along the bones) or none (the file's units)\n"
-           "      --fps=N             resample to N frames per second, by linear\n"
-           "                          interpolation of positions (default: the file's)\n"
-           "      --bones             write the 15 canonical bones' unit directions\n"
-           "                          (frames x 45, as pos2dir makes them) instead of\n"
-           "                          the positions; not with --joints all\n"
-           "      --channels          print the column names (JOINT.x ..., or BONE.x ...\n"
-           "                          with --bones), one per line, instead of the matrix\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Write the joint positions of the BVH motion FILE (standard input when FILE\n"
+        "is absent or '-'; gzip is read transparently), computed by forward\n"
+        "kinematics, as a .npy matrix: one row per frame, x y z per joint, y up.\n"
+        "\n"
+        "      --joints=SET        canonical (default: hips chest neck head lshoulder\n"
+        "                          lelbow lwrist rshoulder relbow rwrist lhip lknee\n"
+        "                          lankle rhip rknee rankle) or all (every joint in\n"
+        "                          file order)\n"
+        "  -m, --map=FILE          CANONICAL<TAB>JOINT lines that override the\n"
+        "                          built-in rules finding the canonical joints\n"
+        "      --frame=FRAME       body (default: origin at the hips and the floor,\n"
+        "                          heading removed) or world (the file's place)\n"
+        "      --up=AXIS           the file's up axis, y or z (default: detected)\n"
+        "      --scale=SCALE       body (default: divide by the body size, legs plus\n"
+        "                          spine along the bones) or none (the file's units)\n"
+        "      --fps=N             resample to N frames per second, by linear\n"
+        "                          interpolation of positions (default: the file's)\n"
+        "      --bones             write the 15 canonical bones' unit directions\n"
+        "                          (frames x 45, as pos2dir makes them) instead of\n"
+        "                          the positions; not with --joints all\n"
+        "      --channels          print the column names (JOINT.x ..., or BONE.x ...\n"
+        "                          with --bones), one per line, instead of the matrix\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program);
 }
 
 /* Everything the command line says. */
@@ -161,11 +156,8 @@ int main(int argc, char **argv)
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
     const char *name = cli_input_name(o.in_path);
-    bvh_init(&b);
     skel_map_clear(map);
-    cli_input_open(&in, o.in_path);
-    if (bvh_read_header(&in, &b, &d) < 0)
-        cli_fail(name, &d);
+    cli_bvh_open(&in, &b, o.in_path);
     if (o.map_path)
         read_map(o.map_path, &b, map);
     struct matrix m = {0, 0, NULL};

@@ -16,25 +16,20 @@ struct options {
 /* Full help on stdout for --help (status 0), the hint otherwise. */
 static void usage(int status)
 {
-    if (status != 0) {
-        cli_try_help();
-        exit(status);
-    }
-    printf("Usage: %s [OPTION]... [FILE]\n"
-           "Read the canonical joint positions of a motion (the frames x 48 .npy\n"
-           "matrix bvh2pos writes by default) from FILE (standard input when FILE\n"
-           "is absent or '-'; gzip read transparently) and write the direction of\n"
-           "each of the 15 canonical bones as a unit vector: frames x 45, x y z\n"
-           "per bone, in the frame of the positions.\n"
-           "\n"
-           "      --channels          print the column names (BONE.x ...), one per\n"
-           "                          line, instead of the matrix\n"
-           "  -o, --output=FILE       write FILE (atomically) instead of standard output\n"
-           CLI_COMMON_HELP("           ")
-           "\n"
-           CLI_EXIT_STATUS_HELP,
-           cli_program);
-    exit(0);
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Read the canonical joint positions of a motion (the frames x 48 .npy\n"
+        "matrix bvh2pos writes by default) from FILE (standard input when FILE\n"
+        "is absent or '-'; gzip read transparently) and write the direction of\n"
+        "each of the 15 canonical bones as a unit vector: frames x 45, x y z\n"
+        "per bone, in the frame of the positions.\n"
+        "\n"
+        "      --channels          print the column names (BONE.x ...), one per\n"
+        "                          line, instead of the matrix\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program);
 }
 
 /* Fill o from the command line; usage errors exit 2. */
