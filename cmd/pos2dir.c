@@ -10,7 +10,7 @@
 /* What the command line asks for. */
 struct options {
     const char *in_path, *out_path;
-    int channels;
+    int channels, local;
 };
 
 /* Full help on stdout for --help (status 0), the hint otherwise. */
@@ -24,8 +24,13 @@ static void usage(int status)
         "each of the 15 canonical bones as a unit vector: frames x 45, x y z\n"
         "per bone, in the frame of the positions.\n"
         "\n"
-        "      --channels          print the column names (BONE.x ...), one per\n"
-        "                          line, instead of the matrix\n"
+        "      --local             append 27 columns: the arms' bones and neck-head\n"
+        "                          in the chest's frame, the legs' bones in the\n"
+        "                          pelvis' (so a lean of the torso does not move\n"
+        "                          them): frames x 72\n"
+        "      --channels          print the column names (BONE.x ..., then\n"
+        "                          FRAME:BONE.x ... with --local), one per line,\n"
+        "                          instead of the matrix\n"
         CLI_FILTER_HELP("       ")
         "\n"
         CLI_EXIT_STATUS_HELP,
@@ -37,6 +42,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"channels", no_argument, NULL, 'c'},
+        {"local", no_argument, NULL, 'l'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -46,6 +52,9 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         switch (c) {
         case 'c':
             o->channels = 1;
+            break;
+        case 'l':
+            o->local = 1;
             break;
         CLI_FILTER_CASES(usage, o->out_path);
         }
@@ -63,8 +72,8 @@ int main(int argc, char **argv)
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
     if (o.channels) {
-        char name[32];
-        for (int c = 0; c < BONEDIR_OUT_COLS; c++) {
+        char name[40];
+        for (int c = 0; c < (o.local ? BONEDIR_ALL_COLS : BONEDIR_OUT_COLS); c++) {
             bonedir_column_name(c, name, sizeof name);
             puts(name);
         }
@@ -74,7 +83,7 @@ int main(int argc, char **argv)
     }
     struct matrix pos, dir;
     npy_read_single(o.in_path, &pos);
-    if (bonedir_compute(&pos, &dir, &d) < 0)
+    if (bonedir_features(&pos, o.local, &dir, &d) < 0)
         cli_fail(cli_input_name(o.in_path), &d);
     matrix_free(&pos);
     struct output out;
