@@ -43,7 +43,7 @@ expect_close() {
 @test "bvh2pos: --help lists every option, --version prints the version" {
     run bvh2pos --help
     expect_status 0 "Usage: bvh2pos"
-    for o in --joints --map --frame --up --scale --fps --bones --channels --output --help --version; do
+    for o in --joints --map --frame --up --scale --fps --bones --local --channels --output --help --version; do
         [[ "$output" == *"$o"* ]]
     done
     run bvh2pos -h
@@ -72,6 +72,13 @@ expect_close() {
         run --separate-stderr bvh2pos $args "$B/humanoid.bvh"
         [ "$status" -eq 2 ] && [ -z "$output" ]
         [ "${stderr_lines[0]}" = "bvh2pos: --bones gives the canonical bones' directions, so it cannot be used with --joints all." ]
+        [ "${stderr_lines[1]}" = "Try 'bvh2pos --help' for more information." ]
+    done
+    # --local adds to --bones, so it needs it.
+    for args in "--local" "--channels --local" "--local --joints all"; do
+        run --separate-stderr bvh2pos $args "$B/humanoid.bvh"
+        [ "$status" -eq 2 ] && [ -z "$output" ]
+        [ "${stderr_lines[0]}" = "bvh2pos: --local adds columns to the bones' directions, so it needs --bones." ]
         [ "${stderr_lines[1]}" = "Try 'bvh2pos --help' for more information." ]
     done
 }
@@ -128,9 +135,14 @@ Leg.z" ]
     [ "${#lines[@]}" -eq 45 ]
     [ "${lines[0]} ${lines[44]}" = "hips-chest.x rknee-rankle.z" ]
     [ "$output" = "$(pos2dir --channels)" ]
+    run bvh2pos --local --bones --channels "$B/small.bvh"
+    expect_status 0
+    [ "${#lines[@]}" -eq 72 ]
+    [ "${lines[45]} ${lines[71]}" = "chest:lshoulder-lelbow.x pelvis:rknee-rankle.z" ]
+    [ "$output" = "$(pos2dir --local --channels)" ]
 }
 
-@test "bvh2pos: --bones writes exactly what pos2dir makes of the positions, for every option" {
+@test "bvh2pos: --bones (--local) writes exactly what pos2dir (--local) makes of the positions, for every option" {
     # The humanoid with its Neck moved 0.5 up from Spine1 (where it sits,
     # making chest-neck of length 0), a CMU take and two other exporters'.
     sed '/JOINT Neck/,/CHANNELS/s/OFFSET 0 0 0/OFFSET 0 0.5 0/' "$B/humanoid.bvh" > "$BATS_TEST_TMPDIR/h.bvh"
@@ -142,10 +154,15 @@ Leg.z" ]
             bvh2pos $opts "$f" | pos2dir > "$BATS_TEST_TMPDIR/want.npy"
             bvh2pos --bones $opts "$f" > "$BATS_TEST_TMPDIR/got.npy"
             cmp "$BATS_TEST_TMPDIR/want.npy" "$BATS_TEST_TMPDIR/got.npy"
+            bvh2pos $opts "$f" | pos2dir --local > "$BATS_TEST_TMPDIR/want.npy"
+            bvh2pos --bones --local $opts "$f" > "$BATS_TEST_TMPDIR/gotl.npy"
+            cmp "$BATS_TEST_TMPDIR/want.npy" "$BATS_TEST_TMPDIR/gotl.npy"
         done
     done
     run sh -c "head -c 128 '$BATS_TEST_TMPDIR/got.npy'"
     [[ "$output" == *", 45)"* ]]
+    run sh -c "head -c 128 '$BATS_TEST_TMPDIR/gotl.npy'"
+    [[ "$output" == *", 72)"* ]]
     # -o and standard input as for the positions.
     bvh2pos --bones -o "$BATS_TEST_TMPDIR/o.npy" < "$BATS_TEST_TMPDIR/h.bvh"
     bvh2pos "$BATS_TEST_TMPDIR/h.bvh" | pos2dir | cmp - "$BATS_TEST_TMPDIR/o.npy"
@@ -162,6 +179,37 @@ Leg.z" ]
     need_edge
     run bvh2pos --bones "$EDGE/pybvh-full_precision_frame_time.bvh"
     expect_error 1 "its joints are 'Hips', 'Head'; give the missing ones with --map FILE"
+}
+
+@test "bvh2pos: --bones --local: a bone of length 0 or a torso without a frame fails with pos2dir's message, and no output file" {
+    run --separate-stderr bvh2pos --bones --local -o "$BATS_TEST_TMPDIR/b.npy" "$B/humanoid.bvh"
+    [ "$status" -eq 1 ] && [ -z "$output" ]
+    [ "$stderr" = "bvh2pos: $B/humanoid.bvh: Frame 1: the bone chest-neck has length 0, so no direction (its two joints are at one place)." ]
+    # The Neck moved up from Spine1, the RightArm put straight above the
+    # LeftArm (1.5 to the left of Spine1, 0.3 up): the shoulder line is
+    # parallel to chest-neck.
+    sed '/JOINT Neck/,/CHANNELS/s/OFFSET 0 0 0/OFFSET 0 0.5 0/; /JOINT RightArm/,/CHANNELS/s/OFFSET -1.5 0 0/OFFSET 1.5 0.3 0/' \
+        "$B/humanoid.bvh" > "$BATS_TEST_TMPDIR/h.bvh"
+    bvh2pos --bones -o "$BATS_TEST_TMPDIR/b.npy" "$BATS_TEST_TMPDIR/h.bvh"
+    run --separate-stderr bvh2pos --bones --local -o "$BATS_TEST_TMPDIR/l.npy" "$BATS_TEST_TMPDIR/h.bvh"
+    [ "$status" -eq 1 ] && [ -z "$output" ]
+    [ "$stderr" = "bvh2pos: $BATS_TEST_TMPDIR/h.bvh: Frame 1: the line rshoulder-lshoulder is 0 degrees from the direction of chest-neck (at least 0.573 needed), so the chest has no frame." ]
+    [ ! -e "$BATS_TEST_TMPDIR/l.npy" ]
+}
+
+@test "bvh2pos: --bones --local: the local columns are the same in the world and the body frame, in any units, turned" {
+    need_cmu
+    need_python
+    "$PY" "$VARIANT" --turn 90 --scale 2.54 "$CMU/09_03.bvh.gz" "$BATS_TEST_TMPDIR/t.bvh"
+    bvh2pos --bones --local "$CMU/09_03.bvh.gz" | mat2txt -p 17 | cut -d' ' -f46-72 | txt2mat > "$BATS_TEST_TMPDIR/a.npy"
+    for opts in "--frame world --scale none" "--frame world --up y"; do
+        bvh2pos --bones --local $opts "$BATS_TEST_TMPDIR/t.bvh" | mat2txt -p 17 | cut -d' ' -f46-72 | txt2mat > "$BATS_TEST_TMPDIR/b.npy"
+        expect_close "$BATS_TEST_TMPDIR/a.npy" "$BATS_TEST_TMPDIR/b.npy" 1e-9
+    done
+    # The global ones move with the heading in the world frame.
+    bvh2pos --bones "$CMU/09_03.bvh.gz" > "$BATS_TEST_TMPDIR/g.npy"
+    bvh2pos --bones --frame world "$BATS_TEST_TMPDIR/t.bvh" > "$BATS_TEST_TMPDIR/gw.npy"
+    ! expect_close "$BATS_TEST_TMPDIR/g.npy" "$BATS_TEST_TMPDIR/gw.npy" 0.1
 }
 
 @test "bvh2pos: a position channel on a non-root joint replaces its offset" {
