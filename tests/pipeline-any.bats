@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
 # examples/pipeline-any: the index vector of one motion for a library of
-# mixed skeletons (bvh2pos | pos2dir | somtrain | pcavec).
+# mixed skeletons (bvh2pos --bones --local | pcavec).
 load common
 
 PA="$MOCAPIDX_SRCDIR/examples/pipeline-any"
@@ -12,7 +12,7 @@ teardown() { rm -rf "$T"; }
 @test "pipeline-any: -h prints the header comment, -I the idxbuild options" {
   run sh "$PA" -h
   expect_status 0 "Usage: examples/pipeline-any [-B BINDIR] [-m MAPFILE] FILE.bvh[.gz] > NAME.vec"
-  [[ "$output" == *"bvh2pos FILE"* && "$output" == *"| pos2dir"* && "$output" != *"set -eu"* ]]
+  [[ "$output" == *"bvh2pos --bones --local FILE"* && "$output" == *"| pcavec --summary=mean,std"* && "$output" != *"set -eu"* ]]
   run sh "$PA" -I
   expect_status 0
   [ "$output" = "-s zcos" ]
@@ -31,16 +31,16 @@ teardown() { rm -rf "$T"; }
   expect_status 2 "Usage: "
 }
 
-@test "pipeline-any: a CMU take gives 2 x 45 (mean and std rows), the same with -B and from PATH" {
+@test "pipeline-any: a CMU take gives 2 x 72 (mean and std rows), the same with -B and from PATH" {
   need_cmu
   sh "$PA" -B "$B" "$CMU/09_01.bvh.gz" > "$T/a.vec"
   sh "$PA" "$CMU/09_01.bvh.gz" > "$T/b.vec"
   cmp "$T/a.vec" "$T/b.vec"
   run sh -c "mat2txt '$T/a.vec' | awk '{ print NF }'"
-  [ "$output" = "45
-45" ]
+  [ "$output" = "72
+72" ]
   # The stages by hand give the same bytes.
-  bvh2pos "$CMU/09_01.bvh.gz" | pos2dir | somtrain --normalize=none -t 5000 | pcavec --summary=mean,std > "$T/c.vec"
+  bvh2pos "$CMU/09_01.bvh.gz" | pos2dir --local | pcavec --summary=mean,std > "$T/c.vec"
   cmp "$T/a.vec" "$T/c.vec"
 }
 
@@ -56,7 +56,7 @@ teardown() { rm -rf "$T"; }
   printf 'lshoulder\tLeftArm\nlelbow\tLeftForeArm\nlwrist\tLeftFingerBase\n' > "$T/map.tsv"
   sh "$PA" "$CMU/09_01.bvh.gz" > "$T/a.vec"
   sh "$PA" -m "$T/map.tsv" "$CMU/09_01.bvh.gz" > "$T/b.vec"
-  bvh2pos --map "$T/map.tsv" "$CMU/09_01.bvh.gz" | pos2dir | somtrain --normalize=none -t 5000 | pcavec --summary=mean,std > "$T/c.vec"
+  bvh2pos --map "$T/map.tsv" "$CMU/09_01.bvh.gz" | pos2dir --local | pcavec --summary=mean,std > "$T/c.vec"
   ! cmp -s "$T/a.vec" "$T/b.vec"
   cmp "$T/b.vec" "$T/c.vec"
   printf 'elbow\tLeftArm\n' > "$T/bad.tsv"
@@ -73,6 +73,14 @@ teardown() { rm -rf "$T"; }
   run --separate-stderr sh "$PA" "$EDGE/pybvh-rotation_first_root.bvh"
   [ "$status" -eq 1 ] && [ -z "$output" ]
   [[ "$stderr" == *"--map"* ]]
+}
+
+@test "pipeline-any: a torso without a frame fails with bvh2pos's message, nothing on stdout" {
+  sed '/JOINT Neck/,/CHANNELS/s/OFFSET 0 0 0/OFFSET 0 0.5 0/; /JOINT RightArm/,/CHANNELS/s/OFFSET -1.5 0 0/OFFSET 1.5 0.3 0/' \
+    "$DATA/bvh/humanoid.bvh" > "$T/h.bvh"
+  run --separate-stderr sh "$PA" "$T/h.bvh"
+  [ "$status" -eq 1 ] && [ -z "$output" ]
+  [ "$stderr" = "bvh2pos: $T/h.bvh: Frame 1: the line rshoulder-lshoulder is 0 degrees from the direction of chest-neck (at least 0.573 needed), so the chest has no frame." ]
 }
 
 @test "pipeline-any: one index of CMU takes, their renamed, rescaled, re-rooted, turned, 30 fps copies and other exporters' files" {
