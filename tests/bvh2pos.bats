@@ -40,6 +40,19 @@ expect_close() {
     awk -v d="$d" -v t="$3" 'BEGIN { exit !(d <= t) }'
 }
 
+# Each argument list $2 ... (split into words) with humanoid.bvh is a
+# usage error: the message $1, then the hint, on stderr; nothing on stdout.
+expect_usage_each() {
+    local msg=$1 args
+    shift
+    for args in "$@"; do
+        run --separate-stderr bvh2pos $args "$B/humanoid.bvh"
+        [ "$status" -eq 2 ] && [ -z "$output" ] || return 1
+        [ "${stderr_lines[0]}" = "bvh2pos: $msg" ] || return 1
+        [ "${stderr_lines[1]}" = "Try 'bvh2pos --help' for more information." ] || return 1
+    done
+}
+
 @test "bvh2pos: --help lists every option, --version prints the version" {
     run bvh2pos --help
     expect_status 0 "Usage: bvh2pos"
@@ -68,19 +81,11 @@ expect_close() {
     [[ "$output" == *"--scale takes body or none, not 'cm'."* ]]
     # --bones needs the canonical joints, in either order of the options,
     # with --channels too.
-    for args in "--bones --joints all" "--joints all --bones" "--channels --bones --joints all"; do
-        run --separate-stderr bvh2pos $args "$B/humanoid.bvh"
-        [ "$status" -eq 2 ] && [ -z "$output" ]
-        [ "${stderr_lines[0]}" = "bvh2pos: --bones gives the canonical bones' directions, so it cannot be used with --joints all." ]
-        [ "${stderr_lines[1]}" = "Try 'bvh2pos --help' for more information." ]
-    done
+    expect_usage_each "--bones gives the canonical bones' directions, so it cannot be used with --joints all." \
+        "--bones --joints all" "--joints all --bones" "--channels --bones --joints all"
     # --local adds to --bones, so it needs it.
-    for args in "--local" "--channels --local" "--local --joints all"; do
-        run --separate-stderr bvh2pos $args "$B/humanoid.bvh"
-        [ "$status" -eq 2 ] && [ -z "$output" ]
-        [ "${stderr_lines[0]}" = "bvh2pos: --local adds columns to the bones' directions, so it needs --bones." ]
-        [ "${stderr_lines[1]}" = "Try 'bvh2pos --help' for more information." ]
-    done
+    expect_usage_each "--local adds columns to the bones' directions, so it needs --bones." \
+        "--local" "--channels --local" "--local --joints all"
 }
 
 @test "bvh2pos: the library checks (forward kinematics, body root, resampling, rules, body frame)" {

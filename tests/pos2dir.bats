@@ -87,7 +87,7 @@ maxdiff() {
   expect_status 2 "pos2dir: --channels prints the fixed column names; it reads no FILE."
 }
 
-@test "pos2dir: a T-pose gives the bone directions computed by hand" {
+@test "pos2dir: a T-pose gives the bone directions computed by hand, with --local too" {
   tpose | txt2mat -o "$T/p.npy"
   run sh -c "pos2dir '$T/p.npy' | mat2txt -p 6"
   expect_status 0
@@ -97,22 +97,16 @@ maxdiff() {
   c=$(awk 'BEGIN { n = sqrt(0.26); printf "%.6g %.6g %.6g", -0.5 / n, 0.1 / n, -0.1 / n }')
   set -- $c
   [ "$output" = "0 1 0 0 1 0 0 1 0 1 0 0 1 0 0 1 0 0 -1 0 0 -1 0 0 -1 0 0 1 0 0 0 $1 $2 0 $1 $3 -1 0 0 0 -1 0 0 -1 0" ]
-}
-
-@test "pos2dir: --local on an upright T-pose: the global columns, then the limbs' unchanged" {
-  # The chest and pelvis frames of an upright torso facing +z with its
-  # shoulder and hip lines along x are the identity: each local direction
-  # is the global one (lshoulder-lelbow, lelbow-lwrist, rshoulder-relbow,
-  # relbow-rwrist, neck-head; lhip-lknee, lknee-lankle, rhip-rknee,
-  # rknee-rankle).
-  tpose | txt2mat -o "$T/p.npy"
+  # With --local: the same 45, then 27 more.  The chest and pelvis frames
+  # of an upright torso facing +z with its shoulder and hip lines along x
+  # are the identity, so each local direction is the global one
+  # (lshoulder-lelbow, lelbow-lwrist, rshoulder-relbow, relbow-rwrist,
+  # neck-head; lhip-lknee, lknee-lankle, rhip-rknee, rknee-rankle).
   pos2dir -o "$T/g.npy" "$T/p.npy"
   pos2dir --local -o "$T/l.npy" "$T/p.npy"
   [ "$(cols 1 45 "$T/l.npy")" = "$(cols 1 45 "$T/g.npy")" ]
   run sh -c "mat2txt -p 6 '$T/l.npy' | cut -d' ' -f46-72"
   expect_status 0
-  c=$(awk 'BEGIN { n = sqrt(0.26); printf "%.6g %.6g %.6g", -0.5 / n, 0.1 / n, -0.1 / n }')
-  set -- $c
   [ "$output" = "1 0 0 1 0 0 -1 0 0 -1 0 0 0 1 0 0 $1 $2 0 $1 $3 0 -1 0 0 -1 0" ]
 }
 
