@@ -128,9 +128,10 @@ awk -F'\t' -v minclass="$minclass" -v sources="$sources" '
     FNR == 1 { file++ }
     file == 1 { lab[$1] = $2; count[$2]++; next }
     file == 2 { e = $1; sub(/.*\//, "", e); sub(/\.vec$/, "", e); qname[FNR] = e; nq = FNR; next }
-    # ranks.tsv: query rank name label cos angle, best first.
+    # ranks.tsv: query rank name label cos angle, best first; idxquery
+    # names the queries of queries.vec "queries:N", N its row in list.tsv.
     {
-        q = $1; e = $3; l = $4; me = qname[q]; ql = lab[take(me)]
+        q = $1; sub(/.*:/, "", q); e = $3; l = $4; me = qname[q]; ql = lab[take(me)]
         if (count[ql] < minclass || e == me) next
         for (k = 1; k <= 3; k++) {
             if (k == 1 && src(e) != src(me)) continue
@@ -175,7 +176,7 @@ first=$(head -n 1 <<< "$sources" | cut -f1)
 grep "/$first-[^/]*\.vec	" "$work/list.tsv" > "$work/single.tsv"
 # shellcheck disable=SC2046
 "${bin}idxbuild" $("${pipe[@]}" -I) -o "$work/single.idx" -f "$work/single.tsv"
-"${bin}idxeval" --min-class "$minclass" -e 0:1:0.005 "$work/single.idx" > "$work/single-eval.tsv"
+"${bin}idxeval" --sweep --min-class "$minclass" -e 0:1:0.005 "$work/single.idx" > "$work/single-eval.tsv"
 awk -F'\t' -v s="$first" -v n="$(wc -l < "$work/single.tsv")" '
     $1 == "best" && $3 == "macro" { f1 = $6 } $1 == "map" && $2 == "macro" { map = $4 }
     END { printf "\nsource %s alone (%d entries), leave-one-out: macro-F1 %.3f, mAP %.3f\n", s, n, f1, map }' \
