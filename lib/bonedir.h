@@ -50,7 +50,8 @@
  * whose sine is at least this (0.57 degrees): below it the x axis is
  * decided by the rounding of the positions (a position error e moves it
  * by about e / (sine x the line's length) radians).  Real bodies keep the
- * sine near 1 (the lowest over the 98 CMU takes is 0.23, hips and chest). */
+ * sine far above it (over the 98 CMU takes at least 0.6 for the
+ * shoulders, 0.23 for the hips). */
 #define BONEDIR_MIN_SINE 0.01
 
 /* Write the column name of output column c into buf (at least 40 bytes):
