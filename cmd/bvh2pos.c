@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include "bodyframe.h"
-#include "bonedir.h"
 #include "bvh.h"
 #include "bvhpos.h"
 #include "cli.h"
@@ -55,7 +54,7 @@ static void usage(int status)
 struct options {
     struct bvhpos_opts pos;
     const char *map_path, *out_path, *in_path;
-    int channels, local;
+    int channels;
 };
 
 enum { OPT_JOINTS = 256, OPT_FRAME, OPT_UP, OPT_SCALE, OPT_FPS, OPT_BONES, OPT_LOCAL,
@@ -112,7 +111,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             o->pos.bones = 1;
             break;
         case OPT_LOCAL:
-            o->local = 1;
+            o->pos.local = 1;
             break;
         case OPT_CHANNELS:
             o->channels = 1;
@@ -123,7 +122,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     if (o->pos.bones && o->pos.all_joints)
         cli_usage_error("--bones gives the canonical bones' directions, so it cannot be "
                         "used with --joints all.");
-    if (o->local && !o->pos.bones)
+    if (o->pos.local && !o->pos.bones)
         cli_usage_error("--local adds columns to the bones' directions, so it needs --bones.");
     o->in_path = cli_single_operand(argc, argv, optind);
 }
@@ -139,28 +138,19 @@ static void read_map(const char *path, const struct bvh *b, skel_map map)
     input_close(&in);
 }
 
-/* Read the frames, compute the positions or the bones' directions (with
- * --local the positions, then bonedir's 72 columns of them), or fail with
- * the mapping's message; warn about frame lines after the Frames: count. */
+/* Read the frames, compute the positions or the bones' directions, or fail
+ * with the mapping's message; warn about frame lines after the Frames:
+ * count. */
 static void compute(struct input *in, struct bvh *b, const struct options *o, skel_map map,
                     const char *name, struct matrix *out)
 {
     struct diag d = {0, ""};
     unsigned missing;
-    struct bvhpos_opts po = o->pos;
-    po.bones = po.bones && !o->local;
-    if (bvhpos_read(in, b, &po, map, &missing, out, &d) < 0) {
+    if (bvhpos_read(in, b, &o->pos, map, &missing, out, &d) < 0) {
         char *msg = missing ? skel_missing_message(b, missing) : NULL;
         if (msg)
             cli_die(name, 0, "%s", msg);
         cli_fail(name, &d);
-    }
-    if (o->local) {
-        struct matrix pos = *out;
-        int rc = bonedir_features(&pos, 1, out, &d);
-        matrix_free(&pos);
-        if (rc < 0)
-            cli_fail(name, &d);
     }
     cli_bvh_warn_extra(name, b);
 }
@@ -185,7 +175,7 @@ int main(int argc, char **argv)
     struct matrix m = {0, 0, NULL};
     char **names = NULL;
     size_t nnames = 0;
-    if (o.channels && !o.local && bvhpos_column_names(&b, &o.pos, &names, &nnames, &d) < 0)
+    if (o.channels && bvhpos_column_names(&b, &o.pos, &names, &nnames, &d) < 0)
         cli_fail(name, &d);
     if (!o.channels)
         compute(&in, &b, &o, map, name, &m);
@@ -193,11 +183,6 @@ int main(int argc, char **argv)
     cli_output_open(&out, o.out_path);
     for (size_t i = 0; i < nnames; i++)
         fprintf(out.fp, "%s\n", names[i]);
-    for (int c = 0; o.channels && o.local && c < BONEDIR_ALL_COLS; c++) {
-        char col[40];
-        bonedir_column_name(c, col, sizeof col);
-        fprintf(out.fp, "%s\n", col);
-    }
     if (!o.channels)
         npy_write(out.fp, &m);
     cli_output_commit(&out, o.out_path);

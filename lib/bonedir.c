@@ -130,9 +130,3 @@ int bonedir_features(const struct matrix *in, int local, struct matrix *out,
     }
     return 0;
 }
-
-/* The 45 global columns alone (bvh2pos --bones through bvhpos). */
-int bonedir_compute(const struct matrix *in, struct matrix *out, struct diag *d)
-{
-    return bonedir_features(in, 0, out, d);
-}

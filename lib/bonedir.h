@@ -64,11 +64,9 @@ void bonedir_column_name(int c, char *buf, size_t size);
  * here, rows x 45; free with matrix_free).  A matrix of another column
  * count, or a bone shorter than BONEDIR_MIN_LENGTH in some row (its two
  * joints at one place: no direction), is an error (d->line is 0; the
- * message names the frame, counted from 1, and the bone). */
-int bonedir_compute(const struct matrix *in, struct matrix *out, struct diag *d);
-
-/* The same with local nonzero: rows x 72, the 45 global columns then the
- * 27 local ones (above).  A row whose chest or pelvis frame does not exist
+ * message names the frame, counted from 1, and the bone).
+ * With local nonzero: rows x 72, the 45 global columns then the 27 local
+ * ones (above).  A row whose chest or pelvis frame does not exist
  * (a side line shorter than BONEDIR_MIN_LENGTH, or nearer than
  * BONEDIR_MIN_SINE to parallel with its spine bone) is an error naming the
  * frame, the line and the torso frame, as a bone of length 0 is. */

@@ -21,6 +21,7 @@ void bvhpos_defaults(struct bvhpos_opts *o)
     o->scale_body = 1;
     o->fps = 0;
     o->bones = 0;
+    o->local = 0;
 }
 
 /* Only --joints all --frame world --scale none needs no mapping. */
@@ -125,6 +126,8 @@ static int prepare(const struct bvh *b, const struct bvhpos_opts *o, skel_map ma
     if (o->bones && o->all_joints)
         return diag_set(d, 0, "The bone directions are those of the canonical joints, "
                         "not of every joint.");
+    if (o->local && !o->bones)
+        return diag_set(d, 0, "The local directions are columns of the bones' directions.");
     if (bvhpos_needs_map(o) && skel_map_rules(b, map, missing, d) < 0)
         return -1;
     if (o->fps > 0 && !(b->frame_time > 0))
@@ -175,7 +178,7 @@ static int finish(const struct bvh *b, const struct bvhpos_opts *o, const skel_m
     if (o->scale_body)
         body_scale(&pos, size);
     if (o->bones) {
-        int rc = bonedir_compute(&pos, out, d);
+        int rc = bonedir_features(&pos, o->local, out, d);
         matrix_free(&pos);
         return rc;
     }
@@ -228,12 +231,13 @@ int bvhpos_read(struct input *in, struct bvh *b, const struct bvhpos_opts *o,
 int bvhpos_column_names(const struct bvh *b, const struct bvhpos_opts *o,
                         char ***names, size_t *nnames, struct diag *d)
 {
-    size_t nj = o->bones ? CANON_BONES : o->all_joints ? b->njoints : CANON_JOINTS;
+    size_t nj = o->bones ? CANON_BONES + (o->local ? BONEDIR_LOCAL_BONES : 0)
+                         : o->all_joints ? b->njoints : CANON_JOINTS;
     *nnames = 0;
     if (!(*names = calloc(3 * nj + 1, sizeof **names)))
         return diag_set(d, 0, "Out of memory for %zu column names.", 3 * nj);
     for (size_t c = 0; o->bones && c < 3 * nj; c++) {
-        char buf[32];
+        char buf[40];
         bonedir_column_name((int)c, buf, sizeof buf);
         if (!((*names)[c] = strdup(buf))) {
             bvh_free_names(*names, *nnames);

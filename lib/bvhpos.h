@@ -8,8 +8,9 @@
  * y up (the file's up axis given, or detected: body_detect_up from the
  * canonical head and ankles, body_detect_up_rest when unmapped); then, when asked, resampled,
  * put into the body frame and divided by the body size; with bones, each
- * row's positions then become the canonical bones' directions, exactly as
- * bonedir_compute (pos2dir) makes them from those positions.
+ * row's positions then become the canonical bones' directions (with local,
+ * followed by the local ones), exactly as bonedir_features (pos2dir) makes
+ * them from those positions.
  */
 #ifndef MOCAPIDX_BVHPOS_H
 #define MOCAPIDX_BVHPOS_H
@@ -31,6 +32,7 @@ struct bvhpos_opts {
     double fps;         /* > 0: resample to this rate; 0: keep the file's */
     int bones;          /* 1: the 15 canonical bones' unit directions (bonedir.h)
                            instead of the positions; needs all_joints 0 */
+    int local;          /* with bones, 1: their 27 local columns too (bonedir.h) */
 };
 
 /* The default options: canonical joints, body frame, detected up axis,
@@ -48,8 +50,8 @@ int bvhpos_needs_map(const struct bvhpos_opts *o);
  * the mapping, and a joint they cannot find makes this return -1 with
  * *missing set (bit c for canonical joint c; see skel_missing_message) and
  * d set.  Other errors (a zero body size, a frame time of 0 with fps, with
- * bones a bone of length 0, bones with all_joints) are -1 with d set and
- * *missing 0. */
+ * bones a bone of length 0 or with local a torso without a frame, bones
+ * with all_joints, local without bones) are -1 with d set and *missing 0. */
 int bvhpos_compute(const struct bvh *b, const struct matrix *motion,
                    const struct bvhpos_opts *o, skel_map map, unsigned *missing,
                    struct matrix *out, struct diag *d);
@@ -65,8 +67,8 @@ int bvhpos_read(struct input *in, struct bvh *b, const struct bvhpos_opts *o,
 
 /* The output column names, "JOINT.x", "JOINT.y", "JOINT.z" per output joint
  * (canonical names, or the skeleton's joint names in file order with
- * --joints all), or with bones "PARENT-CHILD.x" ... per canonical bone (as
- * pos2dir --channels).  *names is allocated (free with bvh_free_names). */
+ * --joints all), or with bones "PARENT-CHILD.x" ... per canonical bone,
+ * then with local "FRAME:PARENT-CHILD.x" ... (as pos2dir --channels).  *names is allocated (free with bvh_free_names). */
 int bvhpos_column_names(const struct bvh *b, const struct bvhpos_opts *o,
                         char ***names, size_t *nnames, struct diag *d);
 
