@@ -8,19 +8,21 @@
 #include "io.h"
 #include "npy.h"
 #include "pca.h"
+#include "stats.h"
 
 #define MAX_AXES 100000
 
 /* What --summary can list; each block is written in the order given. */
-enum block { B_AXES, B_MEAN, B_STD, NBLOCKS };
-static const char *const block_names[NBLOCKS] = {"axes", "mean", "std"};
+enum block { B_AXES, B_MEAN, B_STD, B_DRMS, NBLOCKS };
+static const char *const block_names[NBLOCKS] = {"axes", "mean", "std", "drms"};
 
 /* Everything the command line says. */
 struct options {
     const char *in_path, *out_path;
     size_t k, nblocks;
     enum block order[NBLOCKS];  /* --summary, nblocks of them */
-    int want_axes, shares, verbose;
+    double frame_time;          /* --frame-time: drms is per second, not per row */
+    int want_axes, want_drms, shares, verbose;
 };
 
 /* Parse --summary's comma list of block names into order[] (returns the
@@ -37,7 +39,8 @@ static size_t parse_summary(const char *arg, enum block *order)
             if (strlen(block_names[i]) == len && strncmp(p, block_names[i], len) == 0)
                 b = i;
         if (b < 0)
-            cli_usage_error("--summary takes a comma list of axes, mean and std, not '%s'.", arg);
+            cli_usage_error("--summary takes a comma list of axes, mean, std and drms, not "
+                            "'%s'.", arg);
         if (seen[b])
             cli_usage_error("--summary lists '%s' twice in '%s'.", block_names[b], arg);
         seen[b] = 1;
@@ -68,8 +71,13 @@ static void usage(int status)
         "                      with the default --summary=axes)\n"
         "      --summary=LIST  rows to write, a comma list in output order of:\n"
         "                      axes (the K principal axes; the default), mean\n"
-        "                      (the 1 x n column means) and std (the 1 x n\n"
-        "                      column standard deviations, divisor r)\n"
+        "                      (the 1 x n column means), std (the 1 x n\n"
+        "                      column standard deviations, divisor r) and drms\n"
+        "                      (the root mean squares of the differences\n"
+        "                      between successive rows: how fast each column\n"
+        "                      changes)\n"
+        "  -t, --frame-time=S  seconds between rows: drms is divided by S, so it\n"
+        "                      is per second (default: per row); only with drms\n"
         "  -v, --verbose       print each axis' share of the variance on stderr\n"
         CLI_FILTER_HELP("   ")
         "\n"
@@ -86,19 +94,23 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"axes", required_argument, NULL, 'k'},
         {"shares", no_argument, NULL, 's'},
         {"summary", required_argument, NULL, OPT_SUMMARY},
+        {"frame-time", required_argument, NULL, 't'},
         {"verbose", no_argument, NULL, 'v'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    *o = (struct options){ .k = 1, .nblocks = 1, .order = {B_AXES} };
+    *o = (struct options){ .k = 1, .nblocks = 1, .order = {B_AXES}, .frame_time = 0 };
     int c;
-    while ((c = getopt_long(argc, argv, "k:svo:h", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "k:st:vo:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'k':
             o->k = (size_t)cli_parse_long("-k", optarg, 1, MAX_AXES);
             break;
         case 's':
             o->shares = 1;
+            break;
+        case 't':
+            o->frame_time = cli_parse_double("--frame-time", optarg, 1e-9, 3600);
             break;
         case OPT_SUMMARY:
             o->nblocks = parse_summary(optarg, o->order);
@@ -110,14 +122,19 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);
-    for (size_t b = 0; b < o->nblocks; b++)
+    for (size_t b = 0; b < o->nblocks; b++) {
         o->want_axes |= o->order[b] == B_AXES;
+        o->want_drms |= o->order[b] == B_DRMS;
+    }
+    if (o->frame_time > 0 && !o->want_drms)
+        cli_usage_error("--frame-time scales the drms row; it needs drms in --summary.");
     if (o->shares && (o->nblocks != 1 || !o->want_axes))
         cli_usage_error("-s writes the axes' variance shares; it needs --summary=axes alone.");
 }
 
-/* Fail unless the summary row src (mean or std of x's columns) has a
- * direction to index: a zero row cannot be normalised. */
+/* Fail unless the summary row src (mean, std or drms of x's columns) has
+ * a direction to index: a zero row cannot be normalised.  Only a single
+ * row or equal rows give a zero std or drms row. */
 static void check_row(const double *src, size_t n, enum block b, const struct matrix *x,
                       const char *name, long index)
 {
@@ -132,8 +149,9 @@ static void check_row(const double *src, size_t n, enum block b, const struct ma
     if (x->rows == 1)
         cli_die_array(name, index, "The input has a single row, so its spread is a zero row, "
                       "which has no direction to index.");
-    cli_die_array(name, index, "All %zu rows of the input are equal; their spread is a zero "
-                  "row, which has no direction to index.", x->rows);
+    cli_die_array(name, index, "All %zu rows of the input are equal; their %s is a zero "
+                  "row, which has no direction to index.", x->rows,
+                  b == B_DRMS ? "change from row to row" : "spread");
 }
 
 /* cli_array_fn: the result for one matrix x (array number index of the
@@ -155,8 +173,19 @@ static int summarise(void *ctx, struct matrix *x, const char *name, long index, 
                       "columns.", x->rows, n);
     if (matrix_alloc(&out_m, rows, n, &d) < 0)
         cli_fail_array(name, index, &d);
+    if (o->want_drms && x->rows < 2)
+        cli_die_array(name, index, "The input has a single row; drms, the size of the "
+                      "differences between successive rows, needs two or more.");
     double *mean = cli_malloc(name, n * sizeof *mean), *sd = cli_malloc(name, n * sizeof *sd);
+    double *drms = NULL;
     pca_column_stats(x, mean, sd);
+    if (o->want_drms) {
+        drms = cli_malloc(name, n * sizeof *drms);
+        stats_columns_diff_rms(x, drms);
+        if (o->frame_time > 0)
+            for (size_t j = 0; j < n; j++)
+                drms[j] /= o->frame_time;
+    }
     size_t row = 0;
     for (size_t b = 0; b < o->nblocks; b++) {
         if (o->order[b] == B_AXES) {
@@ -164,13 +193,14 @@ static int summarise(void *ctx, struct matrix *x, const char *name, long index, 
             row += k;
             continue;
         }
-        const double *src = o->order[b] == B_MEAN ? mean : sd;
+        const double *src = o->order[b] == B_MEAN ? mean : o->order[b] == B_STD ? sd : drms;
         check_row(src, n, o->order[b], x, name, index);
         memcpy(MATRIX_ROW(&out_m, row++), src, n * sizeof *src);
     }
     matrix_free(&axes);
     free(mean);
     free(sd);
+    free(drms);
     if (o->verbose && o->want_axes)
         for (size_t i = 0; i < k; i++)
             fprintf(stderr, "%s: axis %zu: %.1f%% of the variance\n", cli_program, i + 1,

@@ -19,6 +19,13 @@ int resample_linear(const struct matrix *in, double frame_time, double fps,
         return matrix_alloc(out, 0, in->cols, d);
     /* Rows k = 0 .. K-1 with k / fps <= (rows - 1) * frame_time. */
     double step = 1.0 / (fps * frame_time);     /* input rows per output row */
+    /* BVH Frame Times are printed rounded (.0083333 for 1/120, 0.033333
+     * for 1/30): a step within RESAMPLE_SNAP of a whole number is that
+     * number, so 120 fps to 30 keeps every 4th row and 30 to 30 every row,
+     * exactly, and the last row is not lost to the rounding. */
+    double whole = floor(step + 0.5);
+    if (whole >= 1 && fabs(step - whole) <= RESAMPLE_SNAP * whole)
+        step = whole;
     double last = (double)(in->rows - 1);
     double kmax = floor(last / step + 1e-9);
     if (!(kmax < (double)MATRIX_MAX_ELEMENTS))

@@ -4,7 +4,10 @@
  * i * frame_time), for every k with that time inside the take (up to the
  * last input row's time, with 1e-9 of a frame of slack), each value
  * linearly interpolated between the two input rows around it (the input row
- * itself when the time falls on it).  Positions interpolate well linearly;
+ * itself when the time falls on it).  When the file's rate is within
+ * RESAMPLE_SNAP (relative) of a whole multiple m of fps, as a rounded
+ * Frame Time makes it (.0083333 s is 120.0005 fps), output row k is input
+ * row k m exactly.  Positions interpolate well linearly;
  * angles would not, which is why bvh2pos resamples after forward
  * kinematics.
  */
@@ -13,6 +16,12 @@
 
 #include "diag.h"
 #include "matrix.h"
+
+/* The relative slack of a whole-multiple rate: 0.1%, far above a Frame
+ * Time printed to 5 or more significant digits, far below any two frame
+ * rates in use (23.976 and 24 differ by 0.1%, and 24 fps to 24 keeps the
+ * rows either way). */
+#define RESAMPLE_SNAP 1e-3
 
 /* Resample in (rows at frame_time seconds apart) to fps rows per second
  * into out (allocated here).  frame_time must be > 0 and fps > 0 (else an

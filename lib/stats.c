@@ -1,4 +1,5 @@
-/* stats.c - column mean, standard deviation and range (see stats.h). */
+/* stats.c - column mean, standard deviation, range and the root mean
+ * square of the row-to-row differences (see stats.h). */
 #include <math.h>
 #include "stats.h"
 
@@ -81,4 +82,23 @@ void stats_columns(const struct matrix *x, double *mean, double *sd)
     }
     for (size_t j = 0; j < n; j++)
         sd[j] = sqrt(sd[j] / (double)x->rows);
+}
+
+/* The root mean square of each column's row-to-row differences, for
+ * pcavec --summary=drms: one pass, row by row (cache-friendly for a long
+ * take), each column summed in row order. */
+void stats_columns_diff_rms(const struct matrix *x, double *rms)
+{
+    size_t n = x->cols, steps = x->rows - 1;
+    for (size_t j = 0; j < n; j++)
+        rms[j] = 0;
+    for (size_t i = 1; i <= steps; i++) {
+        const double *r = MATRIX_ROW(x, i), *prev = MATRIX_ROW(x, i - 1);
+        for (size_t j = 0; j < n; j++) {
+            double dv = r[j] - prev[j];
+            rms[j] += dv * dv;
+        }
+    }
+    for (size_t j = 0; j < n; j++)
+        rms[j] = sqrt(rms[j] / (double)steps);
 }

@@ -1,5 +1,5 @@
 /* stats.h - per-column summaries of a matrix: mean, population standard
- * deviation, range.  The building block that PCA (centring, pcavec
+ * deviation, range, and the size of successive rows' differences.  The building block that PCA (centring, pcavec
  * --summary) and the SOM (zscore and range normalisation, the midpoint and
  * random initialisations) share.
  *
@@ -26,5 +26,11 @@ void stats_column_range(const struct matrix *x, size_t j, double *lo, double *hi
 /* Every column's mean into mean[x->cols] and, when sd is not NULL, its
  * population standard deviation into sd[x->cols]; x->rows >= 1. */
 void stats_columns(const struct matrix *x, double *mean, double *sd);
+
+/* The root mean square of the differences between successive rows of x
+ * (x->rows >= 2), per column, into rms[x->cols]: for frames, how fast each
+ * channel moves, a steady drift included (pcavec --summary=drms).  A
+ * constant column gets exactly 0. */
+void stats_columns_diff_rms(const struct matrix *x, double *rms);
 
 #endif

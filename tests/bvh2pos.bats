@@ -282,6 +282,24 @@ Leg.z" ]
 2 9.5 4" ]
 }
 
+@test "bvh2pos: --fps at a whole fraction of a rounded Frame Time keeps frames exactly" {
+    need_cmu
+    need_edge
+    # CMU's .0083333 s is 120.0005 fps: --fps 30 keeps frames 0, 4, 8, ...
+    bvh2pos -o "$BATS_TEST_TMPDIR/120.npy" "$CMU/09_03.bvh.gz"
+    bvh2pos --fps 30 -o "$BATS_TEST_TMPDIR/30.npy" "$CMU/09_03.bvh.gz"
+    [ "$(mat2txt "$BATS_TEST_TMPDIR/120.npy" | awk 'NR % 4 == 1' | md5sum)" = "$(mat2txt "$BATS_TEST_TMPDIR/30.npy" | md5sum)" ]
+    # a 2-frame file at 0.033333 s keeps both frames at --fps 30, as they are
+    f="$EDGE/bvhio-example.bvh"
+    [ "$(bvh2pos --bones --fps 30 "$f" | od -An -tx1)" = "$(bvh2pos --bones "$f" | od -An -tx1)" ]
+    run sh -c "bvh2pos --fps 30 '$f' | head -c 128"
+    [[ "$output" == *"'shape': (2, 48)"* ]]
+    # 0.0333 s (30.03 fps) is past the 0.1%: interpolated, one frame fewer
+    sed 's/^Frame Time:.*/Frame Time: 0.0333/' "$f" > "$BATS_TEST_TMPDIR/f.bvh"
+    run sh -c "bvh2pos --fps 30 '$BATS_TEST_TMPDIR/f.bvh' | head -c 128"
+    [[ "$output" == *"'shape': (1, 48)"* ]]
+}
+
 @test "bvh2pos: Frames: 0 gives 0 rows" {
     run sh -c "bvh2pos --joints all --frame world --scale none '$B/frames0.bvh' | head -c 128"
     expect_status 0

@@ -304,10 +304,10 @@ mk_queries() {
     not_under_valgrind
     EX=$BATS_TEST_DIRNAME/../examples
     # the configuration is examples/pipeline's stages
-    grep -q 'bvh2ang" --no-root-rotation --repr 6d ' "$EX/pipeline"
+    grep -q 'bvh2ang" --no-root-rotation --repr 6d --stride ' "$EX/pipeline"
     ! grep -q '"${bin}somtrain"' "$EX/pipeline"
-    grep -q 'pcavec" --summary=mean,std ' "$EX/pipeline"
-    printf 'recommended\t--no-root-rotation --repr 6d\tnomap\t--summary=mean,std\t-s zcos\t-\n' > "$T/c.tsv"
+    grep -q 'pcavec" --summary=mean,std,drms --frame-time ' "$EX/pipeline"
+    printf 'recommended\t--no-root-rotation --repr 6d --stride 4\tnomap\t--summary=mean,std,drms -t 0.0333332\t-s zcos\t-\n' > "$T/c.tsv"
     run "$EX/evaluate.sh" -d "$CMU" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/c.tsv"
     expect_status 0
     row=$(grep '^| recommended |' <<<"$output")

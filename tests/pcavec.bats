@@ -10,7 +10,7 @@ mat() { printf "$1" | txt2mat -o "$2"; }
 @test "pcavec: --help prints the usage on stdout and exits 0" {
   run pcavec --help
   expect_status 0 "Usage: pcavec [OPTION]... [FILE]"
-  for o in --axes=K --shares --summary=LIST --verbose --output=FILE --version; do
+  for o in --axes=K --shares --summary=LIST --frame-time=S --verbose --output=FILE --version; do
     [[ "$output" == *"$o"* ]] || { echo "help lacks $o"; return 1; }
   done
 }
@@ -249,11 +249,11 @@ mat() { printf "$1" | txt2mat -o "$2"; }
 
 @test "pcavec: --summary errors: unknown or repeated names, -s, zero rows" {
   run pcavec --summary=mean,median "$P/line.npy"
-  expect_status 2 "pcavec: --summary takes a comma list of axes, mean and std, not 'mean,median'."
+  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, not 'mean,median'."
   run pcavec --summary= "$P/line.npy"
-  expect_status 2 "pcavec: --summary takes a comma list of axes, mean and std, not ''."
+  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, not ''."
   run pcavec --summary=mean, "$P/line.npy"
-  expect_status 2 "pcavec: --summary takes a comma list of axes, mean and std, not 'mean,'."
+  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, not 'mean,'."
   run pcavec --summary=std,mean,std "$P/line.npy"
   expect_status 2 "pcavec: --summary lists 'std' twice in 'std,mean,std'."
   run pcavec -s --summary=mean,std "$P/line.npy"
@@ -270,6 +270,49 @@ mat() { printf "$1" | txt2mat -o "$2"; }
   expect_error 1 "pcavec: $BATS_TEST_TMPDIR/one.npy: The input has a single row, so its spread is a zero row, which has no direction to index."
   run sh -c "pcavec --summary=mean '$BATS_TEST_TMPDIR/one.npy' | mat2txt"
   expect_status 0 "1 2"
+}
+
+@test "pcavec: --summary=drms is the size of the row-to-row differences, per row or per second with -t" {
+  # differences: 1 1 3 (root mean square sqrt(11/3)), 0 0 0, 8 -8 8 (8)
+  mat '1 5 -4\n2 5 4\n3 5 -4\n6 5 4\n' "$BATS_TEST_TMPDIR/m.npy"
+  run sh -c "pcavec --summary=drms '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
+  expect_status 0
+  [ "$output" = "1.91485421551 0 8" ]
+  # -t: seconds between rows; the row becomes per second (here x 2)
+  run sh -c "pcavec --summary=mean,drms,std -t 0.5 '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
+  expect_status 0
+  [ "$output" = $'3 5 0\n3.82970843103 0 16\n1.87082869339 0 4' ]
+  run sh -c "pcavec --summary=drms --frame-time=2 '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
+  [ "$output" = "0.957427107756 0 4" ]
+  # a steady drift is movement: a ramp's std is its spread, its drms its step
+  mat '1 2\n2 4\n3 6\n' "$BATS_TEST_TMPDIR/ramp.npy"
+  run sh -c "pcavec --summary=drms '$BATS_TEST_TMPDIR/ramp.npy' | mat2txt -p 12"
+  [ "$output" = "1 2" ]
+  # two rows are enough
+  mat '1 2\n4 -2\n' "$BATS_TEST_TMPDIR/r2.npy"
+  run sh -c "pcavec --summary=drms '$BATS_TEST_TMPDIR/r2.npy' | mat2txt -p 12"
+  [ "$output" = "3 4" ]
+  # one result per matrix of a stream, as for the other rows
+  cat "$BATS_TEST_TMPDIR/m.npy" "$BATS_TEST_TMPDIR/m.npy" > "$BATS_TEST_TMPDIR/two.npy"
+  [ "$(pcavec --summary=drms "$BATS_TEST_TMPDIR/two.npy" | mat2txt -p 12)" = $'1.91485421551 0 8\n\n1.91485421551 0 8' ]
+}
+
+@test "pcavec: --summary=drms and --frame-time errors: a single row, equal rows, -t without drms" {
+  run pcavec -t 0.5 --summary=mean,std "$P/line.npy"
+  expect_status 2 "pcavec: --frame-time scales the drms row; it needs drms in --summary."
+  run pcavec -t 0.5 "$P/line.npy"
+  expect_status 2 "pcavec: --frame-time scales the drms row; it needs drms in --summary."
+  run pcavec --summary=drms -t 0 "$P/line.npy"
+  expect_status 2 "pcavec: --frame-time must be between 1e-09 and 3600, not '0'."
+  run pcavec --summary=drms -t fast "$P/line.npy"
+  expect_status 2 "pcavec: --frame-time takes a number, not 'fast'."
+  mat '1 2\n' "$BATS_TEST_TMPDIR/one.npy"
+  run pcavec --summary=mean,drms -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/one.npy"
+  expect_error 1 "pcavec: $BATS_TEST_TMPDIR/one.npy: The input has a single row; drms, the size of the differences between successive rows, needs two or more."
+  [ ! -e "$BATS_TEST_TMPDIR/out.npy" ]
+  mat '1 2\n1 2\n1 2\n' "$BATS_TEST_TMPDIR/c.npy"
+  run pcavec --summary=mean,drms "$BATS_TEST_TMPDIR/c.npy"
+  expect_error 1 "pcavec: $BATS_TEST_TMPDIR/c.npy: All 3 rows of the input are equal; their change from row to row is a zero row, which has no direction to index."
 }
 
 @test "pcavec: library: orthonormal axes, C v = lambda v, shares sum to 1 (tall, wide, thin)" {

@@ -42,7 +42,8 @@ make -s -f "$ex/Makefile" MOTIONS="$cmu" OUT="$tmp/out" BIN="$bin" >/dev/null
 t1=$(now)
 idxeval --min-class 3 "$tmp/out/motions.idx" > "$tmp/eval.tsv"
 t2=$(now)
-t_rec=$(time_build BVH2ANG_FLAGS='--no-root-rotation --repr 6d' MAP=no PCAVEC_FLAGS='--summary=mean,std')
+t_rec=$(time_build BVH2ANG_FLAGS='--no-root-rotation --repr 6d --stride 4' MAP=no \
+    PCAVEC_FLAGS='--summary=mean,std,drms --frame-time 0.0333332')
 
 echo "pipeline bench: $n CMU motions -> index vectors, make -j2 (best of $repeat)"
 awk -v t="$t_paper" -v n="$n" 'BEGIN { printf "  paper default (bvh2ang | somtrain | pcavec): %6.2f s  (%.3f s per motion)\n", t, t / n }'

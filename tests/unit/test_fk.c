@@ -219,6 +219,25 @@ static void test_resample(void)
     struct matrix one = {1, 2, data};
     CHECK(resample_linear(&one, 0.1, 30, &out, &d) == 0 && out.rows == 1, "one row");
     matrix_free(&out);
+    /* A rounded Frame Time: 0.0333333 s at 30 fps keeps every row (13, not
+     * 12: the last is 12 x 0.0333333 s, before 12 / 30 s) and each row's
+     * values exactly; .0083333 s (120.0005 fps) at 30 keeps rows 0, 4, 8, 12.
+     * Past the 0.1% slack (0.0333 s: 30.03 fps) the take is interpolated. */
+    CHECK(resample_linear(&in, 0.0333333, 30, &out, &d) == 0 && out.rows == 13, "30 to 30: %zu rows",
+          out.rows);
+    for (size_t k = 0; k < out.rows; k++)
+        CHECK(MATRIX_AT(&out, k, 0) == data[2 * k], "30 to 30 row %zu: %.17g", k, MATRIX_AT(&out, k, 0));
+    matrix_free(&out);
+    CHECK(resample_linear(&in, .0083333, 30, &out, &d) == 0 && out.rows == 4, "120 to 30: %zu rows",
+          out.rows);
+    for (size_t k = 0; k < out.rows; k++)
+        CHECK(MATRIX_AT(&out, k, 0) == data[2 * 4 * k], "120 to 30 row %zu: %.17g", k,
+              MATRIX_AT(&out, k, 0));
+    matrix_free(&out);
+    CHECK(resample_linear(&in, 0.0333, 30, &out, &d) == 0 && out.rows == 12, "30.03 to 30: %zu rows",
+          out.rows);
+    CHECK(out.rows == 12 && MATRIX_AT(&out, 1, 0) != data[2], "30.03 to 30: interpolated");
+    matrix_free(&out);
     if (!failures)
         printf("ok: resampling\n");
 }
