@@ -375,8 +375,8 @@ mk_zcos() {
         "$P" -B "$MOCAPIDX_BUILDDIR" "$M/${m%:*}.bvh.gz" > "$T/${m%:*}.vec"
         printf '%s\t%s\n' "$T/${m%:*}.vec" "${m#*:}" >> "$T/list.tsv"
     done
-    # two rows (means, standard deviations) of 6 numbers for 30 joints
-    [ "$(mat2txt "$T/02_01.vec" | awk '{ print NF }' | uniq -c | tr -s ' ')" = " 2 180" ]
+    # three rows (means, standard deviations, drms) of 6 numbers for 30 joints
+    [ "$(mat2txt "$T/02_01.vec" | awk '{ print NF }' | uniq -c | tr -s ' ')" = " 3 180" ]
     idxbuild -s zcos -o "$T/db.idx" -f "$T/list.tsv"
     [ "$(idxbuild --info "$T/db.idx" | grep sim)" = "$(printf 'sim\tzcos')" ]
     # the best match of a walk and of a run not in the index has their label
