@@ -21,7 +21,12 @@
 # motions all come from one subject is split by take (odd takes in the
 # index, even takes are queries); any other class by subject (odd subjects
 # in the index, even subjects' motions are queries).  The same vectors
-# serve both evaluations; nothing is recomputed.
+# serve every evaluation; nothing is recomputed.  The last two columns are
+# precision at 5 and hubness of a second split, the first one with sides
+# swapped (even subjects or takes in the index, odd ones query), except
+# that a class whose swapped index would hold fewer than 2 motions keeps
+# its first sides (on CMU: run, whose swapped index would be 02_03
+# alone); a hub on one split only is a hub of that split's actors.
 #
 # A configuration line has tab-separated fields:
 #   NAME  BVH2ANG_FLAGS  SOMTRAIN_FLAGS  PCAVEC_FLAGS  IDXBUILD_FLAGS  IDXEVAL_FLAGS
@@ -49,21 +54,26 @@ mkdir -p "$work"
 
 dash() { [ "$1" = - ] && echo "" || echo "$1"; }
 
-# split LIST: the lines of the idxbuild list LIST (VEC<TAB>LABEL) that go
-# into the held-out index ("index") or are its queries ("queries").
+# split LIST WANT [swapped]: the lines of the idxbuild list LIST
+# (VEC<TAB>LABEL) that go into the held-out index (WANT "index") or are
+# its queries ("queries"); with "swapped", of the second split.
 split() {
-    awk -F'\t' -v want="$2" '
+    awk -F'\t' -v want="$2" -v swapped="${3:-}" '
         { n = $1; sub(/.*\//, "", n); sub(/\.vec$/, "", n)
           subj = n; sub(/_.*/, "", subj); take = n; sub(/^[^_]*_?/, "", take)
           line[NR] = $0; lab[NR] = $2; s[NR] = subj; t[NR] = take
           if (!(($2, subj) in seen)) { seen[$2, subj] = 1; nsubj[$2]++ } }
         END { for (i = 1; i <= NR; i++) {
-                  odd = (nsubj[lab[i]] == 1 ? t[i] : s[i]) % 2
-                  if ((want == "index") == (odd == 1)) print line[i] } }' "$1"
+                  odd[i] = (nsubj[lab[i]] == 1 ? t[i] : s[i]) % 2
+                  if (!odd[i]) even[lab[i]]++ }
+              for (i = 1; i <= NR; i++) {
+                  inindex = odd[i] == 1
+                  if (swapped != "" && even[lab[i]] >= 2) inindex = !inindex
+                  if ((want == "index") == inindex) print line[i] } }' "$1"
 }
 
-echo "| configuration | macro-F1 | mAP | walk P/R | run P/R | dance P/R | held-out P@5 | held-out mAP | hubness | seconds |"
-echo "|---|---|---|---|---|---|---|---|---|---|"
+echo "| configuration | macro-F1 | mAP | walk P/R | run P/R | dance P/R | held-out P@5 | held-out mAP | hubness | seconds | split 2 P@5 | split 2 hubness |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 while IFS=$'\t' read -r name b2a som pca ib ie; do
     case $name in ''|'#'*) continue ;; esac
     out=$work/$name
@@ -86,12 +96,25 @@ while IFS=$'\t' read -r name b2a som pca ib ie; do
     # shellcheck disable=SC2046
     "${bin}idxeval" --min-class 2 $(dash "$ie") --queries "$out/held-queries.idx" \
         "$out/held-index.idx" > "$out/held-out.tsv" || : > "$out/held-out.tsv"
+    # the second split, the same way
+    split "$out/list.tsv" index swapped > "$out/held2-index.tsv"
+    split "$out/list.tsv" queries swapped > "$out/held2-queries.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxbuild" $(dash "$ib") -o "$out/held2-index.idx" -f "$out/held2-index.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxbuild" $(dash "$ib") -o "$out/held2-queries.idx" -f "$out/held2-queries.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxeval" --min-class 2 $(dash "$ie") --queries "$out/held2-queries.idx" \
+        "$out/held2-index.idx" > "$out/held2-out.tsv" || : > "$out/held2-out.tsv"
     awk -F'\t' -v name="$name" -v secs="$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" '
         FILENAME ~ /eval.tsv$/ && $1 == "best" { p[$3] = sprintf("%.2f/%.2f", $4, $5); if ($3 == "macro") f1 = $6 }
         FILENAME ~ /eval.tsv$/ && $1 == "map" && $2 == "macro" { map = $4 }
         FILENAME ~ /held-out.tsv$/ && $1 == "all" { hp = sprintf("%.3f", $8); hm = sprintf("%.3f", $9) }
         FILENAME ~ /held-out.tsv$/ && $1 == "hubness" { hub = sprintf("%.3f (%s)", $6, $2) }
-        END { printf "| %s | %.3f | %.3f | %s | %s | %s | %s | %s | %s | %.1f |\n", name, f1, map,
+        FILENAME ~ /held2-out.tsv$/ && $1 == "all" { hp2 = sprintf("%.3f", $8) }
+        FILENAME ~ /held2-out.tsv$/ && $1 == "hubness" { hub2 = sprintf("%.3f (%s)", $6, $2) }
+        END { printf "| %s | %.3f | %.3f | %s | %s | %s | %s | %s | %s | %.1f | %s | %s |\n", name, f1, map,
                      p["walk"], p["run"], p["dance"], hp == "" ? "-" : hp, hm == "" ? "-" : hm,
-                     hub == "" ? "-" : hub, secs }' "$out/eval.tsv" "$out/held-out.tsv"
+                     hub == "" ? "-" : hub, secs, hp2 == "" ? "-" : hp2, hub2 == "" ? "-" : hub2 }' \
+        "$out/eval.tsv" "$out/held-out.tsv" "$out/held2-out.tsv"
 done < "$configs"

@@ -322,4 +322,14 @@ mk_queries() {
     awk -v s="$share" 'BEGIN { exit !(s + 0 <= 1 / 3) }'
     # the same figure from idxeval's hubness line
     [ "$(awk -F'\t' '$1 == "hubness" { printf "%.3f", $6 }' "$T/w/recommended/held-out.tsv")" = "$(tr -d ' ' <<<"$share")" ]
+    # The second split swaps the sides (subject 07's walks query, 08's are
+    # indexed) except for run, whose swapped index would be 02_03 alone:
+    # 02_03 is a query of both splits.
+    w=$T/w/recommended
+    [ "$(grep -c '/07_' "$w/held2-queries.tsv")" -eq 12 ] && [ "$(grep -c '/08_' "$w/held2-index.tsv")" -eq 11 ]
+    grep -q '/02_03\.vec' "$w/held-queries.tsv" && grep -q '/02_03\.vec' "$w/held2-queries.tsv"
+    [ "$(cat "$w/held-index.tsv" "$w/held-queries.tsv" | sort | md5sum)" = "$(cat "$w/held2-index.tsv" "$w/held2-queries.tsv" | sort | md5sum)" ]
+    IFS='|' read -r _ _ _ _ _ _ _ _ _ _ _ p5b hubb _ <<<"$row"
+    [ "$(awk -F'\t' '$1 == "all" { printf "%.3f", $8 }' "$w/held2-out.tsv")" = "$(tr -d ' ' <<<"$p5b")" ]
+    [ "$(awk -F'\t' '$1 == "hubness" { printf "%.3f (%s)", $6, $2 }' "$w/held2-out.tsv")" = "$(sed 's/^ //; s/ $//' <<<"$hubb")" ]
 }
