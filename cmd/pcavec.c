@@ -99,7 +99,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
-    *o = (struct options){ .k = 1, .nblocks = 1, .order = {B_AXES}, .frame_time = 0 };
+    *o = (struct options){ .k = 1, .nblocks = 1, .order = {B_AXES} };
     int c;
     while ((c = getopt_long(argc, argv, "k:st:vo:h", longopts, NULL)) != -1) {
         switch (c) {

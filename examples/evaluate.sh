@@ -72,6 +72,23 @@ split() {
                   if ((want == "index") == inindex) print line[i] } }' "$1"
 }
 
+# held_out PREFIX [swapped]: the held-out evaluation of one split of the
+# configuration's vectors ($out/list.tsv, idxbuild flags $ib, idxeval
+# flags $ie): $out/PREFIX-index.tsv and -queries.tsv, their indexes, and
+# idxeval --queries' output in $out/PREFIX-out.tsv (empty when no query
+# has a class of the index).
+held_out() {
+    split "$out/list.tsv" index "${2:-}" > "$out/$1-index.tsv"
+    split "$out/list.tsv" queries "${2:-}" > "$out/$1-queries.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxbuild" $(dash "$ib") -o "$out/$1-index.idx" -f "$out/$1-index.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxbuild" $(dash "$ib") -o "$out/$1-queries.idx" -f "$out/$1-queries.tsv"
+    # shellcheck disable=SC2046
+    "${bin}idxeval" --min-class 2 $(dash "$ie") --queries "$out/$1-queries.idx" \
+        "$out/$1-index.idx" > "$out/$1-out.tsv" || : > "$out/$1-out.tsv"
+}
+
 echo "| configuration | macro-F1 | mAP | walk P/R | run P/R | dance P/R | held-out P@5 | held-out mAP | hubness | seconds | split 2 P@5 | split 2 hubness |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 while IFS=$'\t' read -r name b2a som pca ib ie; do
@@ -86,26 +103,10 @@ while IFS=$'\t' read -r name b2a som pca ib ie; do
     end=$(date +%s.%N)
     # shellcheck disable=SC2046
     "${bin}idxeval" --sweep --min-class "$minclass" -e 0:1:0.005 $(dash "$ie") "$out/motions.idx" > "$out/eval.tsv"
-    # held out: the same vectors, split into an index and its queries
-    split "$out/list.tsv" index > "$out/held-index.tsv"
-    split "$out/list.tsv" queries > "$out/held-queries.tsv"
-    # shellcheck disable=SC2046
-    "${bin}idxbuild" $(dash "$ib") -o "$out/held-index.idx" -f "$out/held-index.tsv"
-    # shellcheck disable=SC2046
-    "${bin}idxbuild" $(dash "$ib") -o "$out/held-queries.idx" -f "$out/held-queries.tsv"
-    # shellcheck disable=SC2046
-    "${bin}idxeval" --min-class 2 $(dash "$ie") --queries "$out/held-queries.idx" \
-        "$out/held-index.idx" > "$out/held-out.tsv" || : > "$out/held-out.tsv"
-    # the second split, the same way
-    split "$out/list.tsv" index swapped > "$out/held2-index.tsv"
-    split "$out/list.tsv" queries swapped > "$out/held2-queries.tsv"
-    # shellcheck disable=SC2046
-    "${bin}idxbuild" $(dash "$ib") -o "$out/held2-index.idx" -f "$out/held2-index.tsv"
-    # shellcheck disable=SC2046
-    "${bin}idxbuild" $(dash "$ib") -o "$out/held2-queries.idx" -f "$out/held2-queries.tsv"
-    # shellcheck disable=SC2046
-    "${bin}idxeval" --min-class 2 $(dash "$ie") --queries "$out/held2-queries.idx" \
-        "$out/held2-index.idx" > "$out/held2-out.tsv" || : > "$out/held2-out.tsv"
+    # held out: the same vectors, split into an index and its queries,
+    # both ways
+    held_out held
+    held_out held2 swapped
     awk -F'\t' -v name="$name" -v secs="$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" '
         FILENAME ~ /eval.tsv$/ && $1 == "best" { p[$3] = sprintf("%.2f/%.2f", $4, $5); if ($3 == "macro") f1 = $6 }
         FILENAME ~ /eval.tsv$/ && $1 == "map" && $2 == "macro" { map = $4 }
