@@ -171,11 +171,11 @@ static int summarise(void *ctx, struct matrix *x, const char *name, long index, 
     if (x->rows == 0 || n == 0)
         cli_die_array(name, index, "The input is a %zu x %zu matrix; a summary needs rows and "
                       "columns.", x->rows, n);
-    if (matrix_alloc(&out_m, rows, n, &d) < 0)
-        cli_fail_array(name, index, &d);
     if (o->want_drms && x->rows < 2)
         cli_die_array(name, index, "The input has a single row; drms, the size of the "
                       "differences between successive rows, needs two or more.");
+    if (matrix_alloc(&out_m, rows, n, &d) < 0)
+        cli_fail_array(name, index, &d);
     double *mean = cli_malloc(name, n * sizeof *mean), *sd = cli_malloc(name, n * sizeof *sd);
     double *drms = NULL;
     pca_column_stats(x, mean, sd);

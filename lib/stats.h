@@ -1,7 +1,7 @@
 /* stats.h - per-column summaries of a matrix: mean, population standard
- * deviation, range, and the size of successive rows' differences.  The building block that PCA (centring, pcavec
- * --summary) and the SOM (zscore and range normalisation, the midpoint and
- * random initialisations) share.
+ * deviation, range, and the size of successive rows' differences.  The
+ * building block that PCA (centring, pcavec --summary) and the SOM (zscore
+ * and range normalisation, the midpoint and random initialisations) share.
  *
  * A constant column gets its value as mean (a computed mean may miss it:
  * 0.1 + 0.1 + 0.1 != 0.3) and so a standard deviation of exactly 0.  The
