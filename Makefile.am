@@ -35,6 +35,7 @@ lib_libmocapidx_a_SOURCES = \
 	lib/svg.c lib/svg.h \
 	lib/sheet.c lib/sheet.h \
 	lib/bonedir.c lib/bonedir.h \
+	lib/dirhist.c lib/dirhist.h \
 	lib/window.c lib/window.h
 
 # ---------------------------------------------------------------- program support

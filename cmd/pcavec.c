@@ -5,16 +5,20 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
+#include "dirhist.h"
 #include "io.h"
 #include "npy.h"
 #include "pca.h"
 #include "stats.h"
 
 #define MAX_AXES 100000
+#define MAX_BINS 4096
+#define DEFAULT_BINS 64
+#define DEFAULT_KAPPA 25.0
 
 /* What --summary can list; each block is written in the order given. */
-enum block { B_AXES, B_MEAN, B_STD, B_DRMS, NBLOCKS };
-static const char *const block_names[NBLOCKS] = {"axes", "mean", "std", "drms"};
+enum block { B_AXES, B_MEAN, B_STD, B_DRMS, B_DIRHIST, NBLOCKS };
+static const char *const block_names[NBLOCKS] = {"axes", "mean", "std", "drms", "dirhist"};
 
 /* Everything the command line says. */
 struct options {
@@ -22,7 +26,9 @@ struct options {
     size_t k, nblocks;
     enum block order[NBLOCKS];  /* --summary, nblocks of them */
     double frame_time;          /* --frame-time: drms is per second, not per row */
-    int want_axes, want_drms, shares, verbose;
+    size_t bins;                /* --bins: dirhist's lattice points (0: not given) */
+    double kappa;               /* --kappa: dirhist's concentration (0: not given) */
+    int want_axes, want_drms, want_dirhist, shares, verbose;
 };
 
 /* Parse --summary's comma list of block names into order[] (returns the
@@ -39,8 +45,8 @@ static size_t parse_summary(const char *arg, enum block *order)
             if (strlen(block_names[i]) == len && strncmp(p, block_names[i], len) == 0)
                 b = i;
         if (b < 0)
-            cli_usage_error("--summary takes a comma list of axes, mean, std and drms, not "
-                            "'%s'.", arg);
+            cli_usage_error("--summary takes a comma list of axes, mean, std and drms, or "
+                            "dirhist alone, not '%s'.", arg);
         if (seen[b])
             cli_usage_error("--summary lists '%s' twice in '%s'.", block_names[b], arg);
         seen[b] = 1;
@@ -75,9 +81,14 @@ static void usage(int status)
         "                      column standard deviations, divisor r) and drms\n"
         "                      (the root mean squares of the differences\n"
         "                      between successive rows: how fast each column\n"
-        "                      changes)\n"
+        "                      changes); or dirhist alone (the 1 x n/3*N soft\n"
+        "                      histogram of each x y z triple of unit\n"
+        "                      directions over N points of the sphere)\n"
         "  -t, --frame-time=S  seconds between rows: drms is divided by S, so it\n"
         "                      is per second (default: per row); only with drms\n"
+        "      --bins=N        dirhist's points on the sphere (default 64)\n"
+        "      --kappa=K       dirhist's kernel concentration: a direction's\n"
+        "                      weight at a point is exp(K (cos - 1)) (default 25)\n"
         "  -v, --verbose       print each axis' share of the variance on stderr\n"
         CLI_FILTER_HELP("   ")
         "\n"
@@ -85,7 +96,7 @@ static void usage(int status)
         cli_program);
 }
 
-enum { OPT_SUMMARY = 256 };
+enum { OPT_SUMMARY = 256, OPT_BINS, OPT_KAPPA };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -95,6 +106,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"shares", no_argument, NULL, 's'},
         {"summary", required_argument, NULL, OPT_SUMMARY},
         {"frame-time", required_argument, NULL, 't'},
+        {"bins", required_argument, NULL, OPT_BINS},
+        {"kappa", required_argument, NULL, OPT_KAPPA},
         {"verbose", no_argument, NULL, 'v'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -112,6 +125,12 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 't':
             o->frame_time = cli_parse_double("--frame-time", optarg, 1e-9, 3600);
             break;
+        case OPT_BINS:
+            o->bins = (size_t)cli_parse_long("--bins", optarg, 2, MAX_BINS);
+            break;
+        case OPT_KAPPA:
+            o->kappa = cli_parse_double("--kappa", optarg, 1e-3, 1e4);
+            break;
         case OPT_SUMMARY:
             o->nblocks = parse_summary(optarg, o->order);
             break;
@@ -125,7 +144,18 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     for (size_t b = 0; b < o->nblocks; b++) {
         o->want_axes |= o->order[b] == B_AXES;
         o->want_drms |= o->order[b] == B_DRMS;
+        o->want_dirhist |= o->order[b] == B_DIRHIST;
     }
+    if (o->want_dirhist && o->nblocks != 1)
+        cli_usage_error("--summary=dirhist writes a row of another width than the other "
+                        "summaries; it must be alone.");
+    if ((o->bins || o->kappa > 0) && !o->want_dirhist)
+        cli_usage_error("--%s sets dirhist's histogram; it needs --summary=dirhist.",
+                        o->bins ? "bins" : "kappa");
+    if (!o->bins)
+        o->bins = DEFAULT_BINS;
+    if (!(o->kappa > 0))
+        o->kappa = DEFAULT_KAPPA;
     if (o->frame_time > 0 && !o->want_drms)
         cli_usage_error("--frame-time scales the drms row; it needs drms in --summary.");
     if (o->shares && (o->nblocks != 1 || !o->want_axes))
@@ -154,12 +184,29 @@ static void check_row(const double *src, size_t n, enum block b, const struct ma
                   b == B_DRMS ? "change from row to row" : "spread");
 }
 
+/* The 1 x n/3*bins direction histogram of x (--summary=dirhist), written
+ * to fp. */
+static void write_dirhist(const struct options *o, const struct matrix *x, const char *name,
+                          long index, FILE *fp)
+{
+    struct matrix out_m;
+    struct diag d = {0, ""};
+    if (dirhist_summary(x, o->bins, o->kappa, &out_m, &d) < 0)
+        cli_fail_array(name, index, &d);
+    npy_write(fp, &out_m);      /* write errors surface at the commit */
+    matrix_free(&out_m);
+}
+
 /* cli_array_fn: the result for one matrix x (array number index of the
  * stream name): its summary rows in --summary's order, then -s's shares,
  * written to fp. */
 static int summarise(void *ctx, struct matrix *x, const char *name, long index, FILE *fp)
 {
     const struct options *o = ctx;
+    if (o->want_dirhist) {
+        write_dirhist(o, x, name, index, fp);
+        return 0;
+    }
     struct matrix axes = {0, 0, NULL}, out_m;
     struct diag d = {0, ""};
     size_t k = o->k, n = x->cols, rows = 0;

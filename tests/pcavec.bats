@@ -10,7 +10,7 @@ mat() { printf "$1" | txt2mat -o "$2"; }
 @test "pcavec: --help prints the usage on stdout and exits 0" {
   run pcavec --help
   expect_status 0 "Usage: pcavec [OPTION]... [FILE]"
-  for o in --axes=K --shares --summary=LIST --frame-time=S --verbose --output=FILE --version; do
+  for o in --axes=K --shares --summary=LIST --frame-time=S --bins=N --kappa=K --verbose --output=FILE --version; do
     [[ "$output" == *"$o"* ]] || { echo "help lacks $o"; return 1; }
   done
 }
@@ -249,11 +249,11 @@ mat() { printf "$1" | txt2mat -o "$2"; }
 
 @test "pcavec: --summary errors: unknown or repeated names, -s, zero rows" {
   run pcavec --summary=mean,median "$P/line.npy"
-  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, not 'mean,median'."
+  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, or dirhist alone, not 'mean,median'."
   run pcavec --summary= "$P/line.npy"
-  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, not ''."
+  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, or dirhist alone, not ''."
   run pcavec --summary=mean, "$P/line.npy"
-  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, not 'mean,'."
+  expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, or dirhist alone, not 'mean,'."
   run pcavec --summary=std,mean,std "$P/line.npy"
   expect_status 2 "pcavec: --summary lists 'std' twice in 'std,mean,std'."
   run pcavec -s --summary=mean,std "$P/line.npy"
@@ -313,6 +313,88 @@ mat() { printf "$1" | txt2mat -o "$2"; }
   mat '1 2\n1 2\n1 2\n' "$BATS_TEST_TMPDIR/c.npy"
   run pcavec --summary=mean,drms "$BATS_TEST_TMPDIR/c.npy"
   expect_error 1 "pcavec: $BATS_TEST_TMPDIR/c.npy: All 3 rows of the input are equal; their change from row to row is a zero row, which has no direction to index."
+}
+
+@test "pcavec: --summary=dirhist: each direction's soft histogram over the lattice, by hand" {
+  # --bins 2: the lattice points are at heights y = 0.5 and -0.5, so (0 1 0)
+  # has dot products 0.5 and -0.5 with them; with --kappa 1 its weights are
+  # 1 and e^-1 over their sum, and the row holds their square roots:
+  # sqrt(1 / (1 + e^-1)) = 0.8550196364, sqrt(1 / (1 + e)) = 0.5185956241.
+  mat '0 1 0 0 -1 0\n' "$BATS_TEST_TMPDIR/u.npy"
+  run sh -c "pcavec --summary=dirhist --bins 2 --kappa 1 '$BATS_TEST_TMPDIR/u.npy' | mat2txt -p 10"
+  expect_status 0
+  [ "$output" = "0.8550196364 0.5185956241 0.5185956241 0.8550196364" ]
+  # over two frames the weights are averaged: up then down is half each
+  mat '0 1 0\n0 -1 0\n' "$BATS_TEST_TMPDIR/ud.npy"
+  run sh -c "pcavec --summary=dirhist --bins 2 --kappa 1 '$BATS_TEST_TMPDIR/ud.npy' | mat2txt -p 12"
+  [ "$output" = "0.707106781187 0.707106781187" ]
+  # the defaults are 64 points and kappa 25: 1 x 64 per triple, each
+  # triple's squares summing to 1, its largest bin the point it is nearest
+  mat '0 1 0 0.6 0 0.8\n0 0.6 0.8 1 0 0\n' "$BATS_TEST_TMPDIR/m.npy"
+  [ "$(pcavec --summary=dirhist "$BATS_TEST_TMPDIR/m.npy" | od -An -tx1)" = "$(pcavec --summary=dirhist --bins 64 --kappa 25 "$BATS_TEST_TMPDIR/m.npy" | od -An -tx1)" ]
+  run sh -c "pcavec --summary=dirhist '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 17 | awk '{ print NF; for (g = 0; g < 2; g++) { s = 0; for (k = 1; k <= 64; k++) s += \$(64 * g + k) ^ 2; printf \"%.12f\\n\", s } }'"
+  expect_status 0
+  [ "$output" = $'128\n1.000000000000\n1.000000000000' ]
+  # a stream gives one histogram per matrix
+  cat "$BATS_TEST_TMPDIR/u.npy" "$BATS_TEST_TMPDIR/ud.npy" > "$BATS_TEST_TMPDIR/two.npy"
+  run sh -c "pcavec --summary=dirhist --bins 2 --kappa 1 '$BATS_TEST_TMPDIR/two.npy' | mat2txt -p 6"
+  [ "$output" = $'0.85502 0.518596 0.518596 0.85502\n\n0.707107 0.707107' ]
+  # a large kappa gives a hard histogram, never a NaN, even far from
+  # every point
+  run sh -c "pcavec --summary=dirhist --bins 2 --kappa 10000 '$BATS_TEST_TMPDIR/u.npy' | mat2txt"
+  [ "$output" = "1 0 0 1" ]
+}
+
+@test "pcavec: --summary=dirhist agrees with numpy on CMU bone directions" {
+  need_cmu
+  need_numpy
+  bvh2pos --bones --fps 30 "$CMU/09_01.bvh.gz" -o "$BATS_TEST_TMPDIR/b.npy"
+  pcavec --summary=dirhist --bins 40 --kappa 12 "$BATS_TEST_TMPDIR/b.npy" -o "$BATS_TEST_TMPDIR/h.npy"
+  run "$PYTHON" -c "
+import numpy as np, sys
+X = np.load(sys.argv[1]); H = np.load(sys.argv[2]); K, kap = 40, 12.0
+h = np.arange(K) + 0.5; y = 1 - 2 * h / K; r = np.sqrt(1 - y * y); a = np.pi * (1 + 5 ** 0.5) * h
+P = np.stack([np.cos(a) * r, y, np.sin(a) * r], 1)
+D = X.reshape(len(X), -1, 3) @ P.T
+W = np.exp(kap * (D - D.max(2, keepdims=True))); W /= W.sum(2, keepdims=True)
+ref = np.sqrt(W.mean(0)).reshape(1, -1)
+print(H.shape, ref.shape, np.abs(H - ref).max() < 1e-12)
+" "$BATS_TEST_TMPDIR/b.npy" "$BATS_TEST_TMPDIR/h.npy"
+  expect_status 0
+  [ "$output" = "(1, 600) (1, 600) True" ]
+}
+
+@test "pcavec: --summary=dirhist errors: not directions, not triples, no rows, other options" {
+  run pcavec --summary=mean,dirhist "$P/line.npy"
+  expect_status 2 "pcavec: --summary=dirhist writes a row of another width than the other summaries; it must be alone."
+  run pcavec --bins 10 "$P/line.npy"
+  expect_status 2 "pcavec: --bins sets dirhist's histogram; it needs --summary=dirhist."
+  run pcavec --summary=mean --kappa 3 "$P/line.npy"
+  expect_status 2 "pcavec: --kappa sets dirhist's histogram; it needs --summary=dirhist."
+  run pcavec --summary=dirhist --bins 1 "$P/line.npy"
+  expect_status 2 "pcavec: --bins must be between 2 and 4096, not 1."
+  run pcavec --summary=dirhist --bins 5000 "$P/line.npy"
+  expect_status 2 "pcavec: --bins must be between 2 and 4096, not 5000."
+  run pcavec --summary=dirhist --kappa 0 "$P/line.npy"
+  expect_status 2 "pcavec: --kappa must be between 0.001 and 10000, not '0'."
+  run pcavec --summary=dirhist --kappa nan "$P/line.npy"
+  expect_status 2 "pcavec: --kappa takes a number, not 'nan'."
+  run pcavec --summary=dirhist -t 0.5 "$P/line.npy"
+  expect_status 2 "pcavec: --frame-time scales the drms row; it needs drms in --summary."
+  run pcavec --summary=dirhist -s "$P/line.npy"
+  expect_status 2 "pcavec: -s writes the axes' variance shares; it needs --summary=axes alone."
+  mat '0 1 0\n1 2 2\n' "$BATS_TEST_TMPDIR/pos.npy"
+  run pcavec --summary=dirhist -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/pos.npy"
+  expect_error 1 "pcavec: $BATS_TEST_TMPDIR/pos.npy: Frame 2, columns 1-3: (1, 2, 2) has length 3, not 1; dirhist summarises unit directions (bvh2pos --bones)."
+  [ ! -e "$BATS_TEST_TMPDIR/out.npy" ]
+  mat '0 1 0 0 0 0\n' "$BATS_TEST_TMPDIR/zero.npy"
+  run pcavec --summary=dirhist "$BATS_TEST_TMPDIR/zero.npy"
+  expect_error 1 "Frame 1, columns 4-6: (0, 0, 0) has length 0, not 1;"
+  mat '0 1 0 0\n' "$BATS_TEST_TMPDIR/four.npy"
+  run pcavec --summary=dirhist "$BATS_TEST_TMPDIR/four.npy"
+  expect_error 1 "pcavec: $BATS_TEST_TMPDIR/four.npy: The input has 4 columns, not a multiple of 3; dirhist reads them as x y z triples of unit directions (bvh2pos --bones)."
+  run pcavec --summary=dirhist "$DATA/npy/empty-0x3.npy"
+  expect_error 1 "The input is a 0 x 3 matrix; a histogram of directions needs rows and columns."
 }
 
 @test "pcavec: library: orthonormal axes, C v = lambda v, shares sum to 1 (tall, wide, thin)" {

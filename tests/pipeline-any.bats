@@ -12,7 +12,7 @@ teardown() { rm -rf "$T"; }
 @test "pipeline-any: -h prints the header comment, -I the idxbuild options" {
   run sh "$PA" -h
   expect_status 0 "Usage: examples/pipeline-any [-B BINDIR] [-m MAPFILE] FILE.bvh[.gz] > NAME.vec"
-  [[ "$output" == *"bvh2pos --bones --local --fps 30 FILE"* && "$output" == *"| pcavec --summary=mean,std,drms"* && "$output" != *"set -eu"* ]]
+  [[ "$output" == *"bvh2pos --bones --local --fps 30 FILE"* && "$output" == *"| pcavec --summary=dirhist"* && "$output" != *"set -eu"* ]]
   run sh "$PA" -I
   expect_status 0
   [ "$output" = "-s zcos" ]
@@ -31,18 +31,16 @@ teardown() { rm -rf "$T"; }
   expect_status 2 "Usage: "
 }
 
-@test "pipeline-any: a CMU take gives 3 x 72 (mean, std and drms rows at 30 fps), the same with -B and from PATH" {
+@test "pipeline-any: a CMU take gives 1 x 1536 (24 directions' histograms over 64 points, at 30 fps), the same with -B and from PATH" {
   need_cmu
   sh "$PA" -B "$B" "$CMU/09_01.bvh.gz" > "$T/a.vec"
   sh "$PA" "$CMU/09_01.bvh.gz" > "$T/b.vec"
   cmp "$T/a.vec" "$T/b.vec"
   run sh -c "mat2txt '$T/a.vec' | awk '{ print NF }'"
-  [ "$output" = "72
-72
-72" ]
+  [ "$output" = "1536" ]
   # The stages by hand give the same bytes.
   bvh2pos --fps 30 "$CMU/09_01.bvh.gz" | pos2dir --local |
-      pcavec --summary=mean,std,drms --frame-time 0.033333333333333333 > "$T/c.vec"
+      pcavec --summary=dirhist --bins 64 --kappa 25 > "$T/c.vec"
   cmp "$T/a.vec" "$T/c.vec"
 }
 
@@ -59,7 +57,7 @@ teardown() { rm -rf "$T"; }
   sh "$PA" "$CMU/09_01.bvh.gz" > "$T/a.vec"
   sh "$PA" -m "$T/map.tsv" "$CMU/09_01.bvh.gz" > "$T/b.vec"
   bvh2pos --fps 30 --map "$T/map.tsv" "$CMU/09_01.bvh.gz" | pos2dir --local |
-      pcavec --summary=mean,std,drms -t 0.033333333333333333 > "$T/c.vec"
+      pcavec --summary=dirhist > "$T/c.vec"
   ! cmp -s "$T/a.vec" "$T/b.vec"
   cmp "$T/b.vec" "$T/c.vec"
   printf 'elbow\tLeftArm\n' > "$T/bad.tsv"
