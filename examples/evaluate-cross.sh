@@ -26,7 +26,9 @@
 #            of one source must find the other takes' walks in the others;
 #   +copies  the same with the copies kept (they should come first).
 # Then the first source alone (its own index, leave-one-out with idxeval:
-# macro-F1 at the best epsilon and mAP, as examples/evaluate.sh reports),
+# macro-F1 at the best epsilon and mAP, as examples/evaluate.sh reports;
+# then held out on examples/evaluate.sh's two splits, split.awk: P@5, mAP
+# and hubness of the queries),
 # and the mixed library: the files of EDGE (default
 # ../shared/data/bvh-edge; other exporters' skeletons) that bvh2pos maps
 # join the index (label "edge"), which is rebuilt and answers each of them
@@ -181,6 +183,23 @@ awk -F'\t' -v s="$first" -v n="$(wc -l < "$work/single.tsv")" '
     $1 == "best" && $3 == "macro" { f1 = $6 } $1 == "map" && $2 == "macro" { map = $4 }
     END { printf "\nsource %s alone (%d entries), leave-one-out: macro-F1 %.3f, mAP %.3f\n", s, n, f1, map }' \
     "$work/single-eval.tsv"
+# ... and held out, on examples/evaluate.sh's two splits (split.awk): the
+# queries' precision at 5, mAP and hubness.
+for split in 1 2; do
+    swapped=; [ "$split" = 1 ] || swapped=1
+    for want in index queries; do
+        awk -F'\t' -v want="$want" -v swapped="$swapped" -f "$here/split.awk" "$work/single.tsv" \
+            > "$work/held$split-$want.tsv"
+        # shellcheck disable=SC2046
+        "${bin}idxbuild" $("${pipe[@]}" -I) -o "$work/held$split-$want.idx" -f "$work/held$split-$want.tsv"
+    done
+    "${bin}idxeval" --min-class 2 --queries "$work/held$split-queries.idx" "$work/held$split-index.idx" \
+        > "$work/held$split-out.tsv" || : > "$work/held$split-out.tsv"
+    awk -F'\t' -v s="$first" -v part="$split" -v nq="$(wc -l < "$work/held$split-queries.tsv")" '
+        $1 == "all" { p5 = $8; m = $9 } $1 == "hubness" { hub = sprintf("%.3f (%s)", $6, $2) }
+        END { printf "source %s held out, split %d (%d queries): P@5 %.3f, mAP %.3f, hubness %s\n",
+                     s, part, nq, p5, m, hub }' "$work/held$split-out.tsv"
+done
 
 # The mixed library: other exporters' files join the index.
 echo

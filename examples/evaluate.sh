@@ -56,20 +56,9 @@ dash() { [ "$1" = - ] && echo "" || echo "$1"; }
 
 # split LIST WANT [swapped]: the lines of the idxbuild list LIST
 # (VEC<TAB>LABEL) that go into the held-out index (WANT "index") or are
-# its queries ("queries"); with "swapped", of the second split.
+# its queries ("queries"); with "swapped", of the second split (split.awk).
 split() {
-    awk -F'\t' -v want="$2" -v swapped="${3:-}" '
-        { n = $1; sub(/.*\//, "", n); sub(/\.vec$/, "", n)
-          subj = n; sub(/_.*/, "", subj); take = n; sub(/^[^_]*_?/, "", take)
-          line[NR] = $0; lab[NR] = $2; s[NR] = subj; t[NR] = take
-          if (!(($2, subj) in seen)) { seen[$2, subj] = 1; nsubj[$2]++ } }
-        END { for (i = 1; i <= NR; i++) {
-                  odd[i] = (nsubj[lab[i]] == 1 ? t[i] : s[i]) % 2
-                  if (!odd[i]) even[lab[i]]++ }
-              for (i = 1; i <= NR; i++) {
-                  inindex = odd[i] == 1
-                  if (swapped != "" && even[lab[i]] >= 2) inindex = !inindex
-                  if ((want == "index") == inindex) print line[i] } }' "$1"
+    awk -F'\t' -v want="$2" -v swapped="${3:-}" -f "$here/split.awk" "$1"
 }
 
 # held_out PREFIX [swapped]: the held-out evaluation of one split of the

@@ -333,3 +333,19 @@ mk_queries() {
     [ "$(awk -F'\t' '$1 == "all" { printf "%.3f", $8 }' "$w/held2-out.tsv")" = "$(tr -d ' ' <<<"$p5b")" ]
     [ "$(awk -F'\t' '$1 == "hubness" { printf "%.3f (%s)", $6, $2 }' "$w/held2-out.tsv")" = "$(sed 's/^ //; s/ $//' <<<"$hubb")" ]
 }
+
+# examples/split.awk, shared by examples/evaluate.sh and evaluate-cross.sh.
+@test "examples/split.awk: sides by subject or by take, the second split swapped, a SOURCE- prefix ignored" {
+    A=$BATS_TEST_DIRNAME/../examples/split.awk
+    for p in "" cmu-; do
+        printf "d/${p}%s.vec\t%s\n" 01_01 playground 01_02 playground 07_01 walk 08_01 walk 08_02 walk \
+            02_03 run 09_01 run > "$T/list.tsv"
+        sides() { awk -F'\t' -v want="$1" -v swapped="${2:-}" -f "$A" "$T/list.tsv" | sed "s|^d/$p||; s|\.vec.*||" | tr '\n' ' '; }
+        # one subject: by take; several: by subject (odd ones indexed)
+        [ "$(sides index)" = "01_01 07_01 09_01 " ]
+        [ "$(sides queries)" = "01_02 08_01 08_02 02_03 " ]
+        # swapped, but playground and run would index 1 motion: they keep their sides
+        [ "$(sides index 1)" = "01_01 08_01 08_02 09_01 " ]
+        [ "$(sides queries 1)" = "01_02 07_01 02_03 " ]
+    done
+}
