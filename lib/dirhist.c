@@ -1,7 +1,6 @@
 /* dirhist.c - soft histograms of directions on a Fibonacci lattice
  * (dirhist.h says what they are). */
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include "dirhist.h"
@@ -55,8 +54,11 @@ int dirhist_summary(const struct matrix *x, size_t bins, double kappa, struct ma
     if (x->cols % 3 != 0)
         return diag_set(d, 0, "The input has %zu columns, not a multiple of 3; dirhist reads "
                         "them as x y z triples of unit directions (bvh2pos --bones).", x->cols);
-    if (groups > SIZE_MAX / bins || matrix_alloc(out, 1, groups * bins, d) < 0)
-        return diag_set(d, 0, "Out of memory for the 1 x %zu x %zu histogram.", groups, bins);
+    if (groups > MATRIX_MAX_ELEMENTS / bins)
+        return diag_set(d, 0, "The histogram of %zu directions over %zu points would exceed the "
+                        "limit of %zu elements.", groups, bins, (size_t)MATRIX_MAX_ELEMENTS);
+    if (matrix_alloc(out, 1, groups * bins, d) < 0)
+        return -1;
     double *lattice = malloc(3 * bins * sizeof *lattice), *w = malloc(bins * sizeof *w);
     if (!lattice || !w) {
         free(lattice);

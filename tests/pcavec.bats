@@ -393,6 +393,10 @@ print(H.shape, ref.shape, np.abs(H - ref).max() < 1e-12)
   mat '0 1 0 0\n' "$BATS_TEST_TMPDIR/four.npy"
   run pcavec --summary=dirhist "$BATS_TEST_TMPDIR/four.npy"
   expect_error 1 "pcavec: $BATS_TEST_TMPDIR/four.npy: The input has 4 columns, not a multiple of 3; dirhist reads them as x y z triples of unit directions (bvh2pos --bones)."
+  # the row's size is checked before it is allocated
+  awk 'BEGIN { for (i = 0; i < 300000; i++) printf "0 1 0 "; print "" }' | txt2mat -o "$BATS_TEST_TMPDIR/wide.npy"
+  run pcavec --summary=dirhist --bins 4096 "$BATS_TEST_TMPDIR/wide.npy"
+  expect_error 1 "pcavec: $BATS_TEST_TMPDIR/wide.npy: The histogram of 300000 directions over 4096 points would exceed the limit of 1073741824 elements."
   run pcavec --summary=dirhist "$DATA/npy/empty-0x3.npy"
   expect_error 1 "The input is a 0 x 3 matrix; a histogram of directions needs rows and columns."
 }
