@@ -59,12 +59,11 @@ int dirhist_summary(const struct matrix *x, size_t bins, double kappa, struct ma
                         "limit of %zu elements.", groups, bins, (size_t)MATRIX_MAX_ELEMENTS);
     if (matrix_alloc(out, 1, groups * bins, d) < 0)
         return -1;
+    int status = 0;
     double *lattice = malloc(3 * bins * sizeof *lattice), *w = malloc(bins * sizeof *w);
     if (!lattice || !w) {
-        free(lattice);
-        free(w);
-        matrix_free(out);
-        return diag_set(d, 0, "Out of memory for a lattice of %zu points.", bins);
+        status = diag_set(d, 0, "Out of memory for a lattice of %zu points.", bins);
+        goto done;
     }
     dirhist_lattice(bins, lattice);
     double *acc = out->data;
@@ -74,20 +73,20 @@ int dirhist_summary(const struct matrix *x, size_t bins, double kappa, struct ma
             const double *u = row + 3 * g;
             double len = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
             if (!(fabs(len - 1) <= DIRHIST_UNIT_TOL)) {
-                diag_set(d, 0, "Frame %zu, columns %zu-%zu: (%g, %g, %g) has length %g, not 1; "
-                         "dirhist summarises unit directions (bvh2pos --bones).", r + 1,
-                         3 * g + 1, 3 * g + 3, u[0], u[1], u[2], len);
-                free(lattice);
-                free(w);
-                matrix_free(out);
-                return -1;
+                status = diag_set(d, 0, "Frame %zu, columns %zu-%zu: (%g, %g, %g) has length %g, "
+                                  "not 1; dirhist summarises unit directions (bvh2pos --bones).",
+                                  r + 1, 3 * g + 1, 3 * g + 3, u[0], u[1], u[2], len);
+                goto done;
             }
             add_direction(u, lattice, bins, kappa, w, acc + g * bins);
         }
     }
     for (size_t i = 0; i < groups * bins; i++)
         acc[i] = sqrt(acc[i] / (double)x->rows);
+done:
     free(lattice);
     free(w);
-    return 0;
+    if (status < 0)
+        matrix_free(out);
+    return status;
 }
