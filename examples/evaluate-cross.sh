@@ -70,6 +70,7 @@ done
 [ -n "$python" ] || { echo "$0: python3 is needed to write the variants." >&2; exit 1; }
 pipe=("$pipeline")
 [ -z "$bin" ] || pipe+=(-B "$bin")
+ib=$("${pipe[@]}" -I)   # the idxbuild options of the pipeline's vectors
 mkdir -p "$work/bvh" "$work/vec"
 
 # source name, then the bvhvariant.py options ("-": the files as they are).
@@ -113,13 +114,13 @@ tr '\t' ' ' < "$work/jobs.tsv" | xargs -P "$jobs" -L 1 bash -c \
 while IFS=$'\t' read -r src _; do
     awk -F'\t' -v s="$src" -v d="$work/vec" '{ print d "/" s "-" $1 ".vec\t" $2 }' "$work/labels.tsv"
 done <<< "$sources" > "$work/list.tsv"
-# shellcheck disable=SC2046
-"${bin}idxbuild" $("${pipe[@]}" -I) -o "$work/cross.idx" -f "$work/list.tsv"
+# shellcheck disable=SC2086
+"${bin}idxbuild" $ib -o "$work/cross.idx" -f "$work/list.tsv"
 n=$(wc -l < "$work/list.tsv")
 cut -f1 "$work/list.tsv" | xargs cat > "$work/queries.vec"
 "${bin}idxquery" -k "$n" -o "$work/ranks.tsv" "$work/cross.idx" "$work/queries.vec"
 
-echo "cross-source retrieval: $n entries ($(wc -l < "$work/labels.tsv") takes x $(wc -l <<< "$sources") sources), pipeline $(basename "$pipeline") ($("${pipe[@]}" -I)), mAP over labels with >= $minclass takes"
+echo "cross-source retrieval: $n entries ($(wc -l < "$work/labels.tsv") takes x $(wc -l <<< "$sources") sources), pipeline $(basename "$pipeline") ($ib), mAP over labels with >= $minclass takes"
 echo
 echo "| source | variant | within mAP | cross mAP | cross mAP, copies kept |"
 echo "|---|---|---|---|---|"
@@ -176,8 +177,8 @@ awk -F'\t' -v minclass="$minclass" -v sources="$sources" '
 # scores a single-source index.
 first=$(head -n 1 <<< "$sources" | cut -f1)
 grep "/$first-[^/]*\.vec	" "$work/list.tsv" > "$work/single.tsv"
-# shellcheck disable=SC2046
-"${bin}idxbuild" $("${pipe[@]}" -I) -o "$work/single.idx" -f "$work/single.tsv"
+# shellcheck disable=SC2086
+"${bin}idxbuild" $ib -o "$work/single.idx" -f "$work/single.tsv"
 "${bin}idxeval" --sweep --min-class "$minclass" -e 0:1:0.005 "$work/single.idx" > "$work/single-eval.tsv"
 awk -F'\t' -v s="$first" -v n="$(wc -l < "$work/single.tsv")" '
     $1 == "best" && $3 == "macro" { f1 = $6 } $1 == "map" && $2 == "macro" { map = $4 }
@@ -190,8 +191,8 @@ for split in 1 2; do
     for want in index queries; do
         awk -F'\t' -v want="$want" -v swapped="$swapped" -f "$here/split.awk" "$work/single.tsv" \
             > "$work/held$split-$want.tsv"
-        # shellcheck disable=SC2046
-        "${bin}idxbuild" $("${pipe[@]}" -I) -o "$work/held$split-$want.idx" -f "$work/held$split-$want.tsv"
+        # shellcheck disable=SC2086
+        "${bin}idxbuild" $ib -o "$work/held$split-$want.idx" -f "$work/held$split-$want.tsv"
     done
     "${bin}idxeval" --min-class 2 --queries "$work/held$split-queries.idx" "$work/held$split-index.idx" \
         > "$work/held$split-out.tsv" || : > "$work/held$split-out.tsv"
@@ -218,8 +219,8 @@ for f in "$edge"/*.bvh "$edge"/*.bvh.gz; do
         rm -f "$work/vec/$b.vec"
     fi
 done
-# shellcheck disable=SC2046
-"${bin}idxbuild" $("${pipe[@]}" -I) -o "$work/mixed.idx" -f "$work/mixed.tsv"
+# shellcheck disable=SC2086
+"${bin}idxbuild" $ib -o "$work/mixed.idx" -f "$work/mixed.tsv"
 echo "mixed library: $(wc -l < "$work/mixed.tsv") entries in one index ($(grep -c 'edge$' "$work/mixed.tsv") files of other exporters); each of those queries it:"
 for v in $(grep 'edge$' "$work/mixed.tsv" | cut -f1); do
     b=$(basename "$v" .vec)
