@@ -2,7 +2,6 @@
  * (dirhist.h says what they are). */
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 #include "dirhist.h"
 
 /* How far from 1 a direction's length may be: bvh2pos and pos2dir write
