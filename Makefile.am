@@ -129,6 +129,8 @@ TESTS = \
 	tests/matwin.bats tests/windows.bats
 # Canonical bone directions and the pipeline for mixed skeletons (issue 11).
 TESTS += tests/pos2dir.bats tests/pipeline-any.bats
+# Entries of several blocks (idxbuild --blocks, format 2.1).
+TESTS += tests/blocks.bats
 
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \

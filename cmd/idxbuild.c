@@ -26,6 +26,8 @@ struct options {
     struct index_inputs inputs; /* in command-line order */
     int gzip, append, replace, windows, sim, kind;
     int show;                   /* 0, OPT_LIST or OPT_INFO */
+    uint32_t nblocks;           /* --blocks: arrays per vector file, their weights */
+    double weights[INDEX_MAX_BLOCKS];
 };
 
 /* Full help on stdout for --help (status 0), the hint otherwise. */
@@ -58,6 +60,10 @@ static void usage(int status)
         "  -k, --kind=KIND     what the vectors are: axes (principal axes, pcavec) or\n"
         "                      summary (pcavec --summary); default summary with -s\n"
         "                      zcos, axes otherwise, or the first index read's kind\n"
+        "  -b, --blocks=W,...  every vector file holds one array per weight, the\n"
+        "                      blocks of one entry (summary rows of their own widths,\n"
+        "                      from several pipes); zcos averages the rows' cosines,\n"
+        "                      block b weighing W_b in all (implies -s zcos)\n"
         "  -W, --windows       the vector files are window files (examples/windows):\n"
         "                      N window vectors, then their N x 2 [start, end)\n"
         "                      frames; window i becomes the entry NAME@START-END\n"
@@ -100,7 +106,7 @@ static void check_options(const struct options *o, int list_stdin)
     const struct index_inputs *s = &o->inputs;
     const char *mode = o->show == OPT_LIST ? "list" : "info";
     if (o->show && (o->out_path || o->append || o->replace || o->gzip || o->windows ||
-                    o->sim >= 0 || o->kind >= 0 || s->nlabels))
+                    o->sim >= 0 || o->kind >= 0 || s->nlabels || o->nblocks))
         cli_usage_error("--%s takes one INDEX and no other option.", mode);
     if (o->show && s->n != 1)
         cli_usage_error("--%s takes exactly one INDEX.", mode);
@@ -118,6 +124,11 @@ static void check_options(const struct options *o, int list_stdin)
     if (n > 1)
         cli_usage_error("Standard input can be read only once; give '-' once, as an index or "
                         "as the list of -f.");
+    if (o->nblocks && (o->windows || (o->sim >= 0 && o->sim != INDEX_SIM_ZCOS) ||
+                       o->kind == INDEX_KIND_AXES))
+        cli_usage_error("--blocks takes summary rows compared by zcos, of whole motions: not %s.",
+                        o->windows ? "--windows" : o->sim >= 0 && o->sim != INDEX_SIM_ZCOS
+                                                       ? "another similarity" : "--kind axes");
     if (o->sim == INDEX_SIM_ZCOS && o->kind == INDEX_KIND_AXES)
         cli_usage_error("-s zcos compares summary rows by their signed, standardised values; "
                         "principal axes have no meaningful sign, so --kind axes takes first, "
@@ -137,17 +148,19 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"kind", required_argument, NULL, 'k'},
         {"gzip", no_argument, NULL, 'z'},
         {"windows", no_argument, NULL, 'W'},
+        {"blocks", required_argument, NULL, 'b'},
         {"list", no_argument, NULL, OPT_LIST},
         {"info", no_argument, NULL, OPT_INFO},
         CLI_COMMON_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     const char *label = DEFAULT_LABEL;
+    struct diag d = {0, ""};
     int list_stdin = 0, c;
     *o = (struct options){ .sim = -1, .kind = -1 };
     /* A leading '-' keeps operands in place among the options, so that
      * -l applies to the files after it. */
-    while ((c = getopt_long(argc, argv, "-o:l:f:as:k:zWh", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "-o:l:f:as:k:b:zWh", longopts, NULL)) != -1) {
         switch (c) {
         case 1:
             add_operand(&o->inputs, optarg, label);
@@ -180,6 +193,10 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             break;
         case 'z':
             o->gzip = 1;
+            break;
+        case 'b':
+            if (index_parse_weights(optarg, o->weights, &o->nblocks, &d) < 0)
+                cli_usage_error("%s", d.msg);
             break;
         case 'W':
             o->windows = 1;
@@ -215,7 +232,8 @@ static void build(const struct options *o)
     struct index_build bd;
     struct diag d = {0, ""};
     struct output out;
-    if (index_build_init(&bd, o->sim, o->kind, o->sim_arg, o->replace, o->windows, &d) < 0)
+    if (index_build_init(&bd, o->sim, o->kind, o->sim_arg, o->replace, o->windows, &d) < 0 ||
+        (o->nblocks && index_build_set_blocks(&bd, o->weights, o->nblocks, &d) < 0))
         cli_fail(NULL, &d);
     /* The temporary file exists from here on; any failure removes it. */
     cli_output_open(&out, o->out_path);

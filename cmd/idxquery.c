@@ -162,7 +162,9 @@ static void read_queries(struct qfile *f, const struct index *ix, const struct q
     const char *qname = cli_input_name(qpath);
     if (input_open(&in, qpath, &d) < 0)
         cli_fail(qname, &d);
-    if (query_list_read(&f->ql, &in, ix->dim, ix->axes, qs->k, ix->kind, &d) < 0)
+    if ((ix->layout.nblocks > 1 ? query_list_read_blocks(&f->ql, &in, &ix->layout, &d)
+                                : query_list_read(&f->ql, &in, ix->dim, ix->axes, qs->k, ix->kind,
+                                                  &d)) < 0)
         cli_fail(qname, &d);
     input_close(&in);
     f->stem = NULL;

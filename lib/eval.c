@@ -293,6 +293,13 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
                         "queries and the index must come from the same pipeline and skeleton.",
                         qix->axes, qix->dim, index_kind_name(qix->kind), ix->axes, ix->dim,
                         index_kind_name(ix->kind));
+    if (qix && !index_layout_equal(&qix->layout, &ix->layout)) {
+        char lq[256], li[256];
+        return diag_set(d, 0, "The query index's entries are laid out as %s, the index's as %s; "
+                        "the queries and the index must come from the same pipeline.",
+                        index_layout_format(&qix->layout, 1, lq, sizeof lq),
+                        index_layout_format(&ix->layout, 1, li, sizeof li));
+    }
     if (!labels) {
         own = xcalloc(n, sizeof *own);
         if (!own)

@@ -114,3 +114,79 @@ int index_is_magic(const void *data, size_t len)
 {
     return len >= 8 && memcmp(data, MAGIC, 8) == 0;
 }
+
+/* The one-block layout of k x n entries (every index before format 2.1). */
+void index_layout_single(struct index_layout *l, uint32_t k, uint32_t n)
+{
+    memset(l, 0, sizeof *l);
+    l->nblocks = 1;
+    l->rows[0] = k;
+    l->cols[0] = n;
+    l->weight[0] = 1.0;
+}
+
+/* Check a layout against the limits and lay out its rows (index.h).  With
+ * one block every row weighs 1, so zcos's weighted mean is the plain mean
+ * of the rows, bit for bit as before layouts existed. */
+int index_layout_rows(const struct index_layout *l, struct index_rows *r, struct diag *d)
+{
+    uint64_t values = 0;
+    uint32_t n = 0;
+    memset(r, 0, sizeof *r);
+    if (l->nblocks < 1 || l->nblocks > INDEX_MAX_BLOCKS)
+        return diag_set(d, 0, "An entry of %u blocks; the limit is 1 to %u.", l->nblocks,
+                        INDEX_MAX_BLOCKS);
+    for (uint32_t b = 0; b < l->nblocks; b++) {
+        if (l->rows[b] < 1 || l->cols[b] < 1 || l->rows[b] > INDEX_MAX_AXES ||
+            l->cols[b] > INDEX_MAX_DIM)
+            return diag_set(d, 0, "Block %u is %u x %u; a block has 1 to %u rows of 1 to %u "
+                            "values.", b + 1, l->rows[b], l->cols[b], INDEX_MAX_AXES,
+                            INDEX_MAX_DIM);
+        if (!(isfinite(l->weight[b]) && l->weight[b] > 0))
+            return diag_set(d, 0, "Block %u has weight %g; a weight is a positive number.",
+                            b + 1, l->weight[b]);
+        if (n + l->rows[b] > INDEX_MAX_AXES)
+            return diag_set(d, 0, "The blocks hold more than %u rows in all.", INDEX_MAX_AXES);
+        for (uint32_t j = 0; j < l->rows[b]; j++, n++) {
+            r->off[n] = (uint32_t)values;
+            r->len[n] = l->cols[b];
+            r->w[n] = l->nblocks == 1 ? 1.0 : l->weight[b] / l->rows[b];
+            values += l->cols[b];
+        }
+        if (values > INDEX_MAX_DIM)
+            return diag_set(d, 0, "The blocks hold more than %u values in all.", INDEX_MAX_DIM);
+    }
+    r->n = n;
+    r->values = (uint32_t)values;
+    return 0;
+}
+
+/* Two layouts are equal when their blocks, sizes and weights are. */
+int index_layout_equal(const struct index_layout *a, const struct index_layout *b)
+{
+    if (a->nblocks != b->nblocks)
+        return 0;
+    for (uint32_t i = 0; i < a->nblocks; i++)
+        if (a->rows[i] != b->rows[i] || a->cols[i] != b->cols[i] ||
+            (a->nblocks > 1 && a->weight[i] != b->weight[i]))
+            return 0;
+    return 1;
+}
+
+/* "3x120,1x8", or with weights "3x120:3,1x8:1" (index.h). */
+const char *index_layout_format(const struct index_layout *l, int weights, char *buf,
+                                size_t size)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (uint32_t i = 0; i < l->nblocks && used < size; i++) {
+        int w = weights ? snprintf(buf + used, size - used, "%s%ux%u:%g", i ? "," : "",
+                                   l->rows[i], l->cols[i], l->weight[i])
+                        : snprintf(buf + used, size - used, "%s%ux%u", i ? "," : "",
+                                   l->rows[i], l->cols[i]);
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+    return buf;
+}

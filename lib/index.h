@@ -22,6 +22,7 @@
 #define INDEX_MAX_AXES 64u
 #define INDEX_MAX_ENTRIES ((uint64_t)1 << 32)
 #define INDEX_MAX_STRING 4096u      /* bytes in one name or label */
+#define INDEX_MAX_BLOCKS 16u        /* arrays in one entry (a layout) */
 
 /* Similarity an index was built for (recorded in its header; idxquery and
  * idxeval use it unless told otherwise). */
@@ -46,6 +47,44 @@ enum index_kind {
  * idxbuild's default): summary for zcos, axes otherwise. */
 enum index_kind index_kind_default(enum index_sim sim);
 
+/* How an entry's values are laid out: blocks of summary rows of their own
+ * widths (an entry made by several pipes: a vector file holds one array per
+ * block), each block weighing block_weight[b] in zcos, split evenly over
+ * its rows.  An index without a recorded layout has one block: its k x n
+ * axes or rows, weight 1.  Since format 2.1 (mocapidx-index(5)). */
+struct index_layout {
+    uint32_t nblocks;
+    uint32_t rows[INDEX_MAX_BLOCKS], cols[INDEX_MAX_BLOCKS];
+    double weight[INDEX_MAX_BLOCKS];
+};
+
+/* The rows of an entry as the layout lays them out: row j is len[j]
+ * doubles at offset off[j] of the entry, weighing w[j] (its block's
+ * weight over the block's rows; 1 for every row of a one-block layout). */
+struct index_rows {
+    uint32_t n;                 /* rows per entry */
+    uint32_t values;            /* doubles per entry */
+    uint32_t off[INDEX_MAX_AXES], len[INDEX_MAX_AXES];
+    double w[INDEX_MAX_AXES];
+};
+
+/* The one-block layout of k x n entries. */
+void index_layout_single(struct index_layout *l, uint32_t k, uint32_t n);
+
+/* Check a layout (1 to INDEX_MAX_BLOCKS blocks of 1 or more rows and
+ * columns, at most INDEX_MAX_AXES rows and INDEX_MAX_DIM values in all,
+ * finite positive weights) and compute its rows; -1 with d set when it
+ * breaks a limit. */
+int index_layout_rows(const struct index_layout *l, struct index_rows *r, struct diag *d);
+
+/* 1 when two layouts are the same (blocks, sizes and weights). */
+int index_layout_equal(const struct index_layout *a, const struct index_layout *b);
+
+/* The layout as text for messages and --info: "3x120,1x8" (sizes) or,
+ * with weights, "3x120:3,1x8:1"; buf of size bytes. */
+const char *index_layout_format(const struct index_layout *l, int weights, char *buf,
+                                size_t size);
+
 /* An index opened for reading.  All pointers point into the mapping (or
  * the inflated copy) and stay valid until index_close. */
 struct index {
@@ -59,6 +98,12 @@ struct index {
     int compressed;             /* the file (or standard input) was gzip */
     const double *vectors;      /* count * axes * dim */
     const double *shares;       /* count * axes variance shares (0 when !has_shares) */
+    /* The entries' layout and rows.  With one block, rows = axes rows of
+     * dim values; with several (recorded since format 2.1) the header's
+     * axes is 1 and dim the values per entry, and rows say where each
+     * block's rows lie. */
+    struct index_layout layout;
+    struct index_rows rows;
     /* private */
     const unsigned char *entries;
     const char *strings;
@@ -86,7 +131,7 @@ const char *index_name(const struct index *ix, uint64_t i);
 const char *index_label(const struct index *ix, uint64_t i);
 static inline const double *index_vector(const struct index *ix, uint64_t i)
 {
-    return ix->vectors + (size_t)i * ix->axes * ix->dim;
+    return ix->vectors + (size_t)i * ix->axes * ix->dim;  /* axes 1, dim the values with blocks */
 }
 
 /* Building an index: collect entries in memory, then write. */
@@ -102,6 +147,13 @@ void index_builder_free(struct index_builder *b);
 int index_builder_add(struct index_builder *b, const char *name, const char *label,
                       const double *axes, const double *shares, uint32_t k, uint32_t n,
                       int replace, struct diag *d);
+
+/* Entries of several blocks: each entry added next is laid out as l (its
+ * values packed block after block, rows normalised one by one), and
+ * index_builder_add takes them as 1 x values.  Before the first entry; l
+ * must pass index_layout_rows.  A layout of one block changes nothing. */
+int index_builder_set_layout(struct index_builder *b, const struct index_layout *l,
+                             struct diag *d);
 
 /* Add every entry of an opened index (merge, append). */
 int index_builder_add_index(struct index_builder *b, const struct index *ix, int replace,

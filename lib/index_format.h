@@ -19,10 +19,25 @@
 
 #define MAGIC "MOCAPIDX"
 #define VERSION_MAJOR 2u      /* 2.0 records the kind of vector; 1.x opens */
-#define VERSION_MINOR 0u
+#define VERSION_MINOR 1u      /* 2.1 adds the extension records; written only when used */
 #define HEADER_SIZE 144u
 #define ENTRY_SIZE 24u
 #define FLAG_SHARES 1u
+/* Since 2.1: extension records follow the strings section (8-aligned); the
+ * strings slot's reserved field holds their size.  A 2.0 reader refuses
+ * the unknown flag, so it never misreads an index it cannot understand. */
+#define FLAG_EXTENSIONS 2u
+#define FLAGS_KNOWN (FLAG_SHARES | FLAG_EXTENSIONS)
+/* The extension area: u32 CRC-32 of the rest of the area, u32 record
+ * count; then each record: u32 tag, u32 zero, u64 payload size, the
+ * payload, zeros to the next multiple of 8. */
+#define EXT_HEAD 8u
+#define EXT_RECORD_HEAD 16u
+#define EXT_MAX_SIZE (1u << 30)
+#define EXT_MAX_RECORDS 16u
+/* Record tags.  Layout: u32 blocks, u32 zero, then per block u32 rows,
+ * u32 columns, f64 weight. */
+#define EXT_LAYOUT 1u
 #define NORM_TOLERANCE 1e-6
 
 /* Similarity names by enum value (index_sim_parse, index_sim_name, the
@@ -83,6 +98,8 @@ struct header {
     uint32_t major, minor, dim, axes, sim, flags, kind;
     uint64_t count;
     struct section sec[NSEC];
+    uint32_t ext_size;          /* bytes of extension records (FLAG_EXTENSIONS) */
+    uint64_t ext_off;           /* where they start: the strings' end, 8-aligned */
 };
 
 /* Where header fields sit: offsets within the 144 bytes. */

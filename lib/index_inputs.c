@@ -3,6 +3,7 @@
  * writing the index. */
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -233,6 +234,148 @@ static int check_kind(struct index_build *bd, const double *v, size_t k, size_t 
     return 0;
 }
 
+/* "W1,W2,...": the weights of --blocks. */
+int index_parse_weights(const char *s, double *w, uint32_t *n, struct diag *d)
+{
+    char q[DIAG_QUOTE_MAX];
+    const char *p = s;
+    *n = 0;
+    for (;;) {
+        char *end;
+        errno = 0;
+        double v = strtod(p, &end);
+        if (end == p || errno || !isfinite(v) || v <= 0 || (*end && *end != ','))
+            return diag_set(d, 0, "The block weights %s are not a comma-separated list of "
+                            "positive numbers.", diag_quote(q, s, strlen(s)));
+        if (*n == INDEX_MAX_BLOCKS)
+            return diag_set(d, 0, "The block weights %s name more than %u blocks.",
+                            diag_quote(q, s, strlen(s)), INDEX_MAX_BLOCKS);
+        w[(*n)++] = v;
+        if (!*end)
+            return 0;
+        p = end + 1;
+    }
+}
+
+/* --blocks: n arrays per vector file, their weights (index_inputs.h). */
+int index_build_set_blocks(struct index_build *bd, const double *w, uint32_t n,
+                           struct diag *d)
+{
+    if (bd->sim_given && index_builder_sim(bd->b) != INDEX_SIM_ZCOS)
+        return diag_set(d, 0, "Entries of several blocks are compared by zcos only, not %s; "
+                        "leave -s out or give -s zcos.", index_sim_name(index_builder_sim(bd->b)));
+    if (bd->kind == INDEX_KIND_AXES)
+        return diag_set(d, 0, "Blocks are summary rows (pcavec --summary), not principal axes "
+                        "(--kind axes).");
+    memset(&bd->layout, 0, sizeof bd->layout);
+    if (n > 1) {
+        bd->layout.nblocks = n;
+        memcpy(bd->layout.weight, w, n * sizeof *w);
+    }
+    decide_kind(bd, INDEX_KIND_SUMMARY, "--blocks", NULL);
+    if (!bd->sim_given) {
+        index_builder_set_sim(bd->b, INDEX_SIM_ZCOS);
+        bd->sim_given = 1;
+    }
+    return 0;
+}
+
+/* --blocks: the layout is known (bd->layout's sizes): give it to the
+ * builder and make room for one packed entry; on failure the sizes are
+ * forgotten again. */
+static int read_blocks_layout(struct index_build *bd, struct diag *d)
+{
+    struct index_rows r;
+    d->msg[0] = '\0';
+    if (index_layout_rows(&bd->layout, &r, d) < 0 || index_builder_set_layout(bd->b, &bd->layout, d) < 0 ||
+        !(bd->packed = malloc((size_t)r.values * sizeof *bd->packed))) {
+        memset(bd->layout.rows, 0, sizeof bd->layout.rows);
+        return d->msg[0] ? -1 : diag_set(d, 0, "Out of memory.");
+    }
+    return 0;
+}
+
+/* --blocks: the rest of a vector file after its first array (bd->blk[0]):
+ * one array per block, the first file fixing their sizes; then the blocks
+ * packed into bd->packed, one entry's values. */
+static int read_blocks(struct index_build *bd, struct diag *d)
+{
+    struct index_layout *l = &bd->layout;
+    char lay[256];
+    for (uint32_t b = 1; b <= l->nblocks; b++) {
+        int got = npy_read(&bd->in, b < l->nblocks ? &bd->blk[b] : &bd->extra, d);
+        if (got < 0)
+            return -1;
+        if (b == l->nblocks ? got : !got)
+            return diag_set(d, 0, "The file holds %s arrays; with --blocks every vector file "
+                            "holds %u, one per block.", got ? "more than these" : "fewer",
+                            l->nblocks);
+    }
+    int first = l->rows[0] == 0;
+    for (uint32_t b = 0; b < l->nblocks; b++) {
+        const struct matrix *m = &bd->blk[b];
+        if (first) {
+            l->rows[b] = (uint32_t)(m->rows > UINT32_MAX ? UINT32_MAX : m->rows);
+            l->cols[b] = (uint32_t)(m->cols > UINT32_MAX ? UINT32_MAX : m->cols);
+        } else if (m->rows != l->rows[b] || m->cols != l->cols[b]) {
+            return diag_set(d, 0, "Block %u is %zu x %zu, but the entries' blocks are %s; an "
+                            "index holds one layout: its vectors must come from the same "
+                            "pipeline.", b + 1, m->rows, m->cols,
+                            index_layout_format(l, 0, lay, sizeof lay));
+        }
+    }
+    if (first && read_blocks_layout(bd, d) < 0)
+        return -1;
+    double *p = bd->packed;
+    for (uint32_t b = 0; b < l->nblocks; b++) {
+        size_t len = bd->blk[b].rows * bd->blk[b].cols;
+        memcpy(p, bd->blk[b].data, len * sizeof *p);
+        p += len;
+    }
+    return 0;
+}
+
+/* Name the entry of the open vector file after it and add values (k x n)
+ * with shares (or NULL) to the build. */
+static int add_file_entry(struct index_build *bd, const struct index_input *src,
+                          const double *values, const double *shares, size_t k, size_t n,
+                          struct diag *d)
+{
+    input_close(&bd->in);
+    bd->in_open = 0;
+    if (!(bd->name = index_stem(src->path)) || index_builder_set_source(bd->b, src->path) < 0)
+        return diag_set(d, 0, "Out of memory.");
+    if (index_builder_add(bd->b, bd->name, src->label, values, shares, (uint32_t)k,
+                          (uint32_t)n, bd->replace, d) < 0)
+        return -1;
+    free(bd->name);
+    bd->name = NULL;
+    return 0;
+}
+
+/* --blocks: a vector file of one array per block (index_build_set_blocks),
+ * each of summary rows. */
+static int add_blocks_file(struct index_build *bd, const struct index_input *src,
+                           struct diag *d)
+{
+    int got = npy_read(&bd->in, &bd->blk[0], d);
+    if (got <= 0)
+        return got < 0 ? -1 : diag_set(d, 0, "The file holds no array.");
+    if (read_blocks(bd, d) < 0)
+        return -1;
+    for (uint32_t b = 0; b < bd->layout.nblocks; b++) {
+        if (check_kind(bd, bd->blk[b].data, bd->blk[b].rows, bd->blk[b].cols, d) < 0) {
+            char msg[sizeof d->msg];
+            snprintf(msg, sizeof msg, "%s", d->msg);
+            return diag_set(d, 0, "Block %u: %s", b + 1, msg);
+        }
+        matrix_free(&bd->blk[b]);
+    }
+    struct index_rows r;
+    index_layout_rows(&bd->layout, &r, d);      /* checked by read_blocks */
+    return add_file_entry(bd, src, bd->packed, NULL, 1, r.values, d);
+}
+
 /* Read a vector file: a k x n array, optionally a 1 x k shares array. */
 static int add_vector_file(struct index_build *bd, const struct index_input *src,
                            struct diag *d)
@@ -240,6 +383,8 @@ static int add_vector_file(struct index_build *bd, const struct index_input *src
     if (input_open(&bd->in, src->path, d) < 0)
         return -1;
     bd->in_open = 1;
+    if (bd->layout.nblocks > 1)
+        return add_blocks_file(bd, src, d);
     if (npy_read(&bd->in, &bd->axes, d) < 0)
         return -1;
     size_t k = bd->axes.rows, n = bd->axes.cols;
@@ -255,21 +400,13 @@ static int add_vector_file(struct index_build *bd, const struct index_input *src
     if (third)
         return diag_set(d, 0, "The file holds a third array; a vector file is one k x n "
                         "array and, optionally, its 1 x k variance shares.");
-    input_close(&bd->in);
-    bd->in_open = 0;
     if (k > INDEX_MAX_AXES || n > INDEX_MAX_DIM)
         return diag_set(d, 0, "The vectors are %zu x %zu; an index allows at most %u axes "
                         "of %u values.", k, n, INDEX_MAX_AXES, INDEX_MAX_DIM);
     if (check_kind(bd, bd->axes.data, k, n, d) < 0)
         return -1;
-    if (!(bd->name = index_stem(src->path)) || index_builder_set_source(bd->b, src->path) < 0)
-        return diag_set(d, 0, "Out of memory.");
-    if (index_builder_add(bd->b, bd->name, src->label, bd->axes.data,
-                          more ? bd->shares.data : NULL, (uint32_t)k, (uint32_t)n,
-                          bd->replace, d) < 0)
+    if (add_file_entry(bd, src, bd->axes.data, more ? bd->shares.data : NULL, k, n, d) < 0)
         return -1;
-    free(bd->name);
-    bd->name = NULL;
     matrix_free(&bd->axes);
     matrix_free(&bd->shares);
     return 0;
@@ -341,6 +478,15 @@ static int add_index(struct index_build *bd, const char *path, const char *where
                         bd->kind_from);
     if (index_builder_set_source(bd->b, where) < 0)
         return diag_set(d, 0, "Out of memory.");
+    /* --blocks and an index before any vector file: the index's block
+     * sizes with --blocks's weights, which the builder then compares. */
+    struct index_layout *l = &bd->layout;
+    if (l->nblocks > 1 && l->rows[0] == 0 && ix->layout.nblocks == l->nblocks) {
+        memcpy(l->rows, ix->layout.rows, sizeof l->rows);
+        memcpy(l->cols, ix->layout.cols, sizeof l->cols);
+        if (read_blocks_layout(bd, d) < 0)
+            return -1;
+    }
     if (index_builder_add_index(bd->b, ix, bd->replace, d) < 0)
         return -1;
     index_close(ix);
@@ -403,6 +549,9 @@ void index_build_free(struct index_build *bd)
     matrix_free(&bd->axes);
     matrix_free(&bd->shares);
     matrix_free(&bd->extra);
+    for (uint32_t b = 0; b < INDEX_MAX_BLOCKS; b++)
+        matrix_free(&bd->blk[b]);
+    free(bd->packed);
     if (bd->wvecs)
         window_vectors_free(bd->wvecs, bd->nwvecs);
     free(bd->name);
@@ -444,6 +593,10 @@ int index_write_info(FILE *fp, const struct index *ix, struct diag *d)
             (unsigned long long)ix->count, ix->axes, ix->dim, index_sim_name(ix->sim),
             ix->has_shares ? "yes" : "no", ix->compressed ? "yes" : "no",
             index_kind_name(ix->kind), ix->kind_recorded ? "" : " (not recorded: format 1)");
+    if (ix->layout.nblocks > 1) {
+        char lay[512];
+        fprintf(fp, "blocks\t%s\n", index_layout_format(&ix->layout, 1, lay, sizeof lay));
+    }
     if (window_table_init(&t, ix->count, ix_name, ix, d) < 0)
         return -1;
     for (uint64_t i = 0; i < ix->count; i++)

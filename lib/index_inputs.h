@@ -62,12 +62,16 @@ struct index_build {
     int sim_given;              /* -s fixed the similarity */
     const char *sim_from;       /* else the first index read, which decided it */
     int kind;                   /* -1 until decided */
+    struct index_layout layout; /* --blocks: nblocks arrays per vector file;
+                                   rows and cols 0 until the first file */
     char kind_from[300];        /* what decided it, for messages */
     const char *where;          /* after a failure: the file it is about, or NULL */
     /* private: what is being read, freed by index_build_free */
     struct input in;
     int in_open;
     struct matrix axes, shares, extra;
+    struct matrix blk[INDEX_MAX_BLOCKS];    /* a vector file's blocks */
+    double *packed;             /* one entry's blocks packed (layout.nblocks > 1) */
     struct matrix *wvecs;       /* a window file's vectors */
     size_t nwvecs;
     char *name;
@@ -80,6 +84,18 @@ struct index_build {
  * the caller's usage error.) */
 int index_build_init(struct index_build *bd, int sim, int kind, const char *sim_arg,
                      int replace, int windows, struct diag *d);
+
+/* "W1,W2,...": one positive weight per block (1 to INDEX_MAX_BLOCKS), for
+ * idxbuild --blocks; a bad list is an error quoting it. */
+int index_parse_weights(const char *s, double *w, uint32_t *n, struct diag *d);
+
+/* --blocks: every vector file holds n arrays, the blocks of one entry,
+ * weighing w[0 .. n-1] (index.h, struct index_layout); the first file fixes
+ * their sizes.  The similarity becomes zcos and the kind summary unless
+ * -s or --kind chose others, which is an error (several blocks are
+ * compared by zcos only).  Right after index_build_init. */
+int index_build_set_blocks(struct index_build *bd, const double *w, uint32_t n,
+                           struct diag *d);
 
 /* Add one input: every entry of an index (path "-": an index on standard
  * input), or the one entry of a vector file, named after it (with -W, the

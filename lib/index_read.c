@@ -69,6 +69,8 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
 {
     if (memcmp(p + H_MAGIC, MAGIC, 8) != 0)
         return diag_set(d, 0, "This is not a mocapidx index: it does not start with \"MOCAPIDX\".");
+    h->ext_size = 0;
+    h->ext_off = 0;
     h->major = (uint32_t)p[H_MAJOR] | (uint32_t)p[H_MAJOR + 1] << 8;
     h->minor = (uint32_t)p[H_MINOR] | (uint32_t)p[H_MINOR + 1] << 8;
     if (h->major != 1 && h->major != VERSION_MAJOR)
@@ -93,8 +95,13 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
     if (h->major > 1 && h->kind != INDEX_KIND_AXES && h->kind != INDEX_KIND_SUMMARY)
         return diag_set(d, 0, "The header records an unknown kind of vector %u; 1 (axes) and "
                         "2 (summary) are known.", h->kind);
-    if (h->flags & ~FLAG_SHARES)
-        return diag_set(d, 0, "The header has unknown flags 0x%x.", h->flags & ~FLAG_SHARES);
+    if (h->flags & ~FLAGS_KNOWN)
+        return diag_set(d, 0, "The header has unknown flags 0x%x; a later mocapidx may have "
+                        "written it (this program reads format %u.%u).", h->flags & ~FLAGS_KNOWN,
+                        VERSION_MAJOR, VERSION_MINOR);
+    if ((h->flags & FLAG_EXTENSIONS) && (h->major < 2 || (h->major == 2 && h->minor < 1)))
+        return diag_set(d, 0, "The header of a version %u.%u index has the extensions flag, "
+                        "which version 2.1 introduced.", h->major, h->minor);
     if (h->dim < 1 || h->dim > INDEX_MAX_DIM)
         return diag_set(d, 0, "The header says the vectors have %u values; the limit is 1 to %u.",
                         h->dim, INDEX_MAX_DIM);
@@ -111,9 +118,16 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
         h->sec[s].off = get64(q);
         h->sec[s].size = get64(q + 8);
         h->sec[s].crc = get32(q + 16);
-        if (get32(q + 20) != 0)
+        uint32_t reserved = get32(q + 20);
+        if (s == SEC_STRINGS && (h->flags & FLAG_EXTENSIONS))
+            h->ext_size = reserved;
+        else if (reserved != 0)
             return diag_set(d, 0, "The %s section's reserved field is not zero.", index_section_name[s]);
     }
+    if ((h->flags & FLAG_EXTENSIONS) && (h->ext_size < EXT_HEAD || h->ext_size > EXT_MAX_SIZE ||
+                                         h->ext_size % 8 != 0))
+        return diag_set(d, 0, "The header says the extension records are %u bytes; they are a "
+                        "multiple of 8 from %u to %u.", h->ext_size, EXT_HEAD, EXT_MAX_SIZE);
     /* Sizes the counts imply (no overflow: count <= 2^32, axes <= 2^6,
      * dim <= 2^16, so count * axes * dim * 8 < 2^57). */
     uint64_t expect[NSEC] = {
@@ -151,6 +165,10 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
                             (unsigned long long)(off - end));
         end = off + size;   /* off < 2^62, size < 2^58: no overflow */
     }
+    if (h->flags & FLAG_EXTENSIONS) {
+        h->ext_off = (end + 7) / 8 * 8;
+        end = h->ext_off + h->ext_size;
+    }
     *total = end;
     return 0;
 }
@@ -185,6 +203,86 @@ static int check_ref(const struct index *ix, uint64_t i, uint64_t off, uint32_t 
     return 0;
 }
 
+/* The layout record (index_format.h) into ix->layout, checked against the
+ * header: several blocks of summary rows, their values the header's dim. */
+static int read_layout(struct index *ix, const struct header *h, const unsigned char *p,
+                       uint64_t size, struct diag *d)
+{
+    struct index_layout *l = &ix->layout;
+    char buf[64];
+    if (size < 8 || get32(p + 4) != 0)
+        return diag_set(d, 0, "The layout record is invalid: %llu bytes.", (unsigned long long)size);
+    l->nblocks = get32(p);
+    if (l->nblocks < 2 || l->nblocks > INDEX_MAX_BLOCKS || size != 8 + 16 * (uint64_t)l->nblocks)
+        return diag_set(d, 0, "The layout record is invalid: %u blocks in %llu bytes (2 to %u "
+                        "blocks of 16 bytes after 8).", l->nblocks, (unsigned long long)size,
+                        INDEX_MAX_BLOCKS);
+    for (uint32_t b = 0; b < l->nblocks; b++) {
+        const unsigned char *q = p + 8 + 16 * b;
+        uint64_t bits = get64(q + 8);
+        l->rows[b] = get32(q);
+        l->cols[b] = get32(q + 4);
+        memcpy(&l->weight[b], &bits, sizeof bits);
+    }
+    if (index_layout_rows(l, &ix->rows, d) < 0) {
+        char msg[sizeof d->msg];
+        snprintf(msg, sizeof msg, "%s", d->msg);
+        return diag_set(d, 0, "The layout record is invalid: %s", msg);
+    }
+    if (ix->rows.values != h->dim || h->axes != 1 || h->kind != INDEX_KIND_SUMMARY ||
+        (h->flags & FLAG_SHARES))
+        return diag_set(d, 0, "The layout record (%s, %u values) does not fit the header "
+                        "(k = %u, n = %u, kind %u%s); a layout's entries are 1 x n summary "
+                        "rows without shares.", index_layout_format(l, 0, buf, sizeof buf),
+                        ix->rows.values, h->axes, h->dim, h->kind,
+                        (h->flags & FLAG_SHARES) ? ", shares" : "");
+    return 0;
+}
+
+/* The extension records after the strings section (index_format.h): their
+ * CRC, then each record in turn; a tag this version does not know is an
+ * error, since skipping it could misread the entries. */
+static int read_extensions(struct index *ix, const struct header *h, const unsigned char *p,
+                           struct diag *d)
+{
+    uint32_t crc = crc_of(p + 4, h->ext_size - 4), want = get32(p);
+    if (CRC_MISMATCH(crc, want))
+        return diag_set(d, 0, "The extension records are corrupt: their CRC-32 is %08x, the "
+                        "area says %08x.", crc, want);
+    uint32_t count = get32(p + 4);
+    if (count < 1 || count > EXT_MAX_RECORDS)
+        return diag_set(d, 0, "The extension area holds %u records; 1 to %u are allowed.", count,
+                        EXT_MAX_RECORDS);
+    uint64_t at = EXT_HEAD;
+    int seen_layout = 0;
+    for (uint32_t r = 0; r < count; r++) {
+        if (h->ext_size - at < EXT_RECORD_HEAD)
+            return diag_set(d, 0, "The extension area ends inside record %u.", r + 1);
+        const unsigned char *q = p + at;
+        uint32_t tag = get32(q);
+        uint64_t size = get64(q + 8), padded = (size + 7) / 8 * 8;
+        if (get32(q + 4) != 0 || size > h->ext_size || padded > h->ext_size - at - EXT_RECORD_HEAD)
+            return diag_set(d, 0, "Extension record %u (tag %u) claims %llu bytes; the area has "
+                            "%llu left.", r + 1, tag, (unsigned long long)size,
+                            (unsigned long long)(h->ext_size - at - EXT_RECORD_HEAD));
+        if (tag == EXT_LAYOUT && !seen_layout) {
+            if (read_layout(ix, h, q + EXT_RECORD_HEAD, size, d) < 0)
+                return -1;
+            seen_layout = 1;
+        } else {
+            return diag_set(d, 0, "Extension record %u has tag %u, %s.", r + 1, tag,
+                            tag == EXT_LAYOUT ? "a second layout"
+                                              : "unknown to this version (a later mocapidx may "
+                                                "have written the index)");
+        }
+        at += EXT_RECORD_HEAD + padded;
+    }
+    if (at != h->ext_size)
+        return diag_set(d, 0, "The extension area has %llu bytes after its last record.",
+                        (unsigned long long)(h->ext_size - at));
+    return 0;
+}
+
 /* Validate an index image: everything index.h promises. */
 int index_open_memory(struct index *ix, const void *data, size_t len, struct diag *d)
 {
@@ -208,6 +306,9 @@ int index_open_memory(struct index *ix, const void *data, size_t len, struct dia
             return diag_set(d, 0, "The index is truncated: the %s section ends at byte %llu, "
                             "but the file has %zu bytes.", index_section_name[s],
                             (unsigned long long)(h.sec[s].off + h.sec[s].size), len);
+    if (total > len)
+        return diag_set(d, 0, "The index is truncated: its extension records end at byte %llu, "
+                        "but the file has %zu bytes.", (unsigned long long)total, len);
     if (total < len)
         return diag_set(d, 0, "The index has %llu bytes of junk after its last section.",
                         (unsigned long long)(len - total));
@@ -231,6 +332,13 @@ int index_open_memory(struct index *ix, const void *data, size_t len, struct dia
     ix->strings_size = h.sec[SEC_STRINGS].size;
     ix->vectors = (const double *)(const void *)(p + h.sec[SEC_VECTORS].off);
     ix->shares = ix->has_shares ? (const double *)(const void *)(p + h.sec[SEC_SHARES].off) : NULL;
+    index_layout_single(&ix->layout, h.axes, h.dim);
+    if (h.flags & FLAG_EXTENSIONS) {
+        if (read_extensions(ix, &h, p + h.ext_off, d) < 0)
+            return -1;
+    } else if (index_layout_rows(&ix->layout, &ix->rows, d) < 0) {
+        return -1;      /* cannot happen: the header's limits are the layout's */
+    }
 
     for (uint64_t i = 0; i < h.count; i++) {
         const unsigned char *e = ix->entries + i * ENTRY_SIZE;
@@ -246,13 +354,17 @@ int index_open_memory(struct index *ix, const void *data, size_t len, struct dia
                                 "variance share %g, outside [0, 1].", index_name(ix, i / h.axes),
                                 (unsigned long long)(i % h.axes) + 1, s);
         }
-    for (uint64_t i = 0; i < h.count * h.axes; i++) {
-        const double *v = ix->vectors + i * h.dim;     /* checked on every open: SIMD-friendly */
-        double norm = sqrt(vec_dot(v, v, h.dim));
-        if (!(fabs(norm - 1.0) <= NORM_TOLERANCE))
-            return diag_set(d, 0, "The vectors section is invalid: entry %s's axis %llu has "
-                            "length %.9g, not 1.", index_name(ix, i / h.axes),
-                            (unsigned long long)(i % h.axes) + 1, norm);
+    const struct index_rows *r = &ix->rows;
+    for (uint64_t i = 0; i < h.count; i++) {
+        const double *e = ix->vectors + i * r->values;
+        for (uint32_t j = 0; j < r->n; j++) {
+            const double *v = e + r->off[j];    /* checked on every open: SIMD-friendly */
+            double norm = sqrt(vec_dot(v, v, r->len[j]));
+            if (!(fabs(norm - 1.0) <= NORM_TOLERANCE))
+                return diag_set(d, 0, "The vectors section is invalid: entry %s's %s %u has "
+                                "length %.9g, not 1.", index_name(ix, i),
+                                ix->layout.nblocks > 1 ? "row" : "axis", j + 1, norm);
+        }
     }
     return 0;
 }

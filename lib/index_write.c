@@ -31,6 +31,8 @@ static void header_encode(const struct header *h, unsigned char *p)
         put64(q, h->sec[s].off);
         put64(q + 8, h->sec[s].size);
         put32(q + 16, h->sec[s].crc);
+        if (s == SEC_STRINGS)
+            put32(q + 20, h->ext_size);
     }
     put32(p + H_CRC, crc_of(p, H_CRC));
 }
@@ -39,6 +41,8 @@ static void header_encode(const struct header *h, unsigned char *p)
 
 struct index_builder {
     uint32_t dim, axes;         /* fixed by the first entry */
+    struct index_layout layout; /* nblocks 0: one block, fixed by the first entry */
+    struct index_rows rows;     /* the layout's rows (set with a layout) */
     int shares_mode;            /* -1 undecided, 0 none, 1 every entry */
     enum index_sim sim;
     enum index_kind kind;       /* INDEX_KIND_UNKNOWN: the default of sim */
@@ -98,6 +102,18 @@ int index_builder_set_source(struct index_builder *b, const char *source)
     if (!(nl[b->nsources] = strdup(source)))
         return -1;
     b->source = nl[b->nsources++];
+    return 0;
+}
+
+/* Lay out the entries added next as l (index.h). */
+int index_builder_set_layout(struct index_builder *b, const struct index_layout *l,
+                             struct diag *d)
+{
+    if (b->count > 0)
+        return diag_set(d, 0, "The layout is set before the first entry.");
+    if (index_layout_rows(l, &b->rows, d) < 0)
+        return -1;
+    b->layout = l->nblocks > 1 ? *l : (struct index_layout){0};
     return 0;
 }
 
@@ -191,6 +207,10 @@ static int builder_add(struct index_builder *b, const char *name, const char *la
                         "an index holds one size: its vectors must come from the same "
                         "pipeline and skeleton.", name, k, n, b->names[0],
                         from(b->sources[0], fa, sizeof fa), b->axes, b->dim);
+    if (b->layout.nblocks > 1 && (k != 1 || n != b->rows.values || shares))
+        return diag_set(d, 0, "Entry %s is %u x %u%s, but the index's blocks (%s) hold 1 x %u "
+                        "values without shares.", name, k, n, shares ? " with shares" : "",
+                        index_layout_format(&b->layout, 0, fb, sizeof fb), b->rows.values);
     if (b->count > 0 && (shares != NULL) != (b->shares_mode == 1))
         return diag_set(d, 0, "Entry %s %s variance shares, but entry %s%s %s; give every entry "
                         "shares (pcavec -s) or none.", name, shares ? "has" : "has no",
@@ -200,18 +220,28 @@ static int builder_add(struct index_builder *b, const char *name, const char *la
         if (!(shares[j] >= 0.0 && shares[j] <= 1.0))
             return diag_set(d, 0, "Entry %s's axis %u has variance share %g, outside [0, 1].",
                             name, j + 1, shares[j]);
-    /* Normalise into a scratch copy first so a bad axis changes nothing. */
-    for (uint32_t j = 0; j < k; j++) {
+    /* Each row is normalised on its own: the k rows of n values, or the
+     * layout's rows.  Check them all first so a bad row changes nothing. */
+    struct index_rows one, *rows = &b->rows;
+    if (b->layout.nblocks <= 1) {
+        struct index_layout l;
+        index_layout_single(&l, k, n);
+        if (index_layout_rows(&l, &one, d) < 0)
+            return -1;
+        rows = &one;
+    }
+    const char *what = b->layout.nblocks > 1 ? "row" : "axis";
+    for (uint32_t j = 0; j < rows->n; j++) {
         double ss = 0.0;
-        for (uint32_t c = 0; c < n; c++) {
-            double v = axes[(size_t)j * n + c];
+        for (uint32_t c = 0; c < rows->len[j]; c++) {
+            double v = axes[rows->off[j] + c];
             if (!isfinite(v))
-                return diag_set(d, 0, "Entry %s's axis %u holds %g.", name, j + 1, v);
+                return diag_set(d, 0, "Entry %s's %s %u holds %g.", name, what, j + 1, v);
             ss += v * v;
         }
         if (ss == 0.0)
-            return diag_set(d, 0, "Entry %s's axis %u is a zero vector; it has no direction.",
-                            name, j + 1);
+            return diag_set(d, 0, "Entry %s's %s %u is a zero vector; it has no direction.",
+                            name, what, j + 1);
     }
     uint64_t slot;
     int exists = strmap_get(&b->by_name, name, &slot);
@@ -248,14 +278,14 @@ static int builder_add(struct index_builder *b, const char *name, const char *la
     b->labels[slot] = lab;
     b->sources[slot] = b->source;
     double *dst = b->vectors + (size_t)slot * k * n;
-    for (uint32_t j = 0; j < k; j++) {
-        const double *src = axes + (size_t)j * n;
+    for (uint32_t j = 0; j < rows->n; j++) {
+        const double *src = axes + rows->off[j];
         double ss = 0.0;
-        for (uint32_t c = 0; c < n; c++)
+        for (uint32_t c = 0; c < rows->len[j]; c++)
             ss += src[c] * src[c];
         double norm = normalise ? sqrt(ss) : 1.0;   /* divide: correctly rounded */
-        for (uint32_t c = 0; c < n; c++)
-            dst[(size_t)j * n + c] = src[c] / norm;
+        for (uint32_t c = 0; c < rows->len[j]; c++)
+            dst[rows->off[j] + c] = src[c] / norm;
     }
     if (shares)
         memcpy(b->shares + (size_t)slot * k, shares, k * sizeof *shares);
@@ -274,6 +304,20 @@ int index_builder_add(struct index_builder *b, const char *name, const char *lab
 int index_builder_add_index(struct index_builder *b, const struct index *ix, int replace,
                             struct diag *d)
 {
+    char la[64], lb[64];
+    if (b->count == 0 && !b->layout.nblocks && ix->layout.nblocks > 1 &&
+        index_builder_set_layout(b, &ix->layout, d) < 0)
+        return -1;
+    struct index_layout mine;
+    if (b->layout.nblocks > 1)
+        mine = b->layout;
+    else
+        index_layout_single(&mine, b->count ? b->axes : ix->axes, b->count ? b->dim : ix->dim);
+    if ((ix->layout.nblocks > 1 || b->layout.nblocks > 1) && !index_layout_equal(&mine, &ix->layout))
+        return diag_set(d, 0, "The index's entries are laid out as %s, but this build's as %s; "
+                        "an index holds one layout: its vectors must come from the same pipeline.",
+                        index_layout_format(&ix->layout, 1, la, sizeof la),
+                        index_layout_format(&mine, 1, lb, sizeof lb));
     for (uint64_t i = 0; i < ix->count; i++)
         if (builder_add(b, index_name(ix, i), index_label(ix, i), index_vector(ix, i),
                         ix->has_shares ? ix->shares + i * ix->axes : NULL, ix->axes, ix->dim,
@@ -379,7 +423,7 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
     struct header h;
     memset(&h, 0, sizeof h);
     h.major = VERSION_MAJOR;
-    h.minor = VERSION_MINOR;
+    h.minor = 0;        /* 2.0 unless the extensions below are written */
     h.dim = b->dim;
     h.axes = b->axes;
     h.count = b->count;
@@ -401,6 +445,31 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
         h.sec[i].crc = crc_of(data[i], size[i]);
         off += size[i];
     }
+    /* Extension records (format 2.1): the layout, when there are blocks. */
+    unsigned char ext[EXT_HEAD + EXT_RECORD_HEAD + 8 + 16 * INDEX_MAX_BLOCKS];
+    uint32_t ext_size = 0;
+    if (b->layout.nblocks > 1) {
+        const struct index_layout *l = &b->layout;
+        uint64_t payload = 8 + 16 * (uint64_t)l->nblocks;
+        memset(ext, 0, sizeof ext);
+        put32(ext + 4, 1);
+        put32(ext + EXT_HEAD, EXT_LAYOUT);
+        put64(ext + EXT_HEAD + 8, payload);
+        unsigned char *q = ext + EXT_HEAD + EXT_RECORD_HEAD;
+        put32(q, l->nblocks);
+        for (uint32_t i = 0; i < l->nblocks; i++) {
+            uint64_t bits;
+            memcpy(&bits, &l->weight[i], sizeof bits);
+            put32(q + 8 + 16 * i, l->rows[i]);
+            put32(q + 12 + 16 * i, l->cols[i]);
+            put64(q + 16 + 16 * i, bits);
+        }
+        ext_size = EXT_HEAD + EXT_RECORD_HEAD + (uint32_t)payload;
+        put32(ext, crc_of(ext + 4, ext_size - 4));
+        h.minor = VERSION_MINOR;
+        h.flags |= FLAG_EXTENSIONS;
+        h.ext_size = ext_size;
+    }
     unsigned char hdr[HEADER_SIZE];
     header_encode(&h, hdr);
 
@@ -411,7 +480,9 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
     int bad = sink_write(s, hdr, HEADER_SIZE, 0) < 0;
     for (int i = 0; i < NSEC && !bad; i++)
         bad = sink_pad(s, index_section_align[i]) < 0 ||
-              sink_write(s, data[i], size[i], i == NSEC - 1) < 0;
+              sink_write(s, data[i], size[i], i == NSEC - 1 && !ext_size) < 0;
+    if (ext_size && !bad)
+        bad = sink_pad(s, 8) < 0 || sink_write(s, ext, ext_size, 1) < 0;
     if (gzip)
         deflateEnd(&s->z);
     if (bad || ferror(fp)) {

@@ -30,13 +30,22 @@ static void normalise_shares(const double *raw, uint32_t k, double *out)
         out[j] = (raw && sum > 0) ? raw[j] / sum : 1.0 / k;
 }
 
-/* Standardised norm of row j of motion x (dim doubles): |z_j(x)|, for the
- * entries' cached norms and for query_similarity's other motion. */
+/* Row j of a motion at x whose rows are x_stride doubles apart (packed
+ * at the layout's offsets when the index has blocks). */
+static inline const double *row_of(const struct query_sim *s, const double *x, size_t x_stride,
+                                   uint32_t j)
+{
+    return s->blocks ? x + s->rows.off[j] : x + j * x_stride;
+}
+
+/* Standardised norm of row j of a motion (the row's values at x): |z_j(x)|,
+ * for the entries' cached norms and for query_similarity's other motion. */
 static double znorm_row(const struct query_sim *s, uint32_t j, const double *x)
 {
-    const double *c = s->center + (size_t)j * s->dim, *w = s->inv_scale + (size_t)j * s->dim;
+    size_t off = s->rows.off[j];
+    const double *c = s->center + off, *w = s->inv_scale + off;
     double ss = 0;
-    for (uint32_t i = 0; i < s->dim; i++) {
+    for (uint32_t i = 0; i < s->rows.len[j]; i++) {
         double z = (x[i] - c[i]) * w[i];
         ss += z * z;
     }
@@ -67,42 +76,42 @@ double zcos_median_scale(const double *sd, size_t n, double *tmp)
     return m % 2 ? tmp[m / 2] : 0.5 * (tmp[m / 2 - 1] + tmp[m / 2]);
 }
 
-/* zcos statistics of ix into s: per row position j and column c the mean
- * and 1/std over all entries (stats_columns: two passes, in entry order,
- * so reproducible and without the cancellation of a one-pass variance;
- * a constant column's mean is its value), the deviations
- * shrunk towards each row's median deviation, then every entry's
- * standardised row norms. */
+/* zcos statistics of ix into s: per value of an entry (row j, column c)
+ * the mean and 1/std over all entries (stats_columns: two passes, in entry
+ * order, so reproducible and without the cancellation of a one-pass
+ * variance; a constant column's mean is its value), the deviations shrunk
+ * towards each row's median deviation, then every entry's standardised row
+ * norms. */
 static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d)
 {
-    size_t kn = (size_t)s->k * s->dim;
-    /* The scratch (k * dim + k doubles) also holds one row's sorted
+    size_t kn = s->rows.values, k = s->rows.n;
+    /* The scratch (values + rows doubles) also holds one row's sorted
      * deviations while the scales are computed. */
     s->center = calloc(kn, sizeof *s->center);
     s->inv_scale = calloc(kn, sizeof *s->inv_scale);
-    s->scratch = calloc(kn + s->k, sizeof *s->scratch);
-    s->znorm = calloc((size_t)ix->count * s->k, sizeof *s->znorm);
+    s->scratch = calloc(kn + k, sizeof *s->scratch);
+    s->znorm = calloc((size_t)ix->count * k, sizeof *s->znorm);
     if (!s->center || !s->inv_scale || !s->scratch || !s->znorm)
         return diag_set(d, 0, "Out of memory for the column statistics of %llu entries.",
                         (unsigned long long)ix->count);
-    /* The entries as a count x (k * dim) matrix (stride == k * dim for
-     * zcos, which compares every axis): its column means and deviations. */
+    /* The entries as a count x values matrix: its column means and
+     * deviations. */
     struct matrix all = {(size_t)ix->count, kn, (double *)(uintptr_t)ix->vectors};
     stats_columns(&all, s->center, s->inv_scale);
     /* Shrink each row's column variances towards the row's typical one:
      * s'^2 = s^2 + (m/2)^2 (query.h), m the median of the row's
      * non-constant column deviations.  The scratch holds the sorted copy. */
-    for (uint32_t j = 0; j < s->k; j++) {
-        double *sd = s->inv_scale + (size_t)j * s->dim;
-        double m = zcos_median_scale(sd, s->dim, s->scratch);
-        for (uint32_t c = 0; c < s->dim; c++) {
+    for (uint32_t j = 0; j < k; j++) {
+        double *sd = s->inv_scale + s->rows.off[j];
+        double m = zcos_median_scale(sd, s->rows.len[j], s->scratch);
+        for (uint32_t c = 0; c < s->rows.len[j]; c++) {
             double sh = sqrt(sd[c] * sd[c] + ZCOS_SHRINK * ZCOS_SHRINK * m * m);
             sd[c] = sh < ZCOS_MIN_SCALE ? 0.0 : 1.0 / sh;
         }
     }
     for (uint64_t e = 0; e < ix->count; e++)
-        for (uint32_t j = 0; j < s->k; j++)
-            s->znorm[e * s->k + j] = znorm_row(s, j, ix->vectors + e * s->stride + (size_t)j * s->dim);
+        for (uint32_t j = 0; j < k; j++)
+            s->znorm[e * k + j] = znorm_row(s, j, ix->vectors + e * kn + s->rows.off[j]);
     return 0;
 }
 
@@ -120,7 +129,23 @@ int query_sim_init(struct query_sim *s, const struct index *ix, enum index_sim s
     s->stride = ix->axes * ix->dim;
     s->share_stride = ix->axes;
     s->entry_shares = ix->has_shares ? ix->shares : NULL;
+    s->blocks = ix->layout.nblocks > 1;
+    if (ix->layout.nblocks == 0) {
+        /* An index put together in memory (tests) without a layout: k x n. */
+        struct index_layout one;
+        index_layout_single(&one, ix->axes, ix->dim);
+        if (index_layout_rows(&one, &s->rows, d) < 0)
+            return -1;
+    } else {
+        s->rows = ix->rows;
+    }
+    s->wsum = 0;
+    for (uint32_t j = 0; j < s->rows.n; j++)
+        s->wsum += s->rows.w[j];
     normalise_shares(NULL, s->k, s->weights);
+    if (s->blocks && sim != INDEX_SIM_ZCOS)
+        return diag_set(d, 0, "The index's entries are blocks of summary rows, which only zcos "
+                        "compares, not %s.", index_sim_name(sim));
     if (sim == INDEX_SIM_ZCOS)
         return zcos_init(s, ix, d);
     if (sim == INDEX_SIM_EROS && s->entry_shares && ix->count > 0) {
@@ -146,35 +171,38 @@ void query_sim_free(struct query_sim *s)
     s->center = s->inv_scale = s->znorm = s->scratch = NULL;
 }
 
-/* Prepare motion q (rows q_j at q + j * q_stride) for zcos: into
- * s->scratch, row j becomes a_j = u_j / s_j (u_j the unit standardised
- * q_j, or 0 when that is a zero vector), and s->scratch[k * dim + j]
- * b_j = m_j . a_j, so that z_j(v) . u_j = v . a_j - b_j for any row v. */
+/* Prepare motion q (row j at row_of(s, q, q_stride, j)) for zcos: into
+ * s->scratch, at row j's offset, a_j = u_j / s_j (u_j the unit
+ * standardised q_j, or 0 when that is a zero vector), and
+ * s->scratch[values + j] b_j = m_j . a_j, so that z_j(v) . u_j = v . a_j - b_j
+ * for any row v. */
 static void zcos_prepare(const struct query_sim *s, const double *q, size_t q_stride)
 {
-    size_t n = s->dim;
-    for (uint32_t j = 0; j < s->k; j++) {
-        const double *x = q + j * q_stride;
-        const double *c = s->center + j * n, *w = s->inv_scale + j * n;
-        double *a = s->scratch + j * n, nrm = znorm_row(s, j, x), b = 0;
+    for (uint32_t j = 0; j < s->rows.n; j++) {
+        const double *x = row_of(s, q, q_stride, j);
+        size_t off = s->rows.off[j], n = s->rows.len[j];
+        const double *c = s->center + off, *w = s->inv_scale + off;
+        double *a = s->scratch + off, nrm = znorm_row(s, j, x), b = 0;
         for (size_t i = 0; i < n; i++) {
             a[i] = nrm > 0 ? (x[i] - c[i]) * w[i] / nrm * w[i] : 0.0;
             b += c[i] * a[i];
         }
-        s->scratch[s->k * n + j] = b;
+        s->scratch[s->rows.values + j] = b;
     }
 }
 
-/* zcos of the prepared query against motion v (rows at v + j * n) whose
- * standardised row norms are vn[0 .. k-1]. */
+/* zcos of the prepared query against entry v (its values packed as the
+ * rows lay them out) whose standardised row norms are vn[0 .. rows-1]: the
+ * rows' cosines, weighted (1 each without blocks: the plain mean). */
 static inline double zcos_against(const struct query_sim *s, const double *v, const double *vn)
 {
-    size_t n = s->dim;
+    const struct index_rows *r = &s->rows;
     double sum = 0;
-    for (uint32_t j = 0; j < s->k; j++)
+    for (uint32_t j = 0; j < r->n; j++)
         if (vn[j] > 0)
-            sum += (vec_dot(v + j * n, s->scratch + j * n, n) - s->scratch[s->k * n + j]) / vn[j];
-    sum /= s->k;
+            sum += r->w[j] * ((vec_dot(v + r->off[j], s->scratch + r->off[j], r->len[j]) -
+                               s->scratch[r->values + j]) / vn[j]);
+    sum /= s->wsum;
     return sum > 1.0 ? 1.0 : (sum < -1.0 ? -1.0 : sum);
 }
 
@@ -213,15 +241,15 @@ double query_similarity(const struct query_sim *s, const double *a, size_t a_str
          * scan sees: the same numbers in the same order. */
         double bn[INDEX_MAX_AXES], sim;
         zcos_prepare(s, a, a_stride);
-        for (uint32_t j = 0; j < s->k; j++)
-            bn[j] = znorm_row(s, j, b + j * b_stride);
-        if (b_stride == s->dim)
+        for (uint32_t j = 0; j < s->rows.n; j++)
+            bn[j] = znorm_row(s, j, row_of(s, b, b_stride, j));
+        if (s->blocks || b_stride == s->dim)
             return zcos_against(s, b, bn);
-        double *packed = malloc((size_t)s->k * s->dim * sizeof *packed);
+        double *packed = malloc((size_t)s->rows.values * sizeof *packed);
         if (!packed)
             return 0.0;     /* only tests pass strided b; they have memory */
-        for (uint32_t j = 0; j < s->k; j++)
-            memcpy(packed + (size_t)j * s->dim, b + j * b_stride, s->dim * sizeof *packed);
+        for (uint32_t j = 0; j < s->rows.n; j++)
+            memcpy(packed + s->rows.off[j], b + j * b_stride, s->rows.len[j] * sizeof *packed);
         sim = zcos_against(s, packed, bn);
         free(packed);
         return sim;
@@ -349,7 +377,7 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
     for (uint64_t i = 0; i < ix->count; i++, v += stride) {
         double sim;
         if (s->sim == INDEX_SIM_ZCOS)
-            sim = zcos_against(s, v, s->znorm + i * s->k);
+            sim = zcos_against(s, v, s->znorm + i * s->rows.n);
         else if (s->k == 1)
             sim = clamp01(fabs(vec_dot(q->axes, v, n)));
         else
@@ -534,6 +562,86 @@ int query_list_read(struct query_list *ql, struct input *in, uint32_t dim, uint3
 fail:
     matrix_free(&m);
     return -1;
+}
+
+/* Pack the blocks blk[0 .. nblocks-1] of one query (checked, rows
+ * normalised) into one kept 1 x values matrix and push it as a query. */
+static int blocks_push(struct query_list *ql, struct matrix *blk, const struct index_layout *l,
+                       uint32_t values, size_t first_arr, struct diag *d)
+{
+    struct matrix packed;
+    if (matrix_alloc(&packed, 1, values, d) < 0)
+        return -1;
+    double *p = packed.data;
+    for (uint32_t b = 0; b < l->nblocks; b++) {
+        for (size_t i = 0; i < blk[b].rows; i++, p += blk[b].cols) {
+            const double *row = MATRIX_ROW(&blk[b], i);
+            double norm = sqrt(vec_dot(row, row, blk[b].cols));
+            if (!(norm > 0)) {
+                matrix_free(&packed);
+                return diag_set(d, 0, "Query array %zu, row %zu, is a zero vector; a summary row "
+                                "needs a direction.", first_arr + b, i + 1);
+            }
+            for (size_t j = 0; j < blk[b].cols; j++)
+                p[j] = row[j] / norm;
+        }
+    }
+    if (list_keep(ql, &packed, d) < 0)
+        return -1;
+    return list_push(ql, ql->mats[ql->nmats - 1].data, 1, NULL, d);
+}
+
+/* Read the queries of an index whose entries are blocks (query.h): every
+ * query is l->nblocks arrays in a row, each exactly its block's size. */
+int query_list_read_blocks(struct query_list *ql, struct input *in, const struct index_layout *l,
+                           struct diag *d)
+{
+    struct matrix blk[INDEX_MAX_BLOCKS];
+    struct index_rows rows;
+    char lay[256];
+    size_t arr = 0;
+    uint32_t have = 0;
+    int rc = -1;
+    memset(ql, 0, sizeof *ql);
+    memset(blk, 0, sizeof blk);
+    if (index_layout_rows(l, &rows, d) < 0)
+        return -1;
+    index_layout_format(l, 0, lay, sizeof lay);
+    for (;;) {
+        int got = npy_read(in, &blk[have], d);
+        if (got < 0)
+            goto done;
+        if (got == 0)
+            break;
+        arr++;
+        if (blk[have].rows != l->rows[have] || blk[have].cols != l->cols[have]) {
+            diag_set(d, 0, "Query array %zu is %zu x %zu, but block %u of the index's entries is "
+                     "%u x %u (the index's blocks: %s); make the query with the same pipeline as "
+                     "the index.", arr, blk[have].rows, blk[have].cols, have + 1,
+                     l->rows[have], l->cols[have], lay);
+            goto done;
+        }
+        if (++have == l->nblocks) {
+            if (blocks_push(ql, blk, l, rows.values, arr - have + 1, d) < 0)
+                goto done;
+            for (uint32_t b = 0; b < have; b++)
+                matrix_free(&blk[b]);
+            have = 0;
+        }
+    }
+    if (have)
+        diag_set(d, 0, "The query input ends after array %zu, inside a query: the index's entries "
+                 "are %u blocks (%s), so every query is %u arrays.", arr, l->nblocks, lay,
+                 l->nblocks);
+    else if (arr == 0)
+        diag_set(d, 0, "The query input is empty; %u .npy arrays per query (the blocks %s) "
+                 "were expected.", l->nblocks, lay);
+    else
+        rc = 0;
+done:
+    for (uint32_t b = 0; b < l->nblocks; b++)
+        matrix_free(&blk[b]);
+    return rc;
 }
 
 /* Release the queries and the matrices they point into. */

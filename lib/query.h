@@ -47,12 +47,18 @@ struct query_sim {
     uint32_t share_stride;      /* shares from one entry to the next: axes */
     const double *entry_shares; /* ix->shares, or NULL when the index has none */
     double weights[INDEX_MAX_AXES]; /* eros: the data set's weights */
+    /* zcos: the rows of an entry (ix->rows) and the sum of their weights;
+     * blocks is 1 when the index records a layout of several blocks, whose
+     * rows lie packed at their offsets whatever stride a caller passes. */
+    struct index_rows rows;
+    double wsum;
+    int blocks;
     /* zcos only (NULL otherwise): per row and column of an entry, the
      * index's column mean and 1/std (0 for a constant column); per entry
      * and row, the norm of its standardised row; scratch for a query. */
-    double *center, *inv_scale;     /* k * dim each */
-    double *znorm;                  /* count * k */
-    double *scratch;                /* k * dim + k */
+    double *center, *inv_scale;     /* rows.values each */
+    double *znorm;                  /* count * rows.n */
+    double *scratch;                /* rows.values + rows.n */
 };
 
 /* Below this a column deviation counts as zero (a constant column). */
@@ -144,6 +150,15 @@ struct query_list {
  * after a failure too. */
 int query_list_read(struct query_list *ql, struct input *in, uint32_t dim, uint32_t axes,
                     uint32_t need_axes, enum index_kind kind, struct diag *d);
+
+/* The same for an index whose entries are several blocks (its layout l):
+ * every query is l->nblocks consecutive arrays, array b exactly
+ * l->rows[b] x l->cols[b]; rows are normalised one by one and each query's
+ * blocks are packed into one 1 x values row (query.naxes 1), as the index
+ * stores its entries.  An array of another size, a zero row, a stream that
+ * ends inside a query, or an empty one is an error naming the array. */
+int query_list_read_blocks(struct query_list *ql, struct input *in, const struct index_layout *l,
+                           struct diag *d);
 
 void query_list_free(struct query_list *ql);
 
