@@ -35,6 +35,7 @@ lib_libmocapidx_a_SOURCES = \
 	lib/svg.c lib/svg.h \
 	lib/sheet.c lib/sheet.h \
 	lib/bonedir.c lib/bonedir.h \
+	lib/limb.c lib/limb.h \
 	lib/dirhist.c lib/dirhist.h \
 	lib/window.c lib/window.h
 
@@ -51,6 +52,8 @@ bin_PROGRAMS = bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval
 bvh2ang_SOURCES = cmd/bvh2ang.c
 bvh2pos_SOURCES = cmd/bvh2pos.c
 pos2dir_SOURCES = cmd/pos2dir.c
+bin_PROGRAMS += pos2limb
+pos2limb_SOURCES = cmd/pos2limb.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
 idxbuild_SOURCES = cmd/idxbuild.c
@@ -69,6 +72,7 @@ matwin_SOURCES = cmd/matwin.c
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
 	man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/matwin.1 \
 	man/bvh2pos.1 man/pos2dir.1 man/pos2svg.1 man/idxsheet.1 \
+	man/pos2limb.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5 man/mocapidx.7
 man_MANS = $(GEN_MANS)
 $(GEN_MANS) man/anim2bvh.1: %: %.in Makefile
@@ -129,6 +133,7 @@ TESTS = \
 	tests/matwin.bats tests/windows.bats
 # Canonical bone directions and the pipeline for mixed skeletons (issue 11).
 TESTS += tests/pos2dir.bats tests/pipeline-any.bats
+TESTS += tests/pos2limb.bats
 # Entries of several blocks (idxbuild --blocks, format 2.1).
 TESTS += tests/blocks.bats
 

@@ -1,0 +1,100 @@
+/* pos2limb - canonical joint positions -> one row saying which arm moves
+ * and how (its height, speed and raised-arm velocity). */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include "cli.h"
+#include "io.h"
+#include "limb.h"
+#include "npy.h"
+
+#define DEFAULT_FPS 30
+
+/* What the command line asks for. */
+struct options {
+    const char *in_path, *out_path;
+    double fps;
+    int channels;
+};
+
+/* Full help on stdout for --help (status 0), the hint otherwise. */
+static void usage(int status)
+{
+    cli_usage(status,
+        "Usage: %s [OPTION]... [FILE]\n"
+        "Read the canonical joint positions of a motion (the frames x 48 .npy\n"
+        "matrix bvh2pos writes by default, body frame: x left, y up, z forward)\n"
+        "from FILE (standard input when FILE is absent or '-'; gzip read\n"
+        "transparently) and write one 1 x 20 row for the whole take: for each\n"
+        "wrist relative to its shoulder, the mean, std and 90th percentile of its\n"
+        "height and of its speed, then the rms of its velocity's x, y and z over\n"
+        "the frames where it is above the shoulder, and the share of those frames.\n"
+        "\n"
+        "      --fps=N             the input's frame rate, frames a second\n"
+        "                          (default %d, as from bvh2pos --fps %d)\n"
+        "      --channels          print the 20 column names, one per line,\n"
+        "                          instead of the row\n"
+        CLI_FILTER_HELP("       ")
+        "\n"
+        CLI_EXIT_STATUS_HELP,
+        cli_program, DEFAULT_FPS, DEFAULT_FPS);
+}
+
+/* Fill o from the command line; usage errors exit 2. */
+static void parse_command_line(int argc, char **argv, struct options *o)
+{
+    enum { OPT_FPS = 256, OPT_CHANNELS };
+    static const struct option longopts[] = {
+        {"fps", required_argument, NULL, OPT_FPS},
+        {"channels", no_argument, NULL, OPT_CHANNELS},
+        CLI_FILTER_LONGOPTS,
+        {NULL, 0, NULL, 0},
+    };
+    int c;
+    *o = (struct options){.fps = DEFAULT_FPS};
+    while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case OPT_FPS:
+            o->fps = cli_parse_double("--fps", optarg, 1e-3, 1e6);
+            break;
+        case OPT_CHANNELS:
+            o->channels = 1;
+            break;
+        CLI_FILTER_CASES(usage, o->out_path);
+        }
+    }
+    o->in_path = cli_single_operand(argc, argv, optind);
+    if (o->channels && o->in_path)
+        cli_usage_error("--channels prints the fixed column names; it reads no FILE.");
+}
+
+/* pos2limb's main: options, then the column names or the row. */
+int main(int argc, char **argv)
+{
+    struct options o;
+    struct diag d = {0, ""};
+    cli_init(argc, argv);
+    parse_command_line(argc, argv, &o);
+    if (o.channels) {
+        char name[32];
+        for (int c = 0; c < LIMB_COLS; c++) {
+            limb_column_name(c, name, sizeof name);
+            puts(name);
+        }
+        if (fflush(stdout) != 0 || ferror(stdout))
+            cli_die(NULL, 0, "Cannot write the column names to standard output.");
+        return 0;
+    }
+    struct matrix pos;
+    double v[LIMB_COLS];
+    npy_read_single(o.in_path, &pos);
+    if (limb_features(&pos, o.fps, v, &d) < 0)
+        cli_fail(cli_input_name(o.in_path), &d);
+    matrix_free(&pos);
+    struct matrix row = {1, LIMB_COLS, v};
+    struct output out;
+    cli_output_open(&out, o.out_path);
+    npy_write(out.fp, &row);   /* a write error surfaces at the commit */
+    cli_output_commit(&out, o.out_path);
+    return 0;
+}
