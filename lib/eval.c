@@ -250,17 +250,28 @@ static double score_query(const struct ranked *row, size_t len, const long *cls,
     return ap / rel;
 }
 
-/* The hub: the entry that is the top hit of the most queries (first on
- * ties), from top[] (per candidate entry, the number of queries it tops). */
-static void set_hub(struct eval_result *r, const uint64_t *top, uint64_t n, uint64_t queries)
+/* The entry that is the top hit of the most queries (first on ties), from
+ * top[] (per candidate entry, the number of queries it tops). */
+static uint64_t most_top(const uint64_t *top, uint64_t n)
+{
+    uint64_t e = 0;
+    for (uint64_t i = 1; i < n; i++)
+        if (top[i] > top[e])
+            e = i;
+    return e;
+}
+
+/* The hub and the wrong hub (eval.h) over queries queries. */
+static void set_hub(struct eval_result *r, const uint64_t *top, const uint64_t *wtop, uint64_t n,
+                    uint64_t queries)
 {
     r->hub_queries = queries;
-    r->hub_entry = 0;
-    for (uint64_t i = 1; i < n; i++)
-        if (top[i] > top[r->hub_entry])
-            r->hub_entry = i;
+    r->hub_entry = most_top(top, n);
     r->hub_hits = top[r->hub_entry];
     r->hub_share = queries ? (double)r->hub_hits / (double)queries : 0.0;
+    r->whub_entry = most_top(wtop, n);
+    r->whub_hits = wtop[r->whub_entry];
+    r->whub_share = queries ? (double)r->whub_hits / (double)queries : 0.0;
 }
 
 /* Leave-one-out (qix NULL) or held-out evaluation (see eval.h). */
@@ -271,7 +282,7 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
     const char **own = NULL;
     long *cls = NULL, *qcls = NULL;
     double *tri_m = NULL, *sum_p = NULL, *sum_r = NULL, *sum_pk = NULL, *class_ap = NULL;
-    uint64_t *top = NULL;
+    uint64_t *top = NULL, *wtop = NULL;
     struct ranked *row = NULL;
     size_t *relpre = NULL;
     struct query_result qr = {NULL, 0, 0};
@@ -316,9 +327,10 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
     cls = xcalloc(n, sizeof *cls);
     qcls = qix ? xcalloc(nq, sizeof *qcls) : cls;
     top = xcalloc(n, sizeof *top);
+    wtop = xcalloc(n, sizeof *wtop);
     row = xcalloc(n, sizeof *row);
     relpre = xcalloc(n + 1, sizeof *relpre);
-    if (!r->eps || !r->macro_p || !r->macro_r || !r->macro_f1 || !cls || !qcls || !top || !row ||
+    if (!r->eps || !r->macro_p || !r->macro_r || !r->macro_f1 || !cls || !qcls || !top || !wtop || !row ||
         !relpre) {
         diag_set(d, 0, "Out of memory evaluating %llu entries.", (unsigned long long)n);
         goto out;
@@ -378,6 +390,8 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
                             n * (n - 1) / 2 + n * (n - 1));
         }
         top[row[0].entry]++;
+        if (qcls[i] >= 0 && cls[row[0].entry] != qcls[i])
+            wtop[row[0].entry]++;
         if (qcls[i] < 0)
             continue;
         size_t c = (size_t)qcls[i];
@@ -388,7 +402,7 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
         ap_total += ap;
         r->queries++;
     }
-    set_hub(r, top, n, nq);
+    set_hub(r, top, wtop, n, nq);
     for (size_t c = 0; c < r->nclasses; c++) {
         struct eval_class *k = &r->c[c];
         double m = (double)k->queries;
@@ -419,6 +433,7 @@ out:
         free(qcls);
     free(cls);
     free(top);
+    free(wtop);
     free(tri_m);
     free(sum_p);
     free(sum_r);
@@ -489,6 +504,11 @@ static void write_hub(FILE *fp, const struct eval_result *r, const struct index 
     fprintf(fp, "hubness\t%s\t%s\t%llu\t%llu\t%.6f\n", index_name(ix, r->hub_entry),
             index_label(ix, r->hub_entry), (unsigned long long)r->hub_hits,
             (unsigned long long)r->hub_queries, r->hub_share);
+    /* No top hit of another label: no entry to name. */
+    fprintf(fp, "wronghub\t%s\t%s\t%llu\t%llu\t%.6f\n",
+            r->whub_hits ? index_name(ix, r->whub_entry) : "-",
+            r->whub_hits ? index_label(ix, r->whub_entry) : "-", (unsigned long long)r->whub_hits,
+            (unsigned long long)r->hub_queries, r->whub_share);
 }
 
 /* The summary: one row per class, macro and all, then the hubness line

@@ -19,7 +19,11 @@
  * likewise.  Hubness: every query entry, whatever its label (leave-one-out:
  * every entry of the index), has a top hit; the hub is the entry that is
  * the top hit of the most queries (the first on ties), its share those
- * queries over all of them.  Leave-one-out computes the similarities once
+ * queries over all of them.  The wrong hub counts only the queries it tops
+ * with another label than the query's (queries whose label the index has):
+ * one actor's slow walks finding another's slow walk are right answers,
+ * an entry that tops queries of other labels is the hub that harms.
+ * Leave-one-out computes the similarities once
  * per pair; each query's row is sorted once for every epsilon.
  */
 #ifndef MOCAPIDX_EVAL_H
@@ -76,6 +80,9 @@ struct eval_result {
     /* Hubness over hub_queries queries (see above). */
     uint64_t hub_queries, hub_entry, hub_hits;
     double hub_share;
+    /* The wrong hub: the same over top hits of another label (see above). */
+    uint64_t whub_entry, whub_hits;
+    double whub_share;
 };
 
 /* Run the evaluation.  labels: one per entry, or NULL to take them from

@@ -58,8 +58,9 @@ setup() {
         $'map\tall\t5\t0.798333' '' '')
     # then the hubness section (its numbers: idxeval --queries below)
     [ "$(sed -n '1,/^map\tall/p' <<<"$output")" = "$expected" ]
-    [ "$(tail -n 2 <<<"$output" | head -n 1)" = "$(printf 'kind\tname\tlabel\ttop_hits\tqueries\tshare')" ]
-    [[ "$(tail -n 1 <<<"$output")" == hubness$'\t'* ]]
+    [ "$(tail -n 3 <<<"$output" | head -n 1)" = "$(printf 'kind\tname\tlabel\ttop_hits\tqueries\tshare')" ]
+    [[ "$(tail -n 2 <<<"$output" | head -n 1)" == hubness$'\t'* ]]
+    [[ "$(tail -n 1 <<<"$output")" == wronghub$'\t'* ]]
 }
 
 @test "idxeval: the default summary, known by hand" {
@@ -73,7 +74,7 @@ setup() {
         $'all\tall\t5\t-\t-\t-\t-\t0.320000\t0.798333' '' '' \
         $'kind\tname\tlabel\ttop_hits\tqueries\tshare')
     [ "$(head -n 8 <<<"$output")" = "$expected" ]
-    [ "${#lines[@]}" -eq 7 ]
+    [ "${#lines[@]}" -eq 8 ]
     # precision at K: every query has 5 others, so P@5 is the relevant
     # share; the first two of a1 are a2 c1, of a2 a1 c1, of a3 b2 b1
     run idxeval -k 2 -e 0.02 "$T/six.idx"
@@ -91,7 +92,10 @@ setup() {
     "$UNIT/test_query" mkindex "$T/un2.idx" first 1 2 0 x1 a 1 0 x2 a 0.8 0.6 y - 0.96 0.28
     run idxeval "$T/un2.idx"
     expect_status 0
-    [ "${lines[-1]}" = "$(printf 'hubness\ty\t-\t2\t3\t0.666667')" ]
+    [ "${lines[-2]}" = "$(printf 'hubness\ty\t-\t2\t3\t0.666667')" ]
+    # the wrong hub: y tops x1 and x2, both of another label (a) than its
+    # own; x1 tops y, whose label '-' is no class, so that does not count
+    [ "${lines[-1]}" = "$(printf 'wronghub\ty\t-\t2\t3\t0.666667')" ]
 }
 
 # Held out: queries at 3 degrees (label a), 89 (b) and 45 (z, no class of
@@ -120,13 +124,15 @@ mk_queries() {
         $'macro\tmacro\t2\t0.02\t0.833333\t0.833333\t0.800000\t0.500000\t0.958333' \
         $'all\tall\t2\t-\t-\t-\t-\t0.500000\t0.958333' '' '' \
         $'kind\tname\tlabel\ttop_hits\tqueries\tshare' \
-        $'hubness\ta1\ta\t1\t3\t0.333333')
+        $'hubness\ta1\ta\t1\t3\t0.333333' \
+        $'wronghub\t-\t-\t0\t3\t0.000000')
     [ "$output" = "$expected" ]
     # the sweep form, the queries from standard input
     run bash -c "idxeval --sweep -e 0.02 -q - '$T/six.idx' < '$T/q.idx'"
     expect_status 0
     [[ "$output" == *$'map\ta\t1\t0.916667\nmap\tb\t1\t1.000000\nmap\tmacro\t2\t0.958333'* ]]
-    [ "${lines[-1]}" = $'hubness\ta1\ta\t1\t3\t0.333333' ]
+    [ "${lines[-2]}" = $'hubness\ta1\ta\t1\t3\t0.333333' ]
+    [ "${lines[-1]}" = $'wronghub\t-\t-\t0\t3\t0.000000' ]
     # --min-class counts the index's entries: with 3, only a is a class
     run idxeval --min-class 3 -e 0.02 --queries "$T/q.idx" "$T/six.idx"
     [ "$(cut -f1,2 <<<"$output" | head -n 4 | tr '\t\n' ': ')" = "kind:label class:a macro:macro all:all " ]
