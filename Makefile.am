@@ -25,6 +25,7 @@ lib_libmocapidx_a_SOURCES = \
 	lib/index_write.c lib/strmap.c lib/strmap.h lib/index_inputs.c lib/index_inputs.h \
 	lib/query.c lib/query.h \
 	lib/eval.c lib/eval.h \
+	lib/learn.c lib/learn.h lib/learn_lda.c lib/learn_lda.h \
 	lib/fk.c lib/fk.h \
 	lib/skeleton.c lib/skeleton.h \
 	lib/bodyroot.c lib/bodyroot.h \
@@ -140,6 +141,11 @@ TESTS += tests/blocks.bats
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
 	README.md .ci/run
+
+# The learned similarity (lib/learn.c, issue 22): its driver and bats file.
+check_PROGRAMS += tests/unit/test_learn
+tests_unit_test_learn_SOURCES = tests/unit/test_learn.c
+TESTS += tests/learn.bats
 
 # ---------------------------------------------------------------- anim2bvh
 # anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when
