@@ -26,6 +26,7 @@ lib_libmocapidx_a_SOURCES = \
 	lib/query.c lib/query.h \
 	lib/eval.c lib/eval.h \
 	lib/learn.c lib/learn.h lib/learn_lda.c lib/learn_lda.h \
+	lib/index_learn.c lib/index_learn.h \
 	lib/fk.c lib/fk.h \
 	lib/skeleton.c lib/skeleton.h \
 	lib/bodyroot.c lib/bodyroot.h \
@@ -146,6 +147,8 @@ EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant
 check_PROGRAMS += tests/unit/test_learn
 tests_unit_test_learn_SOURCES = tests/unit/test_learn.c
 TESTS += tests/learn.bats
+# idxbuild --learn in the programs (the learned record, idxquery, idxeval).
+TESTS += tests/learned.bats
 
 # ---------------------------------------------------------------- anim2bvh
 # anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when

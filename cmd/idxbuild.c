@@ -13,11 +13,12 @@
 #include "cli.h"
 #include "index.h"
 #include "index_inputs.h"
+#include "index_learn.h"
 #include "io.h"
 
 #define DEFAULT_LABEL "-"
 
-enum { OPT_REPLACE = 256, OPT_LIST, OPT_INFO };
+enum { OPT_REPLACE = 256, OPT_LIST, OPT_INFO, OPT_LEARN, OPT_LEARN_DIMS, OPT_LEARN_SHRINK };
 
 /* Everything the command line says. */
 struct options {
@@ -26,6 +27,8 @@ struct options {
     struct index_inputs inputs; /* in command-line order */
     int gzip, append, replace, windows, sim, kind;
     int show;                   /* 0, OPT_LIST or OPT_INFO */
+    int learn;                  /* --learn, its settings (0: the defaults) */
+    struct learn_opts lo;
     uint32_t nblocks;           /* --blocks: arrays per vector file, their weights */
     double weights[INDEX_MAX_BLOCKS];
 };
@@ -64,6 +67,11 @@ static void usage(int status)
         "                      blocks of one entry (summary rows of their own widths,\n"
         "                      from several pipes); zcos averages the rows' cosines,\n"
         "                      block b weighing W_b in all (implies -s zcos)\n"
+        "      --learn         learn a similarity from the entries' labels (a linear\n"
+        "                      discriminant of their zcos embeddings), which idxquery\n"
+        "                      and idxeval then use by default (needs zcos)\n"
+        "      --learn-dims=P  principal axes kept before the discriminant (default 60)\n"
+        "      --learn-shrink=S  within-class scatter shrunk by S in (0, 1] (default 0.2)\n"
         "  -W, --windows       the vector files are window files (examples/windows):\n"
         "                      N window vectors, then their N x 2 [start, end)\n"
         "                      frames; window i becomes the entry NAME@START-END\n"
@@ -106,7 +114,7 @@ static void check_options(const struct options *o, int list_stdin)
     const struct index_inputs *s = &o->inputs;
     const char *mode = o->show == OPT_LIST ? "list" : "info";
     if (o->show && (o->out_path || o->append || o->replace || o->gzip || o->windows ||
-                    o->sim >= 0 || o->kind >= 0 || s->nlabels || o->nblocks))
+                    o->sim >= 0 || o->kind >= 0 || s->nlabels || o->nblocks || o->learn))
         cli_usage_error("--%s takes one INDEX and no other option.", mode);
     if (o->show && s->n != 1)
         cli_usage_error("--%s takes exactly one INDEX.", mode);
@@ -129,6 +137,8 @@ static void check_options(const struct options *o, int list_stdin)
         cli_usage_error("--blocks takes summary rows compared by zcos, of whole motions: not %s.",
                         o->windows ? "--windows" : o->sim >= 0 && o->sim != INDEX_SIM_ZCOS
                                                        ? "another similarity" : "--kind axes");
+    if ((o->lo.pca_dims || o->lo.shrink > 0) && !o->learn)
+        cli_usage_error("--learn-dims and --learn-shrink set how --learn learns; give --learn.");
     if (o->sim == INDEX_SIM_ZCOS && o->kind == INDEX_KIND_AXES)
         cli_usage_error("-s zcos compares summary rows by their signed, standardised values; "
                         "principal axes have no meaningful sign, so --kind axes takes first, "
@@ -149,6 +159,9 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"gzip", no_argument, NULL, 'z'},
         {"windows", no_argument, NULL, 'W'},
         {"blocks", required_argument, NULL, 'b'},
+        {"learn", no_argument, NULL, OPT_LEARN},
+        {"learn-dims", required_argument, NULL, OPT_LEARN_DIMS},
+        {"learn-shrink", required_argument, NULL, OPT_LEARN_SHRINK},
         {"list", no_argument, NULL, OPT_LIST},
         {"info", no_argument, NULL, OPT_INFO},
         CLI_COMMON_LONGOPTS,
@@ -198,6 +211,17 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             if (index_parse_weights(optarg, o->weights, &o->nblocks, &d) < 0)
                 cli_usage_error("%s", d.msg);
             break;
+        case OPT_LEARN:
+            o->learn = 1;
+            break;
+        case OPT_LEARN_DIMS:
+            o->lo.pca_dims = (uint32_t)cli_parse_long("--learn-dims", optarg, 1, 65536);
+            break;
+        case OPT_LEARN_SHRINK:
+            o->lo.shrink = cli_parse_double("--learn-shrink", optarg, 0, 1);
+            if (o->lo.shrink == 0)
+                cli_usage_error("--learn-shrink must be above 0, not '%s'.", optarg);
+            break;
         case 'W':
             o->windows = 1;
             break;
@@ -244,6 +268,8 @@ static void build(const struct options *o)
             cli_fail(bd.where, &d);
     if (index_build_finish(&bd, &d) < 0)
         cli_fail(bd.where, &d);
+    if (o->learn && index_learn(bd.b, &o->lo, &d) < 0)
+        cli_fail(o->out_path, &d);
     if (index_builder_write(bd.b, out.fp, o->gzip, &d) < 0)
         cli_fail(o->out_path, &d);
     cli_output_commit(&out, o->out_path);

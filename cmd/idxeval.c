@@ -156,7 +156,8 @@ static void evaluate(const struct options *o, const struct index *ix, const stru
     struct diag d = {0, ""};
     struct progress prog = {{0, 0}, {0, 0}, 0};
     clock_gettime(CLOCK_MONOTONIC, &prog.start);
-    struct eval_opts eo = {o->sim >= 0 ? (enum index_sim)o->sim : ix->sim, o->eps, o->neps,
+    struct eval_opts eo = {o->sim >= 0 ? (enum index_sim)o->sim : ix->sim,
+                           ix->learned && o->sim < 0, o->eps, o->neps,
                            (uint64_t)o->min_class, (uint64_t)o->at_k,
                            isatty(STDERR_FILENO) ? show_progress : NULL, &prog};
     int rc = qix ? eval_run_held_out(ix, qix, &eo, r, &d) : eval_run(ix, NULL, &eo, r, &d);

@@ -142,7 +142,9 @@ static void init_sim(struct query_sim *qs, struct options *o, const struct index
     enum index_sim s = o->sim >= 0 ? (enum index_sim)o->sim : ix->sim;
     if (!o->have_eps && s == INDEX_SIM_ZCOS)
         o->qo.eps = DEFAULT_EPS_ZCOS;
-    if (query_sim_init(qs, ix, s, &d) < 0)
+    /* A learned index ranks by its learned similarity unless --sim says. */
+    if ((ix->learned && o->sim < 0 ? query_sim_init_learned(qs, ix, &d)
+                                   : query_sim_init(qs, ix, s, &d)) < 0)
         cli_fail(cli_input_name(o->in_path), &d);
 }
 
@@ -178,6 +180,20 @@ static const char *ix_name(const void *ctx, uint64_t i)
     return index_name(ctx, i);
 }
 
+/* With the learned similarity, a warning for a query unlike every label
+ * the index learned from (idxquery(1), "Learned similarity"). */
+static void warn_outlier(const struct index *ix, const struct query_sim *qs,
+                         const struct query *q, const char *stem, const char *num)
+{
+    double dist;
+    uint64_t near;
+    if (qs->learn && query_learned_outlier(qs, q, &dist, &near))
+        cli_warn(NULL, 0, "Query %s%s is unlike every label the index learned: 1 - cos to the "
+                 "nearest, %s, is %.3f, beyond the index's limit %.3f; its ranking may mean "
+                 "little.", stem ? stem : "", num, index_label(ix, near), dist,
+                 ix->learn.outlier_limit);
+}
+
 /* Scan the index for each query of f and print its matches; a query is
  * named by the file's stem, with ":N" when the file holds several, or by
  * its number on standard input.  With wt (--suppress), overlapping windows
@@ -194,6 +210,7 @@ static void print_matches(const struct index *ix, const struct query_sim *qs,
             snprintf(num, sizeof num, "%s%zu", f->stem ? ":" : "", i + 1);
         if (query_scan(qs, ix, &f->ql.q[i], qo, &r, &d) < 0)
             cli_fail(NULL, &d);
+        warn_outlier(ix, qs, &f->ql.q[i], f->stem, num);
         if (wt && window_suppress(wt, r.m, &r.count, keep, &d) < 0)
             cli_fail(NULL, &d);
         for (size_t j = 0; j < r.count; j++)

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "eval.h"
+#include "index_learn.h"
 #include "matrix.h"
 #include "query.h"
 
@@ -281,7 +282,7 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
     uint64_t n = ix->count, nq = qix ? qix->count : n;
     const char **own = NULL;
     long *cls = NULL, *qcls = NULL;
-    double *tri_m = NULL, *sum_p = NULL, *sum_r = NULL, *sum_pk = NULL, *class_ap = NULL;
+    double *tri_m = NULL, *full_m = NULL, *sum_p = NULL, *sum_r = NULL, *sum_pk = NULL, *class_ap = NULL;
     uint64_t *top = NULL, *wtop = NULL;
     struct ranked *row = NULL;
     size_t *relpre = NULL;
@@ -357,10 +358,25 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
         diag_set(d, 0, "Out of memory evaluating %llu entries.", (unsigned long long)n);
         goto out;
     }
-    if (query_sim_init(&s, ix, o->sim, d) < 0)
+    if ((o->learned ? query_sim_init_learned(&s, ix, d) : query_sim_init(&s, ix, o->sim, d)) < 0)
         goto out;
-    if (!qix && !(tri_m = pair_matrix(ix, &s, o, d)))
+    if (!qix && o->learned) {
+        /* Honest: row i ranks in the model fitted without entry i's label. */
+        if (n > EVAL_MAX_LEARNED) {
+            diag_set(d, 0, "The index has %llu entries; idxeval refits the learned similarity for "
+                     "each and handles at most %u.", (unsigned long long)n, EVAL_MAX_LEARNED);
+            goto out;
+        }
+        if (!(full_m = xcalloc((size_t)n * n, sizeof *full_m))) {
+            diag_set(d, 0, "Out of memory for %llu x %llu similarities.", (unsigned long long)n,
+                     (unsigned long long)n);
+            goto out;
+        }
+        if (index_learn_loo(ix, &s, labels, full_m, d) < 0)
+            goto out;
+    } else if (!qix && !(tri_m = pair_matrix(ix, &s, o, d))) {
         goto out;
+    }
 
     double ap_total = 0, pk_total = 0;
     struct query_opts all = {0, 0, 0, 0, 0};
@@ -381,7 +397,8 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
             for (uint64_t j = 0; j < n; j++) {
                 if (j == i)
                     continue;
-                row[len].sim = j < i ? tri_m[tri(j, i, n)] : tri_m[tri(i, j, n)];
+                row[len].sim = full_m ? full_m[i * n + j]
+                                      : j < i ? tri_m[tri(j, i, n)] : tri_m[tri(i, j, n)];
                 row[len++].entry = j;
             }
             qsort(row, len, sizeof *row, cmp_ranked);
@@ -435,6 +452,7 @@ out:
     free(top);
     free(wtop);
     free(tri_m);
+    free(full_m);
     free(sum_p);
     free(sum_r);
     free(sum_pk);

@@ -39,9 +39,14 @@
 /* At most this many entries: the packed pair matrix then holds at most
  * 2^30 doubles (8 GiB), MATRIX_MAX_ELEMENTS. */
 #define EVAL_MAX_ENTRIES 46341u
+/* Leave-one-out of a learned index keeps n x n similarities (each row from
+ * its own refit): at most this many entries (2 GiB). */
+#define EVAL_MAX_LEARNED 16384u
 
 struct eval_opts {
     enum index_sim sim;
+    int learned;                /* 1: the index's learned similarity (sim unused);
+                                   leave-one-out refits without each query's label */
     const double *eps;          /* neps values, reported in this order */
     size_t neps;
     uint64_t min_class;         /* classes with fewer members are left out (>= 2) */

@@ -85,6 +85,26 @@ int index_layout_equal(const struct index_layout *a, const struct index_layout *
 const char *index_layout_format(const struct index_layout *l, int weights, char *buf,
                                 size_t size);
 
+/* A similarity learned from the index's labels (idxbuild --learn, format
+ * 2.1's learned record; learn.h has the method): the zcos statistics it
+ * was fitted with (the column means and 1/deviations that standardise a
+ * motion into its zcos embedding), the map y = proj (e - center) into
+ * out_dim dimensions, the class centres and the outlier limit there, and
+ * every entry already projected.  Arrays of doubles (u64 for class_entry)
+ * in the index's byte order. */
+struct index_learned {
+    uint32_t in_dim, out_dim, classes;
+    uint32_t pca_dims, axes;    /* as asked (0: the defaults) */
+    double shrink;              /* as asked (0: the default) */
+    double outlier_limit;
+    const double *zcenter, *zinv;       /* in_dim each */
+    const double *center;               /* in_dim */
+    const double *proj;                 /* out_dim x in_dim */
+    const double *class_centre;         /* classes x out_dim */
+    const uint64_t *class_entry;        /* classes: an entry of each (its label) */
+    const double *projected;            /* count x out_dim */
+};
+
 /* An index opened for reading.  All pointers point into the mapping (or
  * the inflated copy) and stay valid until index_close. */
 struct index {
@@ -104,6 +124,8 @@ struct index {
      * block's rows lie. */
     struct index_layout layout;
     struct index_rows rows;
+    int learned;                /* the index records a learned similarity */
+    struct index_learned learn;
     /* private */
     const unsigned char *entries;
     const char *strings;
@@ -154,6 +176,18 @@ int index_builder_add(struct index_builder *b, const char *name, const char *lab
  * must pass index_layout_rows.  A layout of one block changes nothing. */
 int index_builder_set_layout(struct index_builder *b, const struct index_layout *l,
                              struct diag *d);
+
+/* Record a learned similarity (copied; NULL: none) for the entries added
+ * so far, written as the learned record.  Entries added afterwards make
+ * it stale, so index_builder_write refuses that. */
+int index_builder_set_learned(struct index_builder *b, const struct index_learned *l,
+                              struct diag *d);
+
+/* The entries added so far as an index in memory (count, sizes, layout,
+ * vectors; no names, labels or shares) for computing over them, and entry
+ * i's label.  Valid until the next change to b. */
+void index_builder_view(const struct index_builder *b, struct index *ix);
+const char *index_builder_label(const struct index_builder *b, uint64_t i);
 
 /* Add every entry of an opened index (merge, append). */
 int index_builder_add_index(struct index_builder *b, const struct index *ix, int replace,

@@ -38,6 +38,12 @@
 /* Record tags.  Layout: u32 blocks, u32 zero, then per block u32 rows,
  * u32 columns, f64 weight. */
 #define EXT_LAYOUT 1u
+/* Learned: u32 in_dim, out_dim, classes, pca_dims, axes, zero; f64 shrink,
+ * outlier limit; then f64 zcenter[in], zinv[in], center[in],
+ * proj[out x in], class_centre[classes x out], u64 class_entry[classes],
+ * f64 projected[count x out]. */
+#define EXT_LEARNED 2u
+#define LEARNED_HEAD 40u
 #define NORM_TOLERANCE 1e-6
 
 /* Similarity names by enum value (index_sim_parse, index_sim_name, the

@@ -593,6 +593,9 @@ int index_write_info(FILE *fp, const struct index *ix, struct diag *d)
             (unsigned long long)ix->count, ix->axes, ix->dim, index_sim_name(ix->sim),
             ix->has_shares ? "yes" : "no", ix->compressed ? "yes" : "no",
             index_kind_name(ix->kind), ix->kind_recorded ? "" : " (not recorded: format 1)");
+    if (ix->learned)
+        fprintf(fp, "learned\t%u axes from %u labels (outlier limit %.6g)\n", ix->learn.out_dim,
+                ix->learn.classes, ix->learn.outlier_limit);
     if (ix->layout.nblocks > 1) {
         char lay[512];
         fprintf(fp, "blocks\t%s\n", index_layout_format(&ix->layout, 1, lay, sizeof lay));

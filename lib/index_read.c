@@ -239,6 +239,63 @@ static int read_layout(struct index *ix, const struct header *h, const unsigned 
     return 0;
 }
 
+/* The learned record (index_format.h) into ix->learn, checked against the
+ * index: sizes that fit the payload and the entries, finite numbers, class
+ * entries within the index, a zcos index of summary rows. */
+static int read_learned(struct index *ix, const struct header *h, const unsigned char *p,
+                        uint64_t size, struct diag *d)
+{
+    struct index_learned *l = &ix->learn;
+    if (size < LEARNED_HEAD || get32(p + 20) != 0)
+        return diag_set(d, 0, "The learned record is invalid: %llu bytes.", (unsigned long long)size);
+    l->in_dim = get32(p);
+    l->out_dim = get32(p + 4);
+    l->classes = get32(p + 8);
+    l->pca_dims = get32(p + 12);
+    l->axes = get32(p + 16);
+    memcpy(&l->shrink, p + 24, 8);
+    memcpy(&l->outlier_limit, p + 32, 8);
+    uint64_t in = l->in_dim, out = l->out_dim, c = l->classes;
+    if (in != ix->rows.values || out < 1 || out > INDEX_MAX_DIM || c < 2 || c > h->count)
+        return diag_set(d, 0, "The learned record is invalid: it maps %llu values to %llu for %llu "
+                        "classes, but the entries have %u values and the index %llu entries.",
+                        (unsigned long long)in, (unsigned long long)out, (unsigned long long)c,
+                        ix->rows.values, (unsigned long long)h->count);
+    uint64_t want = LEARNED_HEAD + 8 * (in * (3 + out) + c * (out + 1) + h->count * out);
+    if (size != want)
+        return diag_set(d, 0, "The learned record is %llu bytes; its sizes make it %llu.",
+                        (unsigned long long)size, (unsigned long long)want);
+    if (h->sim != INDEX_SIM_ZCOS || h->kind != INDEX_KIND_SUMMARY)
+        return diag_set(d, 0, "The learned record is in an index that does not record zcos over "
+                        "summary rows, from whose embedding it learned.");
+    const double *v = (const double *)(const void *)(p + LEARNED_HEAD);
+    l->zcenter = v;
+    l->zinv = v + in;
+    l->center = v + 2 * in;
+    l->proj = v + 3 * in;
+    l->class_centre = l->proj + out * in;
+    l->class_entry = (const uint64_t *)(const void *)(l->class_centre + c * out);
+    l->projected = (const double *)(const void *)(l->class_entry + c);
+    uint64_t nd = in * (3 + out) + c * out;
+    for (uint64_t i = 0; i < nd; i++)
+        if (!isfinite(v[i]))
+            return diag_set(d, 0, "The learned record holds %g.", v[i]);
+    for (uint64_t i = 0; i < h->count * out; i++)
+        if (!isfinite(l->projected[i]))
+            return diag_set(d, 0, "The learned record holds %g.", l->projected[i]);
+    for (uint64_t i = 0; i < c; i++)
+        if (l->class_entry[i] >= h->count)
+            return diag_set(d, 0, "The learned record names entry %llu for a class; the index "
+                            "has %llu.", (unsigned long long)l->class_entry[i] + 1,
+                            (unsigned long long)h->count);
+    if (!(isfinite(l->shrink) && l->shrink >= 0 && l->shrink <= 1 && isfinite(l->outlier_limit) &&
+          l->outlier_limit >= 0))
+        return diag_set(d, 0, "The learned record has shrink %g and outlier limit %g.",
+                        l->shrink, l->outlier_limit);
+    ix->learned = 1;
+    return 0;
+}
+
 /* The extension records after the strings section (index_format.h): their
  * CRC, then each record in turn; a tag this version does not know is an
  * error, since skipping it could misread the entries. */
@@ -254,7 +311,7 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
         return diag_set(d, 0, "The extension area holds %u records; 1 to %u are allowed.", count,
                         EXT_MAX_RECORDS);
     uint64_t at = EXT_HEAD;
-    int seen_layout = 0;
+    int seen_layout = 0, seen_learned = 0;
     for (uint32_t r = 0; r < count; r++) {
         if (h->ext_size - at < EXT_RECORD_HEAD)
             return diag_set(d, 0, "The extension area ends inside record %u.", r + 1);
@@ -265,15 +322,22 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
             return diag_set(d, 0, "Extension record %u (tag %u) claims %llu bytes; the area has "
                             "%llu left.", r + 1, tag, (unsigned long long)size,
                             (unsigned long long)(h->ext_size - at - EXT_RECORD_HEAD));
-        if (tag == EXT_LAYOUT && !seen_layout) {
+        if (tag == EXT_LAYOUT && !seen_layout && !seen_learned) {
             if (read_layout(ix, h, q + EXT_RECORD_HEAD, size, d) < 0)
                 return -1;
             seen_layout = 1;
+        } else if (tag == EXT_LEARNED && !seen_learned) {
+            if (!seen_layout && index_layout_rows(&ix->layout, &ix->rows, d) < 0)
+                return -1;
+            if (read_learned(ix, h, q + EXT_RECORD_HEAD, size, d) < 0)
+                return -1;
+            seen_learned = 1;
         } else {
             return diag_set(d, 0, "Extension record %u has tag %u, %s.", r + 1, tag,
-                            tag == EXT_LAYOUT ? "a second layout"
-                                              : "unknown to this version (a later mocapidx may "
-                                                "have written the index)");
+                            tag == EXT_LAYOUT || tag == EXT_LEARNED
+                                ? "out of order or given twice"
+                                : "unknown to this version (a later mocapidx may have written "
+                                  "the index)");
         }
         at += EXT_RECORD_HEAD + padded;
     }

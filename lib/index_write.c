@@ -55,6 +55,10 @@ struct index_builder {
     char **source_list;
     size_t nsources;
     const char *source;         /* source of entries added next */
+    int has_learned;            /* learned: the learned record, its arrays in learned_buf */
+    struct index_learned learned;
+    double *learned_buf;
+    uint64_t learned_count;     /* entries when it was set */
 };
 
 /* A new, empty builder (similarity "first"); NULL when out of memory. */
@@ -83,6 +87,7 @@ void index_builder_free(struct index_builder *b)
     free(b->vectors);
     free(b->shares);
     free(b->source_list);
+    free(b->learned_buf);
     strmap_free(&b->by_name);
     free(b);
 }
@@ -115,6 +120,65 @@ int index_builder_set_layout(struct index_builder *b, const struct index_layout 
         return -1;
     b->layout = l->nblocks > 1 ? *l : (struct index_layout){0};
     return 0;
+}
+
+/* Record a learned similarity (index.h): copy its arrays into one buffer. */
+int index_builder_set_learned(struct index_builder *b, const struct index_learned *l,
+                              struct diag *d)
+{
+    free(b->learned_buf);
+    b->learned_buf = NULL;
+    b->has_learned = 0;
+    if (!l)
+        return 0;
+    size_t in = l->in_dim, out = l->out_dim, c = l->classes;
+    size_t n = 3 * in + out * in + c * out + c + (size_t)b->count * out;
+    double *buf = malloc(n * sizeof *buf);
+    if (!buf)
+        return diag_set(d, 0, "Out of memory for the learned similarity.");
+    b->learned = *l;
+    double *p = buf;
+#define TAKE(field, len) do { memcpy(p, l->field, (len) * sizeof(double)); \
+                              b->learned.field = (void *)p; p += (len); } while (0)
+    TAKE(zcenter, in);
+    TAKE(zinv, in);
+    TAKE(center, in);
+    TAKE(proj, out * in);
+    TAKE(class_centre, c * out);
+    TAKE(class_entry, c);
+    TAKE(projected, (size_t)b->count * out);
+#undef TAKE
+    b->learned_buf = buf;
+    b->learned_count = b->count;
+    b->has_learned = 1;
+    return 0;
+}
+
+/* The entries so far as an in-memory index (index.h). */
+void index_builder_view(const struct index_builder *b, struct index *ix)
+{
+    memset(ix, 0, sizeof *ix);
+    ix->count = b->count;
+    ix->axes = b->axes;
+    ix->dim = b->dim;
+    ix->sim = b->sim;
+    ix->kind = INDEX_KIND_SUMMARY;
+    ix->vectors = b->vectors;
+    if (b->layout.nblocks > 1)
+        ix->layout = b->layout;
+    else
+        index_layout_single(&ix->layout, b->axes, b->dim);
+    ix->rows = b->layout.nblocks > 1 ? b->rows : (struct index_rows){0};
+    if (b->layout.nblocks <= 1) {
+        struct diag d;
+        index_layout_rows(&ix->layout, &ix->rows, &d);  /* the entries passed it */
+    }
+}
+
+/* Entry i's label. */
+const char *index_builder_label(const struct index_builder *b, uint64_t i)
+{
+    return b->labels[i];
 }
 
 /* Record the similarity queries default to (idxbuild -s). */
@@ -374,16 +438,94 @@ static int sink_pad(struct sink *s, uint64_t align)
     return sink_write(s, zeros, pad, 0);
 }
 
+/* Append n doubles (or u64s, as bits) little-endian at *p. */
+static void put_doubles(unsigned char **p, const void *v, size_t n)
+{
+    const unsigned char *src = v;
+    for (size_t i = 0; i < n; i++, *p += 8) {
+        uint64_t bits;
+        memcpy(&bits, src + 8 * i, 8);
+        put64(*p, bits);
+    }
+}
+
+/* The extension area (index_format.h) of b into *out (malloc'ed; *size 0
+ * and *out NULL when there is nothing to record). */
+static int ext_build(const struct index_builder *b, unsigned char **out, uint32_t *size,
+                     struct diag *d)
+{
+    const struct index_layout *l = &b->layout;
+    const struct index_learned *m = &b->learned;
+    uint64_t lay = l->nblocks > 1 ? 8 + 16 * (uint64_t)l->nblocks : 0, learn = 0;
+    if (b->has_learned)
+        learn = LEARNED_HEAD + 8 * ((uint64_t)m->in_dim * (3 + m->out_dim) +
+                                    (uint64_t)m->classes * (m->out_dim + 1) +
+                                    b->count * m->out_dim);
+    uint64_t total = EXT_HEAD + (lay ? EXT_RECORD_HEAD + lay : 0) + (learn ? EXT_RECORD_HEAD + learn : 0);
+    *out = NULL;
+    *size = 0;
+    if (!lay && !learn)
+        return 0;
+    if (total > EXT_MAX_SIZE)
+        return diag_set(d, 0, "The learned similarity needs %llu bytes, more than an index "
+                        "records (%u).", (unsigned long long)total, EXT_MAX_SIZE);
+    unsigned char *p = calloc(1, (size_t)total), *q;
+    if (!p)
+        return diag_set(d, 0, "Out of memory for the index's extension records.");
+    put32(p + 4, (lay != 0) + (learn != 0));
+    q = p + EXT_HEAD;
+    if (lay) {
+        put32(q, EXT_LAYOUT);
+        put64(q + 8, lay);
+        q += EXT_RECORD_HEAD;
+        put32(q, l->nblocks);
+        q += 8;
+        for (uint32_t i = 0; i < l->nblocks; i++) {
+            put32(q, l->rows[i]);
+            put32(q + 4, l->cols[i]);
+            q += 8;
+            put_doubles(&q, &l->weight[i], 1);
+        }
+    }
+    if (learn) {
+        put32(q, EXT_LEARNED);
+        put64(q + 8, learn);
+        q += EXT_RECORD_HEAD;
+        put32(q, m->in_dim);
+        put32(q + 4, m->out_dim);
+        put32(q + 8, m->classes);
+        put32(q + 12, m->pca_dims);
+        put32(q + 16, m->axes);
+        q += 24;
+        put_doubles(&q, &m->shrink, 1);
+        put_doubles(&q, &m->outlier_limit, 1);
+        put_doubles(&q, m->zcenter, m->in_dim);
+        put_doubles(&q, m->zinv, m->in_dim);
+        put_doubles(&q, m->center, m->in_dim);
+        put_doubles(&q, m->proj, (size_t)m->out_dim * m->in_dim);
+        put_doubles(&q, m->class_centre, (size_t)m->classes * m->out_dim);
+        put_doubles(&q, m->class_entry, m->classes);
+        put_doubles(&q, m->projected, (size_t)b->count * m->out_dim);
+    }
+    put32(p, crc_of(p + 4, total - 4));
+    *out = p;
+    *size = (uint32_t)total;
+    return 0;
+}
+
 /* Write the index; see index.h.  Output bytes depend only on the entries,
  * their order and the similarity (the gzip header has no time or name). */
 int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag *d)
 {
     if (b->count == 0)
         return diag_set(d, 0, "The index would be empty.");
+    if (b->has_learned && b->learned_count != b->count)
+        return diag_set(d, 0, "Entries were added after the similarity was learned.");
     if (HOST_BIG_ENDIAN)
         return diag_set(d, 0, "Indexes are little-endian; this big-endian host cannot write them.");
     int rc = -1;
-    unsigned char *entries = NULL;
+    unsigned char *entries = NULL, *ext = NULL;
+    uint32_t ext_size = 0;
     char *strings = NULL;
     struct strmap labels = {0, 0, NULL, NULL};
     struct sink *s = calloc(1, sizeof *s);
@@ -446,26 +588,11 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
         off += size[i];
     }
     /* Extension records (format 2.1): the layout, when there are blocks. */
-    unsigned char ext[EXT_HEAD + EXT_RECORD_HEAD + 8 + 16 * INDEX_MAX_BLOCKS];
-    uint32_t ext_size = 0;
-    if (b->layout.nblocks > 1) {
-        const struct index_layout *l = &b->layout;
-        uint64_t payload = 8 + 16 * (uint64_t)l->nblocks;
-        memset(ext, 0, sizeof ext);
-        put32(ext + 4, 1);
-        put32(ext + EXT_HEAD, EXT_LAYOUT);
-        put64(ext + EXT_HEAD + 8, payload);
-        unsigned char *q = ext + EXT_HEAD + EXT_RECORD_HEAD;
-        put32(q, l->nblocks);
-        for (uint32_t i = 0; i < l->nblocks; i++) {
-            uint64_t bits;
-            memcpy(&bits, &l->weight[i], sizeof bits);
-            put32(q + 8 + 16 * i, l->rows[i]);
-            put32(q + 12 + 16 * i, l->cols[i]);
-            put64(q + 16 + 16 * i, bits);
-        }
-        ext_size = EXT_HEAD + EXT_RECORD_HEAD + (uint32_t)payload;
-        put32(ext, crc_of(ext + 4, ext_size - 4));
+    /* Extension records (format 2.1): the layout, when there are blocks,
+     * and the learned similarity. */
+    if (ext_build(b, &ext, &ext_size, d) < 0)
+        goto done;
+    if (ext_size) {
         h.minor = VERSION_MINOR;
         h.flags |= FLAG_EXTENSIONS;
         h.ext_size = ext_size;
@@ -498,5 +625,6 @@ done:
     free(entries);
     free(strings);
     free(s);
+    free(ext);
     return rc;
 }

@@ -7,6 +7,7 @@
 #include "query.h"
 #include "npy.h"
 #include "stats.h"
+#include "learn.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -159,6 +160,81 @@ int query_sim_init(struct query_sim *s, const struct index *ix, enum index_sim s
             s->weights[j] = acc[j] / (double)ix->count;
     }
     return 0;
+}
+
+/* The learned similarity of ix (query.h). */
+int query_sim_init_learned(struct query_sim *s, const struct index *ix, struct diag *d)
+{
+    const struct index_learned *l = &ix->learn;
+    memset(s, 0, sizeof *s);
+    s->sim = INDEX_SIM_ZCOS;
+    s->dim = ix->dim;
+    s->k = ix->axes;
+    s->stride = ix->axes * ix->dim;
+    s->rows = ix->rows;
+    s->blocks = ix->layout.nblocks > 1;
+    for (uint32_t j = 0; j < s->rows.n; j++)
+        s->wsum += s->rows.w[j];
+    size_t kn = s->rows.values;
+    s->center = malloc(kn * sizeof *s->center);
+    s->inv_scale = malloc(kn * sizeof *s->inv_scale);
+    s->scratch = calloc(kn + s->rows.n + 2 * (size_t)l->out_dim + kn, sizeof *s->scratch);
+    if (!s->center || !s->inv_scale || !s->scratch)
+        return diag_set(d, 0, "Out of memory for the learned similarity.");
+    memcpy(s->center, l->zcenter, kn * sizeof *s->center);
+    memcpy(s->inv_scale, l->zinv, kn * sizeof *s->inv_scale);
+    s->learn = l;
+    return 0;
+}
+
+/* The zcos embedding (query.h). */
+void query_embed(const struct query_sim *s, const double *x, double *e)
+{
+    for (uint32_t j = 0; j < s->rows.n; j++) {
+        size_t off = s->rows.off[j], n = s->rows.len[j];
+        double nrm = znorm_row(s, j, x + off), f = nrm > 0 ? sqrt(s->rows.w[j] / s->wsum) / nrm : 0;
+        for (size_t i = 0; i < n; i++)
+            e[off + i] = (x[off + i] - s->center[off + i]) * s->inv_scale[off + i] * f;
+    }
+}
+
+/* The model of s's learned similarity as learn.h takes it (borrowed). */
+static struct learn_model learned_view(const struct index_learned *l)
+{
+    struct learn_model m;
+    memset(&m, 0, sizeof m);
+    m.in_dim = l->in_dim;
+    m.out_dim = l->out_dim;
+    m.center = (double *)(uintptr_t)l->center;
+    m.proj = (double *)(uintptr_t)l->proj;
+    m.classes = l->classes;
+    m.class_centre = (double *)(uintptr_t)l->class_centre;
+    m.outlier_limit = l->outlier_limit;
+    return m;
+}
+
+/* Embed and project query q into the scratch; returns its projection. */
+static double *learned_prepare(const struct query_sim *s, const double *q)
+{
+    size_t kn = s->rows.values;
+    double *e = s->scratch + kn + s->rows.n + 2 * (size_t)s->learn->out_dim;
+    double *y = s->scratch + kn + s->rows.n;
+    struct learn_model m = learned_view(s->learn);
+    query_embed(s, q, e);
+    learn_project(&m, e, y);
+    return y;
+}
+
+/* Is q unlike every learned label (query.h)? */
+int query_learned_outlier(const struct query_sim *s, const struct query *q, double *dist,
+                          uint64_t *entry)
+{
+    struct learn_model m = learned_view(s->learn);
+    uint32_t nearest = 0;
+    double *y = learned_prepare(s, q->axes);
+    *dist = learn_class_distance(&m, y, &nearest);
+    *entry = s->learn->class_entry[nearest];
+    return learn_is_outlier(&m, y);
 }
 
 /* Release what query_sim_init allocated (zcos). */
@@ -372,11 +448,17 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
     if (o->top_k && result_reserve(r, o->top_k < ix->count ? o->top_k : ix->count, d) < 0)
         return -1;
     normalise_shares(q->shares, s->k, qw);
-    if (s->sim == INDEX_SIM_ZCOS)
+    const double *y = NULL, *proj = s->learn ? s->learn->projected : NULL;
+    size_t out = s->learn ? s->learn->out_dim : 0;
+    if (s->learn)
+        y = learned_prepare(s, q->axes);
+    else if (s->sim == INDEX_SIM_ZCOS)
         zcos_prepare(s, q->axes, n);
     for (uint64_t i = 0; i < ix->count; i++, v += stride) {
         double sim;
-        if (s->sim == INDEX_SIM_ZCOS)
+        if (y)
+            sim = learn_cosine(y, proj + i * out, out);
+        else if (s->sim == INDEX_SIM_ZCOS)
             sim = zcos_against(s, v, s->znorm + i * s->rows.n);
         else if (s->k == 1)
             sim = clamp01(fabs(vec_dot(q->axes, v, n)));

@@ -53,6 +53,8 @@ struct query_sim {
     struct index_rows rows;
     double wsum;
     int blocks;
+    /* The learned similarity (query_sim_init_learned), or NULL. */
+    const struct index_learned *learn;
     /* zcos only (NULL otherwise): per row and column of an entry, the
      * index's column mean and 1/std (0 for a constant column); per entry
      * and row, the norm of its standardised row; scratch for a query. */
@@ -80,7 +82,29 @@ double zcos_median_scale(const double *sd, size_t n, double *tmp);
 int query_sim_init(struct query_sim *s, const struct index *ix, enum index_sim sim,
                    struct diag *d);
 
+struct query;
+
+/* Prepare s for the learned similarity of ix (ix->learned): a query is
+ * standardised by the statistics the model was fitted with (no pass over
+ * the entries), embedded (query_embed), projected, and compared by cosine
+ * with the entries' stored projections. */
+int query_sim_init_learned(struct query_sim *s, const struct index *ix, struct diag *d);
+
 void query_sim_free(struct query_sim *s);
+
+/* The zcos embedding of a motion x (its values packed as an entry's) into
+ * e (rows.values doubles): each row standardised by the statistics of s,
+ * divided by its standardised norm (0 for a zero one) and multiplied by
+ * sqrt(w_j / sum w), so that e(q) . e(v) is zcos(q, v).  s is zcos or
+ * learned. */
+void query_embed(const struct query_sim *s, const double *x, double *e);
+
+/* With the learned similarity: the distance 1 - cos from query q's
+ * projection to the nearest class centre into *dist and an entry of that
+ * class into *entry; 1 when it exceeds the model's outlier limit (a query
+ * unlike every label the index learned from), else 0. */
+int query_learned_outlier(const struct query_sim *s, const struct query *q, double *dist,
+                          uint64_t *entry);
 
 /* Similarity of two motions given as s->k rows of s->dim doubles each
  * (a_stride, b_stride: doubles between a motion's rows) and their shares

@@ -592,7 +592,7 @@ static void check_eval(void)
      * a: P = (1 + 1 + 0) / 3, R = (1/2 + 1/2 + 0) / 3;
      * b: P = (1/2 + 1/2) / 2, R = 1. */
     double eps[] = {0.02, 0};
-    struct eval_opts o = {INDEX_SIM_FIRST, eps, 2, 2, 5, NULL, NULL};
+    struct eval_opts o = {INDEX_SIM_FIRST, 0, eps, 2, 2, 5, NULL, NULL};
     struct eval_result r;
     struct diag d = {0, ""};
     CHECK_EXPR(eval_run(&ix, lab, &o, &r, &d) == 0);
