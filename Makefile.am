@@ -33,6 +33,7 @@ lib_libmocapidx_a_SOURCES = \
 	lib/bodyframe.c lib/bodyframe.h \
 	lib/resample.c lib/resample.h \
 	lib/bvhpos.c lib/bvhpos.h \
+	lib/rootmotion.c lib/rootmotion.h \
 	lib/stickfig.c lib/stickfig.h \
 	lib/svg.c lib/svg.h \
 	lib/sheet.c lib/sheet.h \
@@ -53,6 +54,8 @@ bin_PROGRAMS = bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval
 	pos2svg idxsheet matwin
 bvh2ang_SOURCES = cmd/bvh2ang.c
 bvh2pos_SOURCES = cmd/bvh2pos.c
+bin_PROGRAMS += bvh2root
+bvh2root_SOURCES = cmd/bvh2root.c
 pos2dir_SOURCES = cmd/pos2dir.c
 bin_PROGRAMS += pos2limb
 pos2limb_SOURCES = cmd/pos2limb.c
@@ -74,6 +77,7 @@ matwin_SOURCES = cmd/matwin.c
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
 	man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/matwin.1 \
 	man/bvh2pos.1 man/pos2dir.1 man/pos2svg.1 man/idxsheet.1 \
+	man/bvh2root.1 \
 	man/pos2limb.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5 man/mocapidx.7
 man_MANS = $(GEN_MANS)
@@ -138,6 +142,7 @@ TESTS += tests/pos2dir.bats tests/pipeline-any.bats
 TESTS += tests/pos2limb.bats
 # Entries of several blocks (idxbuild --blocks, format 2.1).
 TESTS += tests/blocks.bats
+TESTS += tests/bvh2root.bats
 
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \

@@ -7,6 +7,14 @@ Reads INPUT (a BVH file, plain or gzip; '-' for standard input) and writes
 OUTPUT (default: standard output) as plain BVH, the same motion with these
 changes, applied in this order whatever the order of the options:
 
+  --mirror            mirror the take left-right: the x axis (horizontal
+                      whether y or z is up) is negated in every OFFSET (End
+                      Sites included) and Xposition value, every Yrotation
+                      and Zrotation angle is negated (M R M with M the
+                      reflection), and the joints' sides are swapped in
+                      their names (Left/Right, left/right, a leading L/R or
+                      l/r before a capital, a final _L/_R, " L "/" R "), so
+                      the actor's left limbs become the right ones.
   --rename CONV       rename the joints of a CMU BVH skeleton (Hips,
                       LHipJoint, LeftUpLeg ... as in ../shared/data/cmu) to
                       convention CONV: cmu (unchanged), asf (CMU's ASF names:
@@ -102,6 +110,38 @@ def fail(msg, status=1):
     """Print one error line and exit."""
     sys.stderr.write("%s: %s\n" % (PROG, msg))
     sys.exit(status)
+
+
+def swap_side(name):
+    """name with its side (left/right) swapped, by the first rule that
+    applies (see --mirror); a name without a side is kept."""
+    for a, b in (("Left", "Right"), ("left", "right")):
+        if a in name or b in name:
+            return name.replace(a, "\0").replace(b, a).replace("\0", b)
+    if len(name) > 1 and name[0] in "LRlr" and name[1].isupper():
+        return {"L": "R", "R": "L", "l": "r", "r": "l"}[name[0]] + name[1:]
+    if name[-2:] in ("_L", "_R"):
+        return name[:-1] + {"L": "R", "R": "L"}[name[-1]]
+    for a, b in ((" L ", " R "),):
+        if a in name or b in name:
+            return name.replace(a, "\0").replace(b, a).replace("\0", b)
+    return name
+
+
+def mirror(joints, roots, frames):
+    """Reflect the take in x and swap the joints' sides."""
+    def walk(j):
+        j.offset = [num(-float(j.offset[0]))] + j.offset[1:]
+        for c in j.children:
+            walk(c)
+    for r in roots:
+        walk(r)
+    for j in joints:
+        j.name = swap_side(j.name)
+        for n, ch in enumerate(j.channels):
+            if ch in ("Xposition", "Yrotation", "Zrotation"):
+                for f in frames:
+                    f[j.first + n] = num(-float(f[j.first + n]))
 
 
 def rename(name, conv):
@@ -275,6 +315,7 @@ def write(out, roots, ftime, frames, cols):
 def main():
     ap = argparse.ArgumentParser(prog=PROG, description="Write a transformed copy of a BVH take.")
     ap.add_argument("--rename", choices=CONVENTIONS)
+    ap.add_argument("--mirror", action="store_true")
     ap.add_argument("--turn", type=float)
     ap.add_argument("--scale", type=float)
     ap.add_argument("--fps", type=float)
@@ -298,6 +339,8 @@ def main():
         fail("cannot read %s: %s." % (a.input, e))
     roots, joints, ftime, frames = parse(text)
     up = 1 if a.up == "y" else 2
+    if a.mirror:
+        mirror(joints, roots, frames)
     if a.rename:
         for j in joints:
             j.name = rename(j.name, a.rename)
