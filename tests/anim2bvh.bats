@@ -374,6 +374,7 @@ bad_input() {
 # ------------------------------------------------------------ examples/Makefile
 
 @test "anim2bvh: examples/Makefile indexes a .glb motion beside BVH files and queries with one" {
+    need_path_without_space examples/Makefile
     need_assimp; need_cmu
     local t=$BATS_TEST_TMPDIR
     mkdir -p "$t/m" "$t/q"

@@ -643,12 +643,12 @@ Leg.r21" ]
 
 @test "bvh2ang: numpy.load of the output equals the BVH numbers parsed in Python" {
     need_numpy
-    files="$B/small.bvh $B/small-mixed.bvh $B/two-roots.bvh"
-    [ -d "$EDGE" ] && files="$files $EDGE/*.bvh"
-    [ -f "$CMU/01_01.bvh.gz" ] && files="$files $CMU/01_01.bvh.gz $CMU/05_01.bvh.gz"
+    files=("$B/small.bvh" "$B/small-mixed.bvh" "$B/two-roots.bvh")
+    [ -d "$EDGE" ] && files+=("$EDGE"/*.bvh)
+    [ -f "$CMU/01_01.bvh.gz" ] && files+=("$CMU/01_01.bvh.gz" "$CMU/05_01.bvh.gz")
     set --
     k=0
-    for f in $files; do
+    for f in "${files[@]}"; do
         k=$((k + 1))
         bvh2ang -o "$BATS_TEST_TMPDIR/$k.npy" "$f"
         set -- "$@" "$f" "$BATS_TEST_TMPDIR/$k.npy"

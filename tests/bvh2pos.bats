@@ -151,10 +151,10 @@ Leg.z" ]
     # The humanoid with its Neck moved 0.5 up from Spine1 (where it sits,
     # making chest-neck of length 0), a CMU take and two other exporters'.
     sed '/JOINT Neck/,/CHANNELS/s/OFFSET 0 0 0/OFFSET 0 0.5 0/' "$B/humanoid.bvh" > "$BATS_TEST_TMPDIR/h.bvh"
-    files="$BATS_TEST_TMPDIR/h.bvh"
-    [ -d "$CMU" ] && files="$files $CMU/02_01.bvh.gz"
-    [ -d "$EDGE" ] && files="$files $EDGE/pybvh-mixed_orders.bvh $EDGE/bvhpython-mixamo.bvh"
-    for f in $files; do
+    files=("$BATS_TEST_TMPDIR/h.bvh")
+    [ -d "$CMU" ] && files+=("$CMU/02_01.bvh.gz")
+    [ -d "$EDGE" ] && files+=("$EDGE/pybvh-mixed_orders.bvh" "$EDGE/bvhpython-mixamo.bvh")
+    for f in "${files[@]}"; do
         for opts in "" "--fps 30" "--frame world" "--scale none" "--up y --fps 47.5 --frame world --scale none"; do
             bvh2pos $opts "$f" | pos2dir > "$BATS_TEST_TMPDIR/want.npy"
             bvh2pos --bones $opts "$f" > "$BATS_TEST_TMPDIR/got.npy"

@@ -76,7 +76,8 @@ PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2
 @test "cli: man pages lint clean with groff and mandoc" {
     command -v groff >/dev/null || skip "groff not installed"
     local m out
-    for m in $(all_man_pages); do
+    local pages; mapfile -t pages < <(all_man_pages)   # one a line: a path may hold a space
+    for m in "${pages[@]}"; do
         out=$(groff -man -ww -z "$m" 2>&1)
         [ -z "$out" ] || { echo "groff: $m: $out"; return 1; }
         if command -v mandoc >/dev/null; then
@@ -146,7 +147,8 @@ PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2
 
 @test "cli: every man page has its sections in one order, and configure's date and version" {
     local order="NAME SYNOPSIS DESCRIPTION OPTIONS EXIT_STATUS LIMITS NOTES EXAMPLES SEE_ALSO"
-    for m in $(all_man_pages); do
+    local pages; mapfile -t pages < <(all_man_pages)   # one a line: a path may hold a space
+    for m in "${pages[@]}"; do
         case $m in "$MOCAPIDX_SRCDIR"/man/*) continue ;; esac   # not generated (yet)
         local got last=-1 s i
         got=$(sed -n 's/^\.SH "\{0,1\}\([^"]*\)"\{0,1\}$/\1/p' "$m" | tr ' ' _)

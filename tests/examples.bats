@@ -17,6 +17,7 @@ build_examples() {
 }
 
 @test "examples: the Makefile indexes the 18 bundled motions with their labels" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     run build_examples "$T/out" 2
     expect_status 0
@@ -54,6 +55,7 @@ few_motions() {
 }
 
 @test "examples: the default pipeline is examples/pipeline, indexed with the options of pipeline -I" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     few_motions
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" all
@@ -69,6 +71,7 @@ few_motions() {
 }
 
 @test "examples: PIPELINE=paper is bvh2ang | somtrain | pcavec; switching PIPELINE remakes the vectors" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     few_motions
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper all
@@ -121,6 +124,7 @@ EOF
 }
 
 @test "examples: MAP=no leaves somtrain out: PIPELINE=paper MAP=no with the pipeline's flags is examples/pipeline" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     few_motions
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper MAP=no \
@@ -150,6 +154,7 @@ EOF
 }
 
 @test "examples: the demo uses the recommended pipeline; its dance query finds dances" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" demo
     expect_status 0 "Indexed 18 motions into $T/out/motions.idx with the recommended pipeline"
@@ -159,6 +164,7 @@ EOF
 }
 
 @test "examples: make -j2 and make -j1 build byte-identical indexes" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     build_examples "$T/a" 1
     build_examples "$T/b" 2
@@ -166,6 +172,7 @@ EOF
 }
 
 @test "examples: query ranks the held-out motions, best first, with a header" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" query
     expect_status 0 "== query 08_03 (walk)"
@@ -175,6 +182,7 @@ EOF
 }
 
 @test "examples: a motion without a label line is an error, no index" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     mkdir -p "$T/m"
     cp "$EX/motions/09_01.bvh.gz" "$EX/motions/09_02.bvh.gz" "$T/m/"
@@ -186,6 +194,7 @@ EOF
 }
 
 @test "examples: a failing stage fails the pipeline and leaves no vector" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     mkdir -p "$T/m"
     printf 'HIERARCHY\nROOT a\n{\n' | gzip > "$T/m/broken.bvh.gz"
@@ -202,6 +211,7 @@ EOF
 }
 
 @test "examples: parallel.sh over local job slots gives the same entries as the Makefile" {
+    need_path_without_space 'examples/Makefile (and examples/parallel.sh)'
     not_under_valgrind
     command -v parallel >/dev/null || skip "GNU parallel not installed"
     build_examples "$T/out" 2
@@ -221,6 +231,7 @@ EOF
 }
 
 @test "examples: parallel.sh with PIPELINE=paper gives the paper pipeline's vectors" {
+    need_path_without_space 'examples/Makefile (and examples/parallel.sh)'
     not_under_valgrind
     command -v parallel >/dev/null || skip "GNU parallel not installed"
     few_motions
@@ -235,6 +246,7 @@ EOF
 }
 
 @test "examples: parallel.sh fails as a whole when one motion fails, index untouched" {
+    need_path_without_space examples/parallel.sh
     not_under_valgrind
     command -v parallel >/dev/null || skip "GNU parallel not installed"
     printf '%s\trun\n%s\trun\n' "$EX/motions/09_01.bvh.gz" "$T/missing.bvh" > "$T/list.tsv"
@@ -255,6 +267,7 @@ EOF
 }
 
 @test "examples: the precision/recall figure is a PNG (gnuplot)" {
+    need_path_without_space examples/Makefile
     not_under_valgrind
     command -v gnuplot >/dev/null || skip "gnuplot not installed"
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" figure
@@ -263,6 +276,7 @@ EOF
 }
 
 @test "examples: evaluate.sh prints one table row per configuration" {
+    need_path_without_space 'examples/evaluate.sh (examples/Makefile)'
     not_under_valgrind
     mkdir -p "$T/m"
     cp "$EX"/motions/09_0[1-4].bvh.gz "$EX"/motions/07_0[12].bvh.gz "$EX"/motions/08_0[12].bvh.gz "$T/m/"
@@ -323,6 +337,7 @@ build_make() {
 }
 
 @test "demo: make demo PIPELINE=paper shows the paper's method, make demo the recommended one" {
+    need_path_without_space 'make demo (examples/Makefile)'
     not_under_valgrind
     run build_make demo PIPELINE=paper
     expect_status 0

@@ -5,7 +5,9 @@
 load common
 
 setup() {
-    SHIM="$MOCAPIDX_BUILDDIR/tests/faults/libfailread.so"
+    # LD_PRELOAD splits at spaces, so the shim goes by name, found in
+    # LD_LIBRARY_PATH (split at colons only): a build path may hold a space.
+    SHIMDIR="$MOCAPIDX_BUILDDIR/tests/faults"
     # A sanitizer runtime must come first; the shim is preloaded after it.
     export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0"
     T=$BATS_TEST_TMPDIR
@@ -20,7 +22,8 @@ make_inputs() {
 # Run a command with read() failing after $1 bytes.
 with_read_error() {
     local after=$1; shift
-    run env LD_PRELOAD="$SHIM" FAILREAD_AFTER="$after" "$@"
+    run env LD_PRELOAD=libfailread.so LD_LIBRARY_PATH="$SHIMDIR${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
+        FAILREAD_AFTER="$after" "$@"
 }
 
 @test "faults: a read error mid-stream is an error, not a short matrix (npy readers)" {
@@ -71,12 +74,15 @@ with_read_error() {
 @test "faults: writing to a full disk is reported, exit 1, for every program" {
     [ -w /dev/full ] || skip "no /dev/full"
     make_inputs
+    local bvh m   # quoted for bash -c: a path may hold a space
+    printf -v bvh '%q' "$BVH"
+    printf -v m '%q' "$T/m.npy"
     local cmds=(
-        "bvh2ang $BVH"
-        "mat2txt $T/m.npy"
-        "txt2mat $T/m.npy.txt"
-        "somtrain -x 2 -y 2 $T/m.npy"
-        "pcavec $T/m.npy"
+        "bvh2ang $bvh"
+        "mat2txt $m"
+        "txt2mat $m.txt"
+        "somtrain -x 2 -y 2 $m"
+        "pcavec $m"
     )
     mat2txt "$T/m.npy" > "$T/m.npy.txt"
     for c in "${cmds[@]}"; do

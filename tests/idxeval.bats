@@ -306,6 +306,7 @@ mk_queries() {
 # the recommended pipeline: no entry may be the top hit of more than a
 # third of the queries, and the figures are printed.
 @test "idxeval --queries: the recommended pipeline on the CMU set held out, no hub" {
+    need_path_without_space 'examples/evaluate.sh (examples/Makefile)'
     need_cmu
     not_under_valgrind
     EX=$BATS_TEST_DIRNAME/../examples

@@ -27,13 +27,125 @@ setup() {
   D="$BATS_FILE_TMPDIR"
 }
 
-# A page must be well-formed XML (the page is polyglot) and parse as HTML
-# with no error but libxml2's HTML4 table not knowing HTML5 and SVG tags.
+# parses FILE...: each page is polyglot: well-formed XML (xmllint), and an
+# HTML5 parser (python3-html5lib: the WHATWG algorithm that browsers follow)
+# reads it with no parse error (doctype, attribute syntax, trailing "/" on
+# an HTML element, mis-nesting, a second body ...), as UTF-8, into the same
+# tree as the XML parser (same elements, attributes and text: nothing that a
+# browser would close, move or insert), of HTML and SVG elements that exist.
+# Not libxml2's HTML4 parser (xmllint --html): it reports "error parsing
+# attribute name" when the "/" of a "/>" is the last byte of one of its
+# 4000-byte reads, so its verdict moved with the length of the paths that
+# the page holds (issue 23).
 parses() {
-  xmllint --noout "$1"
-  local errs
-  errs=$(xmllint --html --noout "$1" 2>&1 | grep 'error' | grep -v 'Tag [a-z]* invalid' || true)
-  [ -z "$errs" ] || { echo "$errs" >&2; return 1; }
+  xmllint --noout "$@" || return 1
+  local py
+  py=$(find_python html5lib) || {
+    echo "parses: no python3 with html5lib (Debian package python3-html5lib)" >&2
+    return 1
+  }
+  "$py" - "$@" <<'EOF'
+import sys
+import xml.etree.ElementTree as ET
+import html5lib
+from html5lib.constants import E
+
+HTML = ("a abbr address area article aside audio b base bdi bdo blockquote body br button "
+        "canvas caption cite code col colgroup data datalist dd del details dfn dialog div dl dt "
+        "em embed fieldset figcaption figure footer form h1 h2 h3 h4 h5 h6 head header hgroup hr "
+        "html i iframe img input ins kbd label legend li link main map mark menu meta meter nav "
+        "noscript object ol optgroup option output p picture pre progress q rp rt ruby s samp "
+        "script search section select slot small source span strong style sub summary sup table "
+        "tbody td template textarea tfoot th thead time title tr track u ul var video wbr").split()
+SVG = ("a animate animateMotion animateTransform circle clipPath defs desc ellipse filter "
+       "foreignObject g image line linearGradient marker mask metadata mpath path pattern "
+       "polygon polyline radialGradient rect set stop style svg switch symbol text textPath "
+       "title tspan use view").split()
+NS = {"http://www.w3.org/1999/xhtml": ("HTML", set(HTML)),
+      "http://www.w3.org/2000/svg": ("SVG", set(SVG))}
+
+def local(name):
+    return name.rsplit("}", 1)[-1]
+
+def tokens(el, out):
+    """The element's start, text, children, end, then its tail; comments drop out."""
+    if isinstance(el.tag, str):
+        out.append(("<", local(el.tag), tuple(sorted((local(k), v) for k, v in el.attrib.items()))))
+        out.append(("t", el.text or ""))
+        for c in el:
+            tokens(c, out)
+        out.append((">", local(el.tag)))
+    out.append(("t", el.tail or ""))
+
+def stream(root):
+    raw, out = [], []
+    tokens(root, raw)
+    text = ""
+    for t in raw + [None]:
+        if t is not None and t[0] == "t":
+            text += t[1]
+            continue
+        text = " ".join(text.split())
+        if text:
+            out.append(("t", text))
+        text = ""
+        if t is not None:
+            out.append(t)
+    return out
+
+def show(t):
+    if t is None:
+        return "the end of the page"
+    if t[0] == "<":
+        return "<%s%s>" % (t[1], "".join(' %s="%s"' % a for a in t[2]))
+    if t[0] == ">":
+        return "</%s>" % t[1]
+    return "text %r" % t[1][:60]
+
+def check(path):
+    errs = []
+    data = open(path, "rb").read()
+    try:
+        xroot = ET.fromstring(data)
+    except ET.ParseError as e:
+        return ["%s: not well-formed XML: %s" % (path, e)]
+    p = html5lib.HTMLParser(namespaceHTMLElements=True)
+    hroot = p.parse(data, useChardet=False)
+    for (line, col), code, dv in p.errors:
+        msg = E.get(code, code)
+        try:
+            msg = msg % dv
+        except (TypeError, KeyError, ValueError):
+            pass
+        errs.append("%s:%s:%s: HTML5 parse error: %s" % (path, line, col, msg))
+    if p.documentEncoding != "utf-8":
+        errs.append("%s: read as %s, not utf-8 (no <meta charset=\"utf-8\"/>?)" % (path, p.documentEncoding))
+    for el in hroot.iter():
+        if not isinstance(el.tag, str):
+            continue
+        ns = el.tag[1:].split("}")[0] if el.tag.startswith("{") else ""
+        kind, names = NS.get(ns, (ns or "no namespace", set()))
+        if local(el.tag) not in names:
+            errs.append("%s: <%s> is not an element of %s" % (path, local(el.tag), kind))
+    if local(xroot.tag) != "html" or [local(c.tag) for c in xroot] != ["head", "body"]:
+        errs.append("%s: the root is not <html> holding <head> then <body>" % path)
+    xs, hs = stream(xroot), stream(hroot)
+    for i in range(max(len(xs), len(hs))):
+        x = xs[i] if i < len(xs) else None
+        h = hs[i] if i < len(hs) else None
+        if x != h:
+            errs.append("%s: an HTML5 parser builds another tree than the XML one: after %s, XML has %s, HTML5 has %s"
+                        % (path, show(xs[i - 1]) if i else "the start", show(x), show(h)))
+            break
+    return errs
+
+bad = 0
+for f in sys.argv[1:]:
+    for e in check(f):
+        print(e, file=sys.stderr)
+        bad = 1
+sys.exit(bad)
+EOF
 }
 
 # count XPATH FILE
@@ -284,6 +396,7 @@ count() {
 }
 
 @test "idxsheet: make sheet writes the contact sheet of the bundled queries and redraws the README's pictures" {
+  need_path_without_space examples/Makefile
   not_under_valgrind
   make -s -f "$EX/Makefile" BIN="$MOCAPIDX_BUILDDIR/" OUT="$T/out" PICTURES="$T/pictures" sheet
   parses "$T/out/sheet.html"
@@ -299,4 +412,60 @@ count() {
   run make -s -f "$EX/Makefile" BIN="$MOCAPIDX_BUILDDIR/" OUT="$T/out" demo
   expect_status 0 "open $T/out/sheet.html in a browser"
   parses "$T/out/sheet.html"
+}
+
+# page FILE POS: a valid page of one SVG of 300-byte <line .../> elements,
+# the "/" of the last one's "/>" at byte POS (from 0).
+page() {
+  local s v
+  s=$'<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8"/>\n<title>t</title>\n</head>\n<body>\n<svg width="10" height="10">\n'
+  v=$(printf '%0300d' 0)
+  while [ $(( ${#s} + 640 )) -lt "$2" ]; do s+="<line class=\"$v\"/>"$'\n'; done
+  v=$(printf "%0$(( $2 - ${#s} - 14 ))d" 0)
+  s+="<line class=\"$v\"/>"$'\n</svg>\n</body>\n</html>\n'
+  printf '%s' "$s" > "$1"
+}
+
+@test "idxsheet: the tests' page check passes a valid page wherever its bytes fall (a \"/>\" at byte 3999, 7999, ...)" {
+  local pos files=()
+  for pos in 3998 3999 4000 7999 11999 19999 20479 40959; do
+    page "$T/p$pos.html" "$pos"
+    [ "$(grep -bo '"/>' "$T/p$pos.html" | tail -n 1 | cut -d: -f1)" -eq $((pos - 1)) ]
+    files+=("$T/p$pos.html")
+  done
+  parses "${files[@]}"
+}
+
+@test "idxsheet: the tests' page check fails on a broken page: unclosed tag, bad attribute, mis-nesting, unknown element" {
+  printf 'q\t1\t02_01\twalk\t0.9\t25\n' | idxsheet -d "$EX/motions" -o "$T/good.html"
+  parses "$T/good.html"
+  local what expr msg n=0
+  while IFS='|' read -r what expr msg; do
+    sed "$expr" "$T/good.html" > "$T/bad.html"
+    ! cmp -s "$T/good.html" "$T/bad.html" || { echo "$what: the page is unchanged" >&2; return 1; }
+    run parses "$T/bad.html"
+    [ "$status" -ne 0 ] || { echo "$what: the broken page passes" >&2; return 1; }
+    [[ "$output" == *"$msg"* ]] || { echo "$what: no '$msg' in: $output" >&2; return 1; }
+    n=$((n + 1))
+  done <<'CASES'
+unclosed element|s#</em>##|Opening and ending tag mismatch
+unquoted attribute|s#<p class="legend">#<p class=legend>#|AttValue: " or ' expected
+no space between attributes|s#<p class="legend">#<p class="legend"id="x">#|attributes construct error
+an entity XML lacks|s#contact sheet</h1>#contact\&nbsp;sheet</h1>#|Entity 'nbsp' not defined
+a duplicate attribute|s#<p class="legend">#<p class="legend" CLASS="x">#|HTML5 parse error: Dropped duplicate attribute
+an attribute HTML5 lower-cases|s#<p class="legend">#<p Class="legend">#|XML has <p Class="legend">, HTML5 has <p class="legend">
+an SVG attribute's case|s#viewBox=#viewbox=#|an HTML5 parser builds another tree
+no doctype|1d|Expected DOCTYPE
+an HTML4 doctype|1s#.*#<!DOCTYPE HTML PUBLIC "-//W3C//DTD HTML 4.01//EN" "http://www.w3.org/TR/html4/strict.dtd">#|Erroneous DOCTYPE
+a self-closed div|s#<td class="num">1</td>#<td class="num"><div/></td>#|Trailing solidus not allowed on element div
+a self-closed title|s#<title>mocapidx contact sheet</title>#<title/>#|Trailing solidus not allowed on element title
+a div in a p|s#<p class="legend">\(.*\)</p>#<p class="legend"><div>\1</div></p>#|Unexpected end tag (p)
+a second body|s#</body>#</body><body></body>#|Unexpected start tag token (body) in the after body phase
+a table row outside tbody|s#</\{0,1\}tbody>##g|after </thead>, XML has <tr class="match">, HTML5 has <tbody>
+an HTML element in SVG|0,/<g class="pose/s#<g class="pose#<p/><g class="pose#|Element p not allowed in a non-html context
+an unknown HTML element|s#<em>play</em>#<emph>play</emph>#|<emph> is not an element of HTML
+an unknown SVG element|s#<rect #<rectangle #|<rectangle> is not an element of SVG
+no charset|/<meta charset/d|read as windows-1252, not utf-8
+CASES
+  [ "$n" -eq 18 ]
 }
