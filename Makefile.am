@@ -207,7 +207,8 @@ demo: all
 	  MOTIONS='$(abs_top_srcdir)/examples/motions' QUERIES='$(abs_top_srcdir)/examples/queries' demo
 
 clean-local: clean-fuzz
-	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out' '$(abs_top_builddir)/eval-windows-out'
+	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out' '$(abs_top_builddir)/eval-windows-out' \
+	  '$(abs_top_builddir)/eval-studio'
 
 # make eval: the retrieval-quality table of README.md, every configuration
 # of examples/eval-configs.tsv over the shared CMU set (MOCAPIDX_SHARED
@@ -237,6 +238,18 @@ eval-windows: all
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
 
 .PHONY: eval-windows
+
+# make eval-studio (part of make eval): the pipelines on a studio library
+# whose actions come in 7 styles (bandai2-dev, development data beside the
+# tree; skipped without it): leave-one-out and held out by style.
+eval: eval-studio
+eval-studio: all
+	@d="$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/bandai2-dev"; \
+	if [ -f "$$d/labels.tsv" ]; then \
+	  bash '$(srcdir)/examples/evaluate-studio.sh' -B '$(abs_top_builddir)' \
+	    -w '$(abs_top_builddir)/eval-studio' -d "$$d"; \
+	else echo "eval-studio: skipped: no $$d/labels.tsv"; fi
+.PHONY: eval-studio
 
 # ---------------------------------------------------------------- scripts
 # make install also installs the example scripts meant to be run, as

@@ -24,6 +24,7 @@
 #include "io.h"
 #include "npy.h"
 #include "query.h"
+#include "index_learn.h"
 #include "check.h"
 
 static struct diag qd;         /* for calls that cannot fail here */
@@ -802,6 +803,53 @@ static int cmd_random(int argc, char **argv)
     return 0;
 }
 
+/* random-labelled OUT.idx COUNT N SEED LABELS [learn]: a zcos index of
+ * COUNT 1 x N summary rows, entry i labelled L(i % LABELS), each label's
+ * rows around a random centre of its own (unit Gaussian noise about a
+ * centre of norm 3), learned from the labels with "learn" (the bench of
+ * idxbuild --learn, idxeval's leave-one-out and the learned query). */
+static int cmd_random_labelled(int argc, char **argv)
+{
+    if (argc < 7)
+        return 2;
+    size_t count = (size_t)num(argv[3]), n = (size_t)num(argv[4]), labels = (size_t)num(argv[6]);
+    rng_state = (uint64_t)num(argv[5]);
+    double *c = malloc(labels * n * sizeof *c), *x = malloc(n * sizeof *x);
+    struct index_builder *b = index_builder_new();
+    struct diag d = {0, ""};
+    if (!c || !x || !b || labels < 1)
+        return 1;
+    for (size_t i = 0; i < labels * n; i++)
+        c[i] = 3 * sqrt(-2 * log(rng_uniform())) * cos(2 * M_PI * rng_uniform()) / sqrt((double)n);
+    index_builder_set_sim(b, INDEX_SIM_ZCOS);
+    index_builder_set_kind(b, INDEX_KIND_SUMMARY);
+    for (size_t i = 0; i < count; i++) {
+        for (size_t j = 0; j < n; j++)
+            x[j] = c[(i % labels) * n + j] +
+                   sqrt(-2 * log(rng_uniform())) * cos(2 * M_PI * rng_uniform()) / sqrt((double)n);
+        char name[32], label[32];
+        snprintf(name, sizeof name, "m%07zu", i);
+        snprintf(label, sizeof label, "L%zu", i % labels);
+        if (index_builder_add(b, name, label, x, NULL, 1, (uint32_t)n, 0, &d) < 0) {
+            fprintf(stderr, "test_query: %s\n", d.msg);
+            return 1;
+        }
+    }
+    struct learn_opts lo;
+    learn_defaults(&lo);
+    lo.pca_dims = lo.axes = 0;
+    lo.shrink = 0;
+    if (argc > 7 && !strcmp(argv[7], "learn") && index_learn(b, &lo, &d) < 0) {
+        fprintf(stderr, "test_query: %s\n", d.msg);
+        return 1;
+    }
+    write_index(b, argv[2]);
+    index_builder_free(b);
+    free(c);
+    free(x);
+    return 0;
+}
+
 /* Dispatch. */
 int main(int argc, char **argv)
 {
@@ -846,6 +894,8 @@ int main(int argc, char **argv)
         return cmd_mkindex(argc, argv);
     if (argc >= 2 && !strcmp(argv[1], "random"))
         return cmd_random(argc, argv);
+    if (argc >= 2 && !strcmp(argv[1], "random-labelled"))
+        return cmd_random_labelled(argc, argv);
     fprintf(stderr, "usage: test_query check GROUP | npy OUT R C V... | mkindex ... | random ...\n");
     return 2;
 }
