@@ -143,6 +143,8 @@ TESTS += tests/pos2limb.bats
 # Entries of several blocks (idxbuild --blocks, format 2.1).
 TESTS += tests/blocks.bats
 TESTS += tests/bvh2root.bats
+# examples/Makefile at 20,000 motions (issue 21).
+TESTS += tests/makefile-scale.bats
 
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \

@@ -54,6 +54,11 @@ IDXEVAL_FLAGS ?=
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -c
 .DELETE_ON_ERROR:
+# No built-in rules (RCS, SCCS, suffix rules): make would try each of them
+# on every motion file, to see whether it can be remade (an unchanged rerun
+# over 20,000 motions took 2m50s with them, 1 to 5 s without).
+MAKEFLAGS += --no-builtin-rules
+.SUFFIXES:
 
 motion_names = $(sort $(patsubst %.bvh,%,$(patsubst %.bvh.gz,%,$(notdir $(wildcard $(1)/*.bvh.gz $(1)/*.bvh)))))
 NAMES := $(call motion_names,$(MOTIONS))
@@ -97,6 +102,24 @@ endif
 
 all: $(INDEX)
 
+# No list of motions goes into one command line or one program's string
+# (a library of thousands of motions exceeds the kernel's limit on the one
+# and awk's on the other): the names go to files, one a line, which the
+# recipes read.  $(OUT)/motions.names and $(OUT)/queries.names are written
+# through a temporary file and a rename, only when the set of names
+# changes, so a motion added or removed remakes what depends on them and an
+# unchanged rerun does nothing.  (Set after the other formats below, which
+# add their names to NAMES and QNAMES.)
+MOTION_LIST := $(OUT)/motions.names
+QUERY_LIST := $(OUT)/queries.names
+empty :=
+space := $(empty) $(empty)
+define newline
+
+
+endef
+one_a_line = $(subst $(space),$(newline),$(strip $(1)))
+
 $(OUT)/vec/%.vec: $(MOTIONS)/%.bvh.gz $(PIPELINE_STAMP) | $(OUT)/vec
 	$(call to_vector,$<,$@)
 $(OUT)/vec/%.vec: $(MOTIONS)/%.bvh $(PIPELINE_STAMP) | $(OUT)/vec
@@ -138,29 +161,56 @@ $(OUT)/bvh $(OUT)/bvh/query:
 endif
 # ---- end of the other formats
 
+# The name lists (see MOTION_LIST above), written when missing or when
+# their names differ; not for `make clean`.
+ifneq ($(filter-out clean,$(or $(MAKECMDGOALS),all)),)
+ifneq ($(if $(wildcard $(MOTION_LIST)),+)$(file < $(MOTION_LIST)),+$(call one_a_line,$(NAMES)))
+$(shell mkdir -p '$(OUT)')
+$(file > $(MOTION_LIST).tmp,$(call one_a_line,$(NAMES)))
+$(shell mv -f '$(MOTION_LIST).tmp' '$(MOTION_LIST)')
+endif
+ifneq ($(if $(wildcard $(QUERY_LIST)),+)$(file < $(QUERY_LIST)),+$(call one_a_line,$(QNAMES)))
+$(shell mkdir -p '$(OUT)')
+$(file > $(QUERY_LIST).tmp,$(call one_a_line,$(QNAMES)))
+$(shell mv -f '$(QUERY_LIST).tmp' '$(QUERY_LIST)')
+endif
+endif
+
+# awk: label[NAME] from the labels.tsv that is the first file operand
+# (NAME its first field without the extension; '#' starts a comment).
+AWK_LABELS = FILENAME == ARGV[1] { if (!/^\#/ && NF > 0) { f = $$1; sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f); label[f] = $$2 }; next }
+# The file a recipe writes ($@), through $@.tmp and a rename.
+commit = > $@.tmp && mv -f $@.tmp $@ || { rm -f $@.tmp; exit 1; }
+
 # The labelled list idxbuild reads: "VECFILE<TAB>LABEL" for every motion of
-# labels.tsv (a motion without a label line is an error, not a guess).
-$(OUT)/list.tsv: $(MOTIONS)/labels.tsv | $(OUT)
+# $(MOTION_LIST), labelled from labels.tsv (a motion without a label line
+# is an error, not a guess).
+$(OUT)/list.tsv: $(MOTIONS)/labels.tsv $(MOTION_LIST) | $(OUT)
 	@echo "labels: $< -> $@"
 	@awk -F'\t' -v out='$(OUT)/vec' -v dir='$(MOTIONS)' ' \
-	  /^#/ || NF == 0 { next } \
-	  { f = $$1; sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f); label[f] = $$2 } \
-	  END { n = split("$(NAMES)", names, " "); bad = 0; \
-	        for (i = 1; i <= n; i++) { \
-	          if (!(names[i] in label)) { print "examples: " dir "/labels.tsv: no label for " names[i] > "/dev/stderr"; bad = 1 } \
-	          else print out "/" names[i] ".vec\t" label[names[i]] } \
-	        exit bad }' $< > $@
+	  $(AWK_LABELS) \
+	  NF == 0 { next } \
+	  !($$0 in label) { print "examples: " dir "/labels.tsv: no label for " $$0 > "/dev/stderr"; bad = 1; next } \
+	  { print out "/" $$0 ".vec\t" label[$$0] } \
+	  END { exit bad }' $< $(MOTION_LIST) $(commit)
 
 $(INDEX): $(VECS) $(OUT)/list.tsv
 	$(BIN)idxbuild $(PIPELINE_IDXBUILD_FLAGS) $(IDXBUILD_FLAGS) -o $@ -f $(OUT)/list.tsv
 
+# The queries with their labels, "NAME<TAB>LABEL" (LABEL empty for a query
+# that QUERIES/labels.tsv, if there is one, does not name).
+$(OUT)/queries.tsv: $(QUERY_LIST) $(wildcard $(QUERIES)/labels.tsv) | $(OUT)
+	@awk -F'\t' ' \
+	  $(AWK_LABELS) \
+	  NF > 0 { print $$0 "\t" label[$$0] }' \
+	  $(or $(wildcard $(QUERIES)/labels.tsv),/dev/null) $(QUERY_LIST) $(commit)
+
 # Rank the index against each query motion (not in the index).
-query: $(INDEX) $(QVECS)
-	@for q in $(QNAMES); do \
-	  label=$$(awk -F'\t' -v q="$$q" '{ f = $$1; sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f) } f == q { print $$2 }' $(QUERIES)/labels.tsv 2>/dev/null); \
+query: $(INDEX) $(QVECS) $(OUT)/queries.tsv
+	@while IFS=$$'\t' read -r q label <&3; do \
 	  echo "== query $$q ($${label:-unlabelled}): best matches in $(INDEX)"; \
 	  $(BIN)idxquery $(IDXQUERY_FLAGS) $(INDEX) $(OUT)/query/$$q.vec || exit 1; \
-	done
+	done 3< $(OUT)/queries.tsv
 
 # Leave-one-out precision/recall over the labelled index.
 eval: $(OUT)/eval.tsv
@@ -206,13 +256,13 @@ SHEET_FLAGS ?=
 PICTURE_FLAGS ?= -n 6
 
 sheet: $(OUT)/sheet.html $(QNAMES:%=$(PICTURES)/%.svg)
-	@echo "Contact sheet: $(OUT)/sheet.html; pictures: $(QNAMES:%=$(PICTURES)/%.svg)"
+	@echo "Contact sheet: $(OUT)/sheet.html; pictures: $(PICTURES)/QUERY.svg for the $(words $(QNAMES)) queries of $(QUERIES)"
 
-$(OUT)/answers.tsv: $(INDEX) $(QVECS)
-	@for q in $(QNAMES); do \
+$(OUT)/answers.tsv: $(INDEX) $(QVECS) $(QUERY_LIST)
+	@(while read -r q <&3; do \
 	  $(BIN)idxquery $(IDXQUERY_FLAGS) $(INDEX) $(OUT)/query/$$q.vec | \
 	    awk -F'\t' -v OFS='\t' -v q="$$q" '$$1 == "query" && $$2 == "rank" { next } { $$1 = q; print }' || exit 1; \
-	done > $@
+	done 3< $(QUERY_LIST)) $(commit)
 
 $(OUT)/sheet.html: $(OUT)/answers.tsv
 	@echo "sheet: $< -> $@"
