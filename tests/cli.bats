@@ -5,7 +5,7 @@
 # and man pages that lint clean and document every option --help lists.
 load common
 
-PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat pos2svg idxsheet matwin"
+PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat pos2svg idxsheet matwin bvh2root pos2limb"
 
 @test "cli: --help prints usage to stdout, nothing to stderr, exit 0" {
     for p in $PROGRAMS; do
@@ -60,14 +60,14 @@ PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2
 }
 
 @test "cli: a directory as input is an error, exit 1" {
-    for p in bvh2ang bvh2pos pos2dir somtrain pcavec mat2txt txt2mat pos2svg matwin; do
+    for p in bvh2ang bvh2pos pos2dir somtrain pcavec mat2txt txt2mat pos2svg matwin bvh2root pos2limb; do
         run "$p" "$BATS_TEST_TMPDIR"
         expect_error 1 "$p: $BATS_TEST_TMPDIR: " || return 1
     done
 }
 
 @test "cli: more than one input operand is a usage error" {
-    for p in bvh2ang bvh2pos pos2dir somtrain pcavec mat2txt txt2mat pos2svg matwin; do
+    for p in bvh2ang bvh2pos pos2dir somtrain pcavec mat2txt txt2mat pos2svg matwin bvh2root pos2limb; do
         run "$p" a b
         expect_status 2 "Try '$p --help'" || { echo "program: $p"; return 1; }
     done
