@@ -7,7 +7,7 @@
 # MOTIONS (default ../shared/data/bandai2-dev) holds NAME.bvh.gz files named
 # PREFIX_ACTION_STYLE_ID and a labels.tsv (FILE<TAB>ACTION).  Each PIPELINE
 # is a script of examples/ with its options ("pipeline", "pipeline -b",
-# "pipeline-any"; default: pipeline, pipeline -b, pipeline-any): every
+# "pipeline-any"; default: those three and "pipeline-any -b"): every
 # motion goes through it once (JOBS at a time, default 2; kept under
 # WORKDIR, default ./eval-studio, so a rerun redoes nothing), the index is
 # built with the options the script prints with -I, and idxeval measures:
@@ -33,7 +33,7 @@ while getopts 'd:w:B:j:h' opt; do
     esac
 done
 shift $((OPTIND - 1))
-[ $# -gt 0 ] || set -- pipeline "pipeline -b" pipeline-any
+[ $# -gt 0 ] || set -- pipeline "pipeline -b" pipeline-any "pipeline-any -b"
 [ -f "$motions/labels.tsv" ] || { echo "$0: $motions/labels.tsv: no labelled motions there." >&2; exit 1; }
 mkdir -p "$work"
 index_styles='active|elderly|exhausted|feminine'

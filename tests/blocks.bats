@@ -234,3 +234,17 @@ EOF
     [ "$status" -ne 0 ]
     [ ! -s out.vec ]
 }
+
+@test "blocks: examples/pipeline-any -b adds the same blocks after the histogram" {
+    EX="$MOCAPIDX_SRCDIR/examples"
+    [ "$("$EX/pipeline-any" -b -I)" = "-b 1,0.5,0.5" ]
+    "$EX/pipeline-any" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > a.vec
+    [ "$(mat2txt a.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "1x1536 2x4 1x20" ]
+    # its blocks after the first are examples/pipeline -b's
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > b.vec
+    "$EX/pipeline-any" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec
+    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > rows.vec
+    cmp <(tail -c +"$(($(stat -c %s plain.vec) + 1))" a.vec) <(tail -c +"$(($(stat -c %s rows.vec) + 1))" b.vec)
+    run sh -c "'$EX/pipeline-any' -b -x 2>&1"
+    [ "$status" -eq 2 ]
+}
