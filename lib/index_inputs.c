@@ -139,13 +139,17 @@ int index_inputs_read_list(struct index_inputs *s, struct input *in, struct diag
         if (!*label || strchr(label, '\t'))
             return diag_set(d, in->line, "The label %s is empty or holds a tab; expected one "
                             "LABEL after the tab.", diag_quote(q, label, strlen(label)));
-        char **nl = realloc(s->labels, (s->nlabels + 1) * sizeof *nl);
-        if (!nl)
+        /* Room doubles when the count reaches 0 or a power of 2: a list of
+         * n lines costs O(n) copying, not O(n^2). */
+        if ((s->nlabels & (s->nlabels - 1)) == 0) {
+            char **nl = realloc(s->labels, (s->nlabels ? 2 * s->nlabels : 1) * sizeof *nl);
+            if (!nl)
+                return diag_set(d, in->line, "Out of memory.");
+            s->labels = nl;
+        }
+        if (!(s->labels[s->nlabels] = strdup(label)))
             return diag_set(d, in->line, "Out of memory.");
-        s->labels = nl;
-        if (!(nl[s->nlabels] = strdup(label)))
-            return diag_set(d, in->line, "Out of memory.");
-        if (index_inputs_add(s, line, nl[s->nlabels++], d) < 0)
+        if (index_inputs_add(s, line, s->labels[s->nlabels++], d) < 0)
             return diag_set(d, in->line, "Out of memory.");
     }
     return rc < 0 ? -1 : 0;

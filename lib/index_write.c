@@ -100,13 +100,16 @@ int index_builder_set_source(struct index_builder *b, const char *source)
         b->source = NULL;
         return 0;
     }
-    char **nl = realloc(b->source_list, (b->nsources + 1) * sizeof *nl);
-    if (!nl)
+    /* Room doubles at 0 and at powers of 2, so n sources cost O(n). */
+    if ((b->nsources & (b->nsources - 1)) == 0) {
+        char **nl = realloc(b->source_list, (b->nsources ? 2 * b->nsources : 1) * sizeof *nl);
+        if (!nl)
+            return -1;
+        b->source_list = nl;
+    }
+    if (!(b->source_list[b->nsources] = strdup(source)))
         return -1;
-    b->source_list = nl;
-    if (!(nl[b->nsources] = strdup(source)))
-        return -1;
-    b->source = nl[b->nsources++];
+    b->source = b->source_list[b->nsources++];
     return 0;
 }
 
