@@ -243,13 +243,17 @@ eval-windows: all
 
 # make eval-studio (part of make eval): the pipelines on a studio library
 # whose actions come in 7 styles (bandai2-dev, development data beside the
-# tree; skipped without it): leave-one-out and held out by style.
+# tree; skipped without it): leave-one-out and held out by style, then
+# long takes spliced from its clips, scored as eval-windows scores CMU's.
 eval: eval-studio
 eval-studio: all
 	@d="$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/bandai2-dev"; \
 	if [ -f "$$d/labels.tsv" ]; then \
 	  bash '$(srcdir)/examples/evaluate-studio.sh' -B '$(abs_top_builddir)' \
-	    -w '$(abs_top_builddir)/eval-studio' -d "$$d"; \
+	    -w '$(abs_top_builddir)/eval-studio' -d "$$d" && \
+	  echo "== long takes spliced from its clips (examples/windows):" && \
+	  bash '$(srcdir)/examples/eval-windows.sh' -B '$(abs_top_builddir)' \
+	    -w '$(abs_top_builddir)/eval-studio/windows' -d "$$d" -m 0; \
 	else echo "eval-studio: skipped: no $$d/labels.tsv"; fi
 .PHONY: eval-studio
 
