@@ -33,6 +33,42 @@ int index_label_ids(const char *const *labels, uint64_t n, int32_t *cls, uint64_
     return 0;
 }
 
+/* learn_fit's first check, with the labels named: at least 2 labels of 2
+ * or more entries (ids from index_label_ids). */
+static int few_labels(const char *const *labels, const int32_t *cls, uint64_t n, struct diag *d)
+{
+    uint64_t *count = calloc(n, sizeof *count), big = 0, single = 0, none = 0, which = 0;
+    if (!count)
+        return diag_set(d, 0, "Out of memory.");
+    for (uint64_t i = 0; i < n; i++)
+        if (cls[i] >= 0)
+            count[cls[i]]++;
+        else
+            none++;
+    for (uint64_t c = 0; c < n; c++) {
+        single += count[c] == 1;
+        if (count[c] >= 2 && big++ == 0)
+            which = c;
+    }
+    uint64_t members = count[which];
+    free(count);
+    if (big >= 2)
+        return 0;
+    const char *name = "";
+    for (uint64_t i = 0; i < n && big; i++)
+        if (cls[i] == (int32_t)which) {
+            name = labels[i];
+            break;
+        }
+    char one[128] = "none";
+    if (big)
+        snprintf(one, sizeof one, "1 (%.80s: %llu entries)", name, (unsigned long long)members);
+    return diag_set(d, 0, "Learning needs at least 2 labels with 2 or more entries each; the index "
+                    "has %s, %llu label%s with one entry and %llu unlabelled entr%s.", one,
+                    (unsigned long long)single, single == 1 ? "" : "s", (unsigned long long)none,
+                    none == 1 ? "y" : "ies");
+}
+
 /* The learned record's settings as learn_fit takes them. */
 static struct learn_opts record_opts(const struct index_learned *l)
 {
@@ -106,6 +142,8 @@ int index_learn(struct index_builder *b, const struct learn_opts *o, struct diag
                  "leave --learn out.", (unsigned long long)n);
         goto fail;
     }
+    if (few_labels(labels, cls, n, d) < 0)
+        goto fail;
     x = malloc(n * dim * sizeof *x);
     if (!x) {
         diag_set(d, 0, "Out of memory for the embeddings of %llu entries.", (unsigned long long)n);

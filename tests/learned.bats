@@ -98,7 +98,9 @@ setup() {
     run idxbuild -s zcos --learn -o x.idx a1.vec a2.vec b5.vec
     expect_error 1 "idxbuild: x.idx: --learn learns from the entries' labels, but all 3 entries are unlabelled ('-'), as the windows of long takes are; label them (-l, -f) or leave --learn out."
     run idxbuild -s zcos --learn -o x.idx -l a a1.vec a2.vec -l b b5.vec
-    expect_status 1 "idxbuild: x.idx: Learning needs at least 2 labels with 2 or more entries each"
+    expect_error 1 "idxbuild: x.idx: Learning needs at least 2 labels with 2 or more entries each; the index has 1 (a: 2 entries), 1 label with one entry and 0 unlabelled entries."
+    run idxbuild -s zcos --learn -o x.idx -l a a1.vec -l b b5.vec -l - c9.vec c10.vec
+    expect_error 1 "idxbuild: x.idx: Learning needs at least 2 labels with 2 or more entries each; the index has none, 2 labels with one entry and 2 unlabelled entries."
     run idxbuild -s zcos --learn-dims 10 -o x.idx -f list.tsv
     expect_status 2 "idxbuild: --learn-dims and --learn-shrink set how --learn learns; give --learn."
     run idxbuild -s zcos --learn --learn-shrink 0 -o x.idx -f list.tsv

@@ -29,7 +29,9 @@ tiny_bvh() {
 scale_make() {
     local lib=$1
     shift
-    make -f "$MOCAPIDX_SRCDIR/examples/Makefile" BIN="$MOCAPIDX_BUILDDIR/" \
+    # Not the jobserver of a make check -j2 around us: its "-j2 forced in
+    # submake" warning would be one more line of output.
+    env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -f "$MOCAPIDX_SRCDIR/examples/Makefile" BIN="$MOCAPIDX_BUILDDIR/" \
         MOTIONS="$lib" OUT="$BATS_FILE_TMPDIR/out" "$@"
 }
 

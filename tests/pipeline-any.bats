@@ -11,7 +11,7 @@ teardown() { rm -rf "$T"; }
 
 @test "pipeline-any: -h prints the header comment, -I the idxbuild options" {
   run sh "$PA" -h
-  expect_status 0 "Usage: examples/pipeline-any [-B BINDIR] [-m MAPFILE] FILE.bvh[.gz] > NAME.vec"
+  expect_status 0 "Usage: examples/pipeline-any [-B BINDIR] [-m MAPFILE] [-b] FILE.bvh[.gz] > NAME.vec"
   [[ "$output" == *"bvh2pos --bones --local --fps 30 FILE"* && "$output" == *"| pcavec --summary=dirhist"* && "$output" != *"set -eu"* ]]
   run sh "$PA" -I
   expect_status 0
@@ -20,7 +20,7 @@ teardown() { rm -rf "$T"; }
 
 @test "pipeline-any: usage errors exit 2 with the usage line" {
   run sh "$PA"
-  expect_error 2 "Usage: $PA [-B BINDIR] [-m MAPFILE] FILE.bvh, or $PA -I (try -h)"
+  expect_error 2 "Usage: $PA [-B BINDIR] [-m MAPFILE] [-b] FILE.bvh, or $PA [-b] -I (try -h)"
   run sh "$PA" a.bvh b.bvh
   expect_error 2 "Usage: "
   run sh "$PA" -I a.bvh
