@@ -49,10 +49,14 @@ not_under_valgrind() {
 # examples cannot run from there (examples/Makefile: make splits file names
 # at spaces; examples/parallel.sh writes its -B directory unquoted into the
 # job script).  Those are the examples' bugs, not the test's.
-need_path_without_space() {
+path_has_space() {
     case "$MOCAPIDX_SRCDIR:$MOCAPIDX_BUILDDIR" in
-    *[[:space:]]*) skip "$1 cannot run from a path with a space" ;;
+    *[[:space:]]*) return 0 ;;
     esac
+    return 1
+}
+need_path_without_space() {
+    if path_has_space; then skip "$1 cannot run from a path with a space"; fi
 }
 
 # Skip the test unless the shared BVH edge cases are there.

@@ -37,9 +37,11 @@ scale_make() {
 
 # The library ($W/lib), the vectors of the three takes made by the
 # Makefile, links to them for all but the first $REAL motions, then the
-# index of the 20,000 with make -j2.  Nothing under valgrind or without a
-# python3 (setup skips the tests then: bats 1.8 cannot skip in setup_file).
+# index of the 20,000 with make -j2.  Nothing under valgrind, without a
+# python3 or from a path with a space (setup skips the tests then: bats 1.8
+# cannot skip in setup_file).
 setup_file() {
+    if path_has_space; then return 0; fi
     [ -z "${MOCAPIDX_VALGRIND:-}" ] && PY=$(find_python) || return 0
     local w=$BATS_FILE_TMPDIR
     mkdir -p "$w/takes" "$w/lib"
@@ -69,6 +71,7 @@ EOF
 
 setup() {
     not_under_valgrind
+    need_path_without_space examples/Makefile
     need_python
     T=$BATS_TEST_TMPDIR
     W=$BATS_FILE_TMPDIR
