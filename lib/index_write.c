@@ -167,13 +167,12 @@ void index_builder_view(const struct index_builder *b, struct index *ix)
     ix->sim = b->sim;
     ix->kind = INDEX_KIND_SUMMARY;
     ix->vectors = b->vectors;
-    if (b->layout.nblocks > 1)
+    if (b->layout.nblocks > 1) {
         ix->layout = b->layout;
-    else
-        index_layout_single(&ix->layout, b->axes, b->dim);
-    ix->rows = b->layout.nblocks > 1 ? b->rows : (struct index_rows){0};
-    if (b->layout.nblocks <= 1) {
+        ix->rows = b->rows;
+    } else {
         struct diag d;
+        index_layout_single(&ix->layout, b->axes, b->dim);
         index_layout_rows(&ix->layout, &ix->rows, &d);  /* the entries passed it */
     }
 }
