@@ -2,45 +2,50 @@
 
 ACLOCAL_AMFLAGS = -I m4
 
-AM_CPPFLAGS = -I$(srcdir)/lib -I$(srcdir)/prog -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE
+# lib/ is one folder per concern (HACKING.md); every header is included by
+# its name alone, so a file can move between them without touching includes.
+LIB_DIRS = base bvh body feature index draw
+AM_CPPFLAGS = $(LIB_DIRS:%=-I$(srcdir)/lib/%) -I$(srcdir)/prog -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE
 AM_CFLAGS = -std=c11 -Wall -Wextra -Wshadow
 
 # ---------------------------------------------------------------- library
 # "cr": binutils warns that the default "cru" has a meaningless "u".
 ARFLAGS = cr
 noinst_LIBRARIES = lib/libmocapidx.a
-lib_libmocapidx_a_SOURCES = \
-	lib/diag.c lib/diag.h \
-	lib/io.c lib/io.h \
-	lib/matrix.c lib/matrix.h \
-	lib/npy.c lib/npy.h lib/npy_write.c \
-	lib/text.c lib/text.h \
-	lib/bvh.c lib/bvh.h lib/bvh_lex.c lib/bvh_lex.h lib/bvh_frames.c \
-	lib/bvh_names.c lib/rot.c \
-	lib/stats.c lib/stats.h \
-	lib/som.c lib/som.h lib/som_init.c lib/som_kernels.h \
-	lib/pca.c lib/pca.h \
-	lib/crc32.c lib/crc32.h \
-	lib/index.c lib/index.h lib/index_format.h lib/index_read.c \
-	lib/index_write.c lib/strmap.c lib/strmap.h lib/index_inputs.c lib/index_inputs.h \
-	lib/query.c lib/query.h \
-	lib/eval.c lib/eval.h \
-	lib/learn.c lib/learn.h lib/learn_lda.c lib/learn_lda.h \
-	lib/index_learn.c lib/index_learn.h \
-	lib/fk.c lib/fk.h \
-	lib/skeleton.c lib/skeleton.h \
-	lib/bodyroot.c lib/bodyroot.h \
-	lib/bodyframe.c lib/bodyframe.h \
-	lib/resample.c lib/resample.h \
-	lib/bvhpos.c lib/bvhpos.h \
-	lib/rootmotion.c lib/rootmotion.h \
-	lib/stickfig.c lib/stickfig.h \
-	lib/svg.c lib/svg.h \
-	lib/sheet.c lib/sheet.h \
-	lib/bonedir.c lib/bonedir.h \
-	lib/limb.c lib/limb.h \
-	lib/dirhist.c lib/dirhist.h \
-	lib/window.c lib/window.h
+lib_libmocapidx_a_SOURCES =
+# lib/base/: the data layer: errors, input and output, matrices, .npy, text, statistics, CRC-32.
+lib_libmocapidx_a_SOURCES += lib/base/crc32.c lib/base/crc32.h \
+	lib/base/diag.c lib/base/diag.h lib/base/io.c lib/base/io.h \
+	lib/base/matrix.c lib/base/matrix.h lib/base/npy.c lib/base/npy.h \
+	lib/base/npy_write.c lib/base/stats.c lib/base/stats.h lib/base/text.c \
+	lib/base/text.h
+# lib/bvh/: BVH files: the parser, frames, column names, rotation representations.
+lib_libmocapidx_a_SOURCES += lib/bvh/bvh.c lib/bvh/bvh.h \
+	lib/bvh/bvh_frames.c lib/bvh/bvh_lex.c lib/bvh/bvh_lex.h \
+	lib/bvh/bvh_names.c lib/bvh/rot.c
+# lib/body/: the canonical body: kinematics, the 16 joints, frames, root motion, limbs.
+lib_libmocapidx_a_SOURCES += lib/body/bodyframe.c lib/body/bodyframe.h \
+	lib/body/bodyroot.c lib/body/bodyroot.h lib/body/bonedir.c \
+	lib/body/bonedir.h lib/body/bvhpos.c lib/body/bvhpos.h lib/body/dirhist.c \
+	lib/body/dirhist.h lib/body/fk.c lib/body/fk.h lib/body/limb.c \
+	lib/body/limb.h lib/body/resample.c lib/body/resample.h \
+	lib/body/rootmotion.c lib/body/rootmotion.h lib/body/skeleton.c \
+	lib/body/skeleton.h
+# lib/feature/: a motion into an index vector: the SOM, PCA, windows.
+lib_libmocapidx_a_SOURCES += lib/feature/pca.c lib/feature/pca.h \
+	lib/feature/som.c lib/feature/som.h lib/feature/som_init.c \
+	lib/feature/som_kernels.h lib/feature/window.c lib/feature/window.h
+# lib/index/: the index file, similarities, evaluation, the learned metric.
+lib_libmocapidx_a_SOURCES += lib/index/eval.c lib/index/eval.h \
+	lib/index/index.c lib/index/index.h lib/index/index_format.h \
+	lib/index/index_inputs.c lib/index/index_inputs.h lib/index/index_learn.c \
+	lib/index/index_learn.h lib/index/index_read.c lib/index/index_write.c \
+	lib/index/learn.c lib/index/learn.h lib/index/learn_lda.c \
+	lib/index/learn_lda.h lib/index/query.c lib/index/query.h \
+	lib/index/strmap.c lib/index/strmap.h
+# lib/draw/: pictures: stick figures, SVG, the HTML contact sheet.
+lib_libmocapidx_a_SOURCES += lib/draw/sheet.c lib/draw/sheet.h \
+	lib/draw/stickfig.c lib/draw/stickfig.h lib/draw/svg.c lib/draw/svg.h
 
 # ---------------------------------------------------------------- program support
 # What only programs need (they print and exit): see HACKING.md.
@@ -162,12 +167,12 @@ TESTS += tests/learned.bats
 # configure found assimp (pkg-config); its library code is compiled into
 # the program alone, so lib/libmocapidx.a never needs assimp.  Its tests
 # skip when it was not built.
-ANIM2BVH_SOURCES = cmd/anim2bvh.c lib/anim.c lib/anim.h lib/animint.h \
-	lib/animskel.c lib/animout.c lib/quat.c lib/quat.h
+ANIM2BVH_SOURCES = cmd/anim2bvh.c lib/anim/anim.c lib/anim/anim.h lib/anim/animint.h \
+	lib/anim/animskel.c lib/anim/animout.c lib/anim/quat.c lib/anim/quat.h
 if HAVE_ASSIMP
 bin_PROGRAMS += anim2bvh
 anim2bvh_SOURCES = $(ANIM2BVH_SOURCES)
-anim2bvh_CPPFLAGS = $(AM_CPPFLAGS) $(ASSIMP_CFLAGS)
+anim2bvh_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/lib/anim $(ASSIMP_CFLAGS)
 anim2bvh_LDADD = $(LDADD) $(ASSIMP_LIBS)
 man_MANS += man/anim2bvh.1
 else
@@ -198,9 +203,10 @@ bench: all tests/bench/zlib_inflate$(EXEEXT)
 # ---------------------------------------------------------------- examples
 # make demo: build the index of the bundled CMU motions, rank it against
 # motions that are not in it, and print leave-one-out precision/recall.
-# Everything under examples/ is distributed (scripts, the bundled motions
-# and their labels): a new example needs no list entry.
-EXTRA_DIST += examples HACKING.md
+# Everything under examples/ (the Makefile route, the bundled motions and
+# their labels), scripts/ (the installed commands) and eval/ (make eval's
+# tooling) is distributed: a new file there needs no list entry.
+EXTRA_DIST += examples scripts eval HACKING.md
 
 DEMO_OUT = $(abs_top_builddir)/examples-out
 demo: all
@@ -213,30 +219,30 @@ clean-local: clean-fuzz
 	  '$(abs_top_builddir)/eval-studio'
 
 # make eval: the retrieval-quality table of README.md, every configuration
-# of examples/eval-configs.tsv over the shared CMU set (MOCAPIDX_SHARED
+# of eval/eval-configs.tsv over the shared CMU set (MOCAPIDX_SHARED
 # overrides where it is).
 eval: all eval-windows
-	$(SHELL) '$(srcdir)/examples/evaluate.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-out' \
+	$(SHELL) '$(srcdir)/eval/evaluate.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-out' \
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
 
 .PHONY: demo eval
 
-# make eval-cross (part of make eval): examples/evaluate-cross.sh, one index
+# make eval-cross (part of make eval): eval/evaluate-cross.sh, one index
 # of the CMU set and its renamed, rescaled, re-rooted, turned and resampled
 # copies (within- and cross-source mAP), then the bvh-edge files joining it.
 eval: eval-cross
 eval-cross: all
-	$(SHELL) '$(srcdir)/examples/evaluate-cross.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-cross' \
+	$(SHELL) '$(srcdir)/eval/evaluate-cross.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-cross' \
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu" \
 	  -E "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/bvh-edge"
 .PHONY: eval-cross
 
 # make eval-windows (part of make eval): long takes spliced from labelled
-# CMU clips, indexed by window with examples/windows; segment mAP and
+# CMU clips, indexed by window with scripts/windows; segment mAP and
 # hit@1 of held-out clips as queries, and the time to index a 10-minute
 # take (README, "Long takes").
 eval-windows: all
-	bash '$(srcdir)/examples/eval-windows.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-windows-out' \
+	bash '$(srcdir)/eval/eval-windows.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-windows-out' \
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
 
 .PHONY: eval-windows
@@ -249,24 +255,24 @@ eval: eval-studio
 eval-studio: all
 	@d="$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/bandai2-dev"; \
 	if [ -f "$$d/labels.tsv" ]; then \
-	  bash '$(srcdir)/examples/evaluate-studio.sh' -B '$(abs_top_builddir)' \
+	  bash '$(srcdir)/eval/evaluate-studio.sh' -B '$(abs_top_builddir)' \
 	    -w '$(abs_top_builddir)/eval-studio' -d "$$d" && \
-	  echo "== long takes spliced from its clips (examples/windows):" && \
-	  bash '$(srcdir)/examples/eval-windows.sh' -B '$(abs_top_builddir)' \
+	  echo "== long takes spliced from its clips (scripts/windows):" && \
+	  bash '$(srcdir)/eval/eval-windows.sh' -B '$(abs_top_builddir)' \
 	    -w '$(abs_top_builddir)/eval-studio/windows' -d "$$d" -m 0; \
 	else echo "eval-studio: skipped: no $$d/labels.tsv"; fi
 .PHONY: eval-studio
 
 # ---------------------------------------------------------------- scripts
-# make install also installs the example scripts meant to be run, as
-# mocapidx-NAME in bindir (examples/pipeline -> mocapidx-pipeline,
-# examples/parallel.sh -> mocapidx-parallel, examples/windows -> mocapidx-windows), with their "bindir=" line set
+# make install also installs the scripts of scripts/, as
+# mocapidx-NAME in bindir (scripts/pipeline -> mocapidx-pipeline,
+# scripts/parallel.sh -> mocapidx-parallel, scripts/windows -> mocapidx-windows), with their "bindir=" line set
 # to the installed bindir so that they run the installed programs whatever
 # PATH holds.  Another script: one more word here (with a "bindir=" line).
-EXAMPLE_COMMANDS = examples/pipeline examples/parallel.sh examples/pipeline-any examples/windows
+SCRIPT_COMMANDS = scripts/pipeline scripts/parallel.sh scripts/pipeline-any scripts/windows
 install-exec-local:
 	$(MKDIR_P) '$(DESTDIR)$(bindir)'
-	@for f in $(EXAMPLE_COMMANDS); do \
+	@for f in $(SCRIPT_COMMANDS); do \
 	  n=mocapidx-$$(basename "$$f" .sh); t='$(DESTDIR)$(bindir)/'".$$n.tmp"; \
 	  grep -q '^bindir=$$' '$(srcdir)/'"$$f" || { echo "$$f: no 'bindir=' line to set" >&2; exit 1; }; \
 	  echo " $$f -> $(DESTDIR)$(bindir)/$$n (bindir=$(bindir))"; \
@@ -274,7 +280,7 @@ install-exec-local:
 	  $(INSTALL_SCRIPT) "$$t" '$(DESTDIR)$(bindir)/'"$$n" && rm -f "$$t" || { rm -f "$$t"; exit 1; }; \
 	done
 uninstall-local:
-	@for f in $(EXAMPLE_COMMANDS); do \
+	@for f in $(SCRIPT_COMMANDS); do \
 	  rm -f '$(DESTDIR)$(bindir)/'"mocapidx-$$(basename "$$f" .sh)"; done
 
 # ---------------------------------------------------------------- fuzzing, valgrind

@@ -1,7 +1,7 @@
 # configure.ac for mocapidx: content-based retrieval of motion-capture data.
 AC_PREREQ([2.69])
 AC_INIT([mocapidx], [0.1.0], [], [mocapidx])
-AC_CONFIG_SRCDIR([lib/npy.c])
+AC_CONFIG_SRCDIR([lib/base/npy.c])
 # The date the man pages carry on their .TH line: the release date of the
 # version above (bump both together).
 AC_SUBST([MAN_DATE], [2026-12-15])

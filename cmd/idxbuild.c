@@ -1,7 +1,7 @@
 /* idxbuild - vector files and indexes in, one index file out.
  *
  * Collects the inputs (operands, directories, -f lists), reads each into
- * the build (lib/index_inputs.c: a vector file or an index, told apart by
+ * the build (lib/index/index_inputs.c: a vector file or an index, told apart by
  * content) and writes the index atomically; or, with --list or --info,
  * shows what an index holds.
  */
@@ -72,7 +72,7 @@ static void usage(int status)
         "                      and idxeval then use by default (needs zcos)\n"
         "      --learn-dims=P  principal axes kept before the discriminant (default 60)\n"
         "      --learn-shrink=S  within-class scatter shrunk by S in (0, 1] (default 0.2)\n"
-        "  -W, --windows       the vector files are window files (examples/windows):\n"
+        "  -W, --windows       the vector files are window files (scripts/windows):\n"
         "                      N window vectors, then their N x 2 [start, end)\n"
         "                      frames; window i becomes the entry NAME@START-END\n"
         "  -z, --gzip          write the index gzip-compressed\n"

@@ -3,7 +3,7 @@
  *
  * Prints a summary (per class the best-F1 epsilon, then the hubness line)
  * or, with --sweep, the whole epsilon sweep as TSV sections.  The
- * algorithm is in lib/eval.c.
+ * algorithm is in lib/index/eval.c.
  */
 #include <getopt.h>
 #include <stdio.h>

@@ -2,7 +2,7 @@
  *
  * Reads an index and a stream of query matrices (.npy), scans the index's
  * vector block once per query and prints the matches, best first, as TSV:
- * query rank name label cos angle_deg.  The algorithm is in lib/query.c.
+ * query rank name label cos angle_deg.  The algorithm is in lib/index/query.c.
  */
 #include <getopt.h>
 #include <stdio.h>

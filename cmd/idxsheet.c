@@ -1,7 +1,7 @@
 /* idxsheet - the contact sheet of query results: idxquery's TSV in, one
  * self-contained HTML page with stick-figure strips of the query and its
- * matches out.  The page is lib/sheet.c; the joint positions of a motion
- * come from bvh2pos's library (lib/bvhpos.c). */
+ * matches out.  The page is lib/draw/sheet.c; the joint positions of a motion
+ * come from bvh2pos's library (lib/body/bvhpos.c). */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,6 +1,6 @@
 /* pos2svg - draw canonical-body joint positions (bvh2pos output) as a strip
  * of stick figures, or one animated figure, in SVG.  The layout is in
- * lib/stickfig.c, the drawing in lib/svg.c. */
+ * lib/draw/stickfig.c, the drawing in lib/draw/svg.c. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>

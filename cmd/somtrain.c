@@ -1,7 +1,7 @@
 /* somtrain - train a self-organizing map on the rows of a matrix and write
  * its weights (the paper's "main surface"): parse options, then for every
  * .npy matrix of the input stream (one motion each) normalise, train
- * (lib/som.c) and write the (a*b) x n weights, one array per input array. */
+ * (lib/feature/som.c) and write the (a*b) x n weights, one array per input array. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -13,7 +13,7 @@
 #   make -f examples/Makefile MOTIONS=~/mocap OUT=/tmp/idx   # your own BVH files
 #
 # PIPELINE chooses how a motion becomes a vector:
-#   recommended (the default)  examples/pipeline (6d rotations, no root, the
+#   recommended (the default)  scripts/pipeline (6d rotations, no root, the
 #                              frames' column means and deviations); the index
 #                              is built with the idxbuild options the script
 #                              prints with -I (the similarity it records)
@@ -21,10 +21,10 @@
 #                              defaults: the paper's method (weaker, see
 #                              README.md); BVH2ANG_FLAGS, SOMTRAIN_FLAGS and
 #                              PCAVEC_FLAGS pass options to its stages, e.g.
-#                              SOMTRAIN_FLAGS='-x 12 -y 12' (examples/evaluate.sh
+#                              SOMTRAIN_FLAGS='-x 12 -y 12' (eval/evaluate.sh
 #                              explores configurations this way); MAP=no
 #                              leaves somtrain out (bvh2ang | pcavec: pcavec
-#                              summarises the frames, as examples/pipeline does)
+#                              summarises the frames, as scripts/pipeline does)
 # Changing PIPELINE or those flags remakes the vectors of OUT.
 # IDXBUILD_FLAGS, IDXQUERY_FLAGS and IDXEVAL_FLAGS pass options to the index
 # stages with either pipeline.
@@ -70,7 +70,8 @@ INDEX := $(OUT)/motions.idx
 # One motion ($1) -> one index vector ($2), written through a temporary
 # file and renamed, so an interrupted build leaves no half-written vector.
 ifeq ($(PIPELINE),recommended)
-PIPELINE_SCRIPT = $(EXAMPLES)/pipeline
+SCRIPTS ?= $(EXAMPLES)/../scripts
+PIPELINE_SCRIPT = $(SCRIPTS)/pipeline
 to_vector = $(PIPELINE_SCRIPT) $(if $(BIN),-B '$(BIN)') $(1) > $(2).tmp && mv $(2).tmp $(2) || { rm -f $(2).tmp; exit 1; }
 PIPELINE_IDXBUILD_FLAGS = $(shell $(PIPELINE_SCRIPT) -I)
 PIPELINE_ID = recommended

@@ -210,41 +210,41 @@ EOF
     patched header '<I' 36:6 0 "The header has unknown flags 0x4; a later mocapidx may have written it (this program reads format 2.1)."
 }
 
-@test "blocks: examples/pipeline -b adds the root's and the arms' blocks, indexed with -b -I's options" {
+@test "blocks: scripts/pipeline -b adds the root's and the arms' blocks, indexed with -b -I's options" {
     EX="$MOCAPIDX_SRCDIR/examples"
-    [ "$("$EX/pipeline" -b -I)" = "-b 1,0.5,0.5" ]
-    [ "$("$EX/pipeline" -I)" = "-s zcos" ]
+    [ "$("$SCRIPTS/pipeline" -b -I)" = "-b 1,0.5,0.5" ]
+    [ "$("$SCRIPTS/pipeline" -I)" = "-s zcos" ]
     for m in 02_01 05_03 07_01 09_01; do
-        "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/$m.bvh.gz" > "$m.vec"
+        "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/$m.bvh.gz" > "$m.vec"
     done
     # three arrays: the 3 x 180 rotation rows, the 2 x 4 root rows, the 1 x 20 limb row
     [ "$(mat2txt 02_01.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "3x180 2x4 1x20" ]
     # the first block is the pipeline without -b, byte for byte
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec
     cmp -n "$(stat -c %s plain.vec)" plain.vec 02_01.vec
     # shellcheck disable=SC2046
-    idxbuild $("$EX/pipeline" -b -I) -o b.idx 02_01.vec 05_03.vec 07_01.vec 09_01.vec
+    idxbuild $("$SCRIPTS/pipeline" -b -I) -o b.idx 02_01.vec 05_03.vec 07_01.vec 09_01.vec
     [ "$(idxquery -k 1 b.idx 05_03.vec | cut -f3)" = "05_03" ]
     # a query without the blocks is refused with the reason
     run idxquery b.idx plain.vec
     expect_error 1 "idxquery: plain.vec: The query input ends after array 1, inside a query: the index's entries are 3 blocks (3x180,2x4,1x20), so every query is 3 arrays."
     # a failing stage fails the script and writes nothing
     printf 'not a bvh\n' > bad.bvh
-    run sh -c "'$EX/pipeline' -B '$MOCAPIDX_BUILDDIR' -b bad.bvh > out.vec"
+    run sh -c "'$SCRIPTS/pipeline' -B '$MOCAPIDX_BUILDDIR' -b bad.bvh > out.vec"
     [ "$status" -ne 0 ]
     [ ! -s out.vec ]
 }
 
-@test "blocks: examples/pipeline-any -b adds the same blocks after the histogram" {
+@test "blocks: scripts/pipeline-any -b adds the same blocks after the histogram" {
     EX="$MOCAPIDX_SRCDIR/examples"
-    [ "$("$EX/pipeline-any" -b -I)" = "-b 1,0.5,0.5" ]
-    "$EX/pipeline-any" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > a.vec
+    [ "$("$SCRIPTS/pipeline-any" -b -I)" = "-b 1,0.5,0.5" ]
+    "$SCRIPTS/pipeline-any" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > a.vec
     [ "$(mat2txt a.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "1x1536 2x4 1x20" ]
-    # its blocks after the first are examples/pipeline -b's
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > b.vec
-    "$EX/pipeline-any" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > rows.vec
+    # its blocks after the first are scripts/pipeline -b's
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > b.vec
+    "$SCRIPTS/pipeline-any" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > rows.vec
     cmp <(tail -c +"$(($(stat -c %s plain.vec) + 1))" a.vec) <(tail -c +"$(($(stat -c %s rows.vec) + 1))" b.vec)
-    run sh -c "'$EX/pipeline-any' -b -x 2>&1"
+    run sh -c "'$SCRIPTS/pipeline-any' -b -x 2>&1"
     [ "$status" -eq 2 ]
 }

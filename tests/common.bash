@@ -10,6 +10,8 @@ bats_require_minimum_version 1.5.0
 : "${MOCAPIDX_SRCDIR:=$(cd "$BATS_TEST_DIRNAME/.." && pwd)}"
 : "${MOCAPIDX_BUILDDIR:=$MOCAPIDX_SRCDIR}"
 DATA="$MOCAPIDX_SRCDIR/tests/data"
+SCRIPTS="$MOCAPIDX_SRCDIR/scripts"
+EVAL="$MOCAPIDX_SRCDIR/eval"
 UNIT="$MOCAPIDX_BUILDDIR/tests/unit"
 # The shared development data (CMU motions, BVH edge cases), when present.
 : "${MOCAPIDX_SHARED:=$MOCAPIDX_SRCDIR/../shared}"
@@ -47,7 +49,7 @@ not_under_valgrind() {
 
 # Skip the test when the source or build tree's path holds a space: the
 # examples cannot run from there (examples/Makefile: make splits file names
-# at spaces; examples/parallel.sh writes its -B directory unquoted into the
+# at spaces; scripts/parallel.sh writes its -B directory unquoted into the
 # job script).  Those are the examples' bugs, not the test's.
 path_has_space() {
     case "$MOCAPIDX_SRCDIR:$MOCAPIDX_BUILDDIR" in

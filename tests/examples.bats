@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
 # examples.bats - the Makefile-driven index build of examples/ (what
-# `make demo` runs) with the recommended pipeline (examples/pipeline) and
+# `make demo` runs) with the recommended pipeline (scripts/pipeline) and
 # the paper's (PIPELINE=paper), its determinism under make -j, the GNU
 # parallel scale-out script, the evaluation script and the gnuplot figure.
 load common
@@ -36,7 +36,7 @@ few_motions() {
 }
 
 @test "examples: pipeline -I prints the idxbuild options on one line; misuse exits 2" {
-    run "$EX/pipeline" -I
+    run "$SCRIPTS/pipeline" -I
     expect_status 0
     [ "${#lines[@]}" -eq 1 ]
     [[ "$output" == -* ]]
@@ -45,25 +45,25 @@ few_motions() {
     printf '0 1 0\n' | txt2mat -o "$T/b.npy"
     # shellcheck disable=SC2086
     idxbuild $output -o "$T/db.idx" -l x "$T/a.npy" -l y "$T/b.npy"
-    run "$EX/pipeline" -I "$EX/motions/09_01.bvh.gz"
+    run "$SCRIPTS/pipeline" -I "$EX/motions/09_01.bvh.gz"
     expect_status 2 "Usage:"
-    run "$EX/pipeline"
+    run "$SCRIPTS/pipeline"
     expect_status 2 "Usage:"
-    run "$EX/pipeline" -h
+    run "$SCRIPTS/pipeline" -h
     expect_status 0 "pipeline - the recommended"
     [[ "$output" == *"-I prints"* ]]
 }
 
-@test "examples: the default pipeline is examples/pipeline, indexed with the options of pipeline -I" {
+@test "examples: the default pipeline is scripts/pipeline, indexed with the options of pipeline -I" {
     need_path_without_space examples/Makefile
     not_under_valgrind
     few_motions
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" all
     expect_status 0
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/09_01.vec"
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/09_01.vec"
     cmp "$T/09_01.vec" "$T/out/vec/09_01.vec"
     # The similarity of -I's "-s SIM" is the one the index records.
-    sim=$("$EX/pipeline" -I | sed -n 's/.*-s \([a-z0-9]*\).*/\1/p')
+    sim=$("$SCRIPTS/pipeline" -I | sed -n 's/.*-s \([a-z0-9]*\).*/\1/p')
     [ -n "$sim" ]
     run idxbuild --info "$T/out/motions.idx"
     [[ "$output" == *$'sim\t'"$sim"* ]]
@@ -88,7 +88,7 @@ few_motions() {
     # Back to the default in the same OUT: the recommended vectors, not stale ones.
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" all
     expect_status 0
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/rec.vec"
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/rec.vec"
     cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
 }
 
@@ -97,7 +97,7 @@ few_motions() {
     # FILE  STRIDE  FRAME TIME AFTER IT: 120 fps -> every 4th frame; 24 and
     # 25 fps keep every frame; a tab and CRLF around the Frame Time are read
     while read -r f stride ft; do
-        "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EDGE/$f" > "$T/a.vec"
+        "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EDGE/$f" > "$T/a.vec"
         bvh2ang --no-root-rotation --repr 6d --stride "$stride" "$EDGE/$f" |
             pcavec --summary=mean,std,drms --frame-time "$ft" > "$T/b.vec"
         cmp "$T/a.vec" "$T/b.vec" || { echo "$f"; return 1; }
@@ -118,12 +118,12 @@ EOF
         { print }
         END { print "Frames: " k; print "Frame Time: .0333332"
               for (i = 1; i <= k; i++) print kept[i] }' > "$T/30fps.bvh"
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/30fps.bvh" > "$T/q.vec"
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$CMU/09_01.bvh.gz" > "$T/c.vec"
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/30fps.bvh" > "$T/q.vec"
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$CMU/09_01.bvh.gz" > "$T/c.vec"
     cmp "$T/q.vec" "$T/c.vec"
 }
 
-@test "examples: MAP=no leaves somtrain out: PIPELINE=paper MAP=no with the pipeline's flags is examples/pipeline" {
+@test "examples: MAP=no leaves somtrain out: PIPELINE=paper MAP=no with the pipeline's flags is scripts/pipeline" {
     need_path_without_space examples/Makefile
     not_under_valgrind
     few_motions
@@ -133,7 +133,7 @@ EOF
     expect_status 0
     # CMU's Frame Time .0083333 (120 fps): the pipeline takes every 4th
     # frame, and 4 x .0083333 s (.0333332) as the frame time of its drms row
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/rec.vec"
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/rec.vec"
     cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
     bvh2ang --no-root-rotation --repr 6d --stride 4 "$T/m/07_02.bvh.gz" |
         pcavec --summary=mean,std,drms --frame-time 0.0333332 > "$T/nomap.vec"
@@ -211,12 +211,12 @@ EOF
 }
 
 @test "examples: parallel.sh over local job slots gives the same entries as the Makefile" {
-    need_path_without_space 'examples/Makefile (and examples/parallel.sh)'
+    need_path_without_space 'examples/Makefile (and scripts/parallel.sh)'
     not_under_valgrind
     command -v parallel >/dev/null || skip "GNU parallel not installed"
     build_examples "$T/out" 2
     awk -F'\t' -v d="$EX/motions" '!/^#/ && NF { print d "/" $1 "\t" $2 }' "$EX/motions/labels.tsv" > "$T/list.tsv"
-    run "$EX/parallel.sh" -S 2/: -j 3 -B "$MOCAPIDX_BUILDDIR" -o "$T/par.idx" "$T/list.tsv"
+    run "$SCRIPTS/parallel.sh" -S 2/: -j 3 -B "$MOCAPIDX_BUILDDIR" -o "$T/par.idx" "$T/list.tsv"
     expect_status 0
     run idxbuild --info "$T/par.idx"
     [[ "$output" == *$'entries\t18'* ]]
@@ -231,13 +231,13 @@ EOF
 }
 
 @test "examples: parallel.sh with PIPELINE=paper gives the paper pipeline's vectors" {
-    need_path_without_space 'examples/Makefile (and examples/parallel.sh)'
+    need_path_without_space 'examples/Makefile (and scripts/parallel.sh)'
     not_under_valgrind
     command -v parallel >/dev/null || skip "GNU parallel not installed"
     few_motions
     make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' all
     awk -F'\t' -v d="$T/m" '!/^#/ && NF { print d "/" $1 "\t" $2 }' "$T/m/labels.tsv" > "$T/list.tsv"
-    PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' run "$EX/parallel.sh" -S : -j 2 -B "$MOCAPIDX_BUILDDIR" -o "$T/par.idx" "$T/list.tsv"
+    PIPELINE=paper SOMTRAIN_FLAGS='-x 4 -y 4' run "$SCRIPTS/parallel.sh" -S : -j 2 -B "$MOCAPIDX_BUILDDIR" -o "$T/par.idx" "$T/list.tsv"
     expect_status 0
     diff <(idxbuild --list "$T/par.idx" | sort) <(idxbuild --list "$T/out/motions.idx" | sort)
     diff <(idxbuild --info "$T/par.idx") <(idxbuild --info "$T/out/motions.idx")
@@ -246,23 +246,23 @@ EOF
 }
 
 @test "examples: parallel.sh fails as a whole when one motion fails, index untouched" {
-    need_path_without_space examples/parallel.sh
+    need_path_without_space scripts/parallel.sh
     not_under_valgrind
     command -v parallel >/dev/null || skip "GNU parallel not installed"
     printf '%s\trun\n%s\trun\n' "$EX/motions/09_01.bvh.gz" "$T/missing.bvh" > "$T/list.tsv"
     echo old > "$T/par.idx"
-    run "$EX/parallel.sh" -S : -j 2 -B "$MOCAPIDX_BUILDDIR" -o "$T/par.idx" "$T/list.tsv"
+    run "$SCRIPTS/parallel.sh" -S : -j 2 -B "$MOCAPIDX_BUILDDIR" -o "$T/par.idx" "$T/list.tsv"
     [ "$status" -ne 0 ]
     [[ "$output" == *"$T/missing.bvh"* ]]
     [ "$(cat "$T/par.idx")" = old ]
 }
 
 @test "examples: parallel.sh usage errors exit 2" {
-    run "$EX/parallel.sh" -o x
+    run "$SCRIPTS/parallel.sh" -o x
     expect_status 2 "Usage:"
-    run "$EX/parallel.sh" -j 0 -o x list
+    run "$SCRIPTS/parallel.sh" -j 0 -o x list
     expect_status 2 "-j takes a positive whole number"
-    PIPELINE=fast run "$EX/parallel.sh" -o x list
+    PIPELINE=fast run "$SCRIPTS/parallel.sh" -o x list
     expect_status 2 "PIPELINE is 'recommended' (the default) or 'paper', not 'fast'"
 }
 
@@ -276,13 +276,13 @@ EOF
 }
 
 @test "examples: evaluate.sh prints one table row per configuration" {
-    need_path_without_space 'examples/evaluate.sh (examples/Makefile)'
+    need_path_without_space 'eval/evaluate.sh (examples/Makefile)'
     not_under_valgrind
     mkdir -p "$T/m"
     cp "$EX"/motions/09_0[1-4].bvh.gz "$EX"/motions/07_0[12].bvh.gz "$EX"/motions/08_0[12].bvh.gz "$T/m/"
     awk -F'\t' '/^#/ || $1 ~ /^(09_0[1-4]|07_0[12]|08_0[12])/' "$EX/motions/labels.tsv" > "$T/m/labels.tsv"
     printf 'a\t-\t-\t-\t-\t-\nb\t--no-root-rotation\t-x 4 -y 4\t-\t-\t-\n' > "$T/configs.tsv"
-    run "$EX/evaluate.sh" -d "$T/m" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/configs.tsv"
+    run "$EVAL/evaluate.sh" -d "$T/m" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/configs.tsv"
     expect_status 0 "| configuration | macro-F1 | mAP |"
     [ "$(printf '%s\n' "$output" | grep -c '^| [ab] | 0\.[0-9]')" -eq 2 ] || [ "$(printf '%s\n' "$output" | grep -c '^| [ab] | 1\.000')" -ge 1 ]
 }
@@ -300,7 +300,7 @@ build_make() {
     few_motions
     # With no mocapidx directory on PATH it runs the installed programs.
     PATH=/usr/bin:/bin "$T/inst/bin/mocapidx-pipeline" "$T/m/09_01.bvh.gz" > "$T/09_01.vec"
-    "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" | cmp - "$T/09_01.vec"
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" | cmp - "$T/09_01.vec"
     # The README's recommended pipeline, from the prefix alone.
     run env PATH="$T/inst/bin:/usr/bin:/bin" bash -c '
         set -e
@@ -311,7 +311,7 @@ build_make() {
         idxbuild --info db.idx' _ "$T/m"
     expect_status 0
     [[ "$output" == *$'\t1\t09_02\trun\t'* ]]
-    [[ "$output" == *$'sim\t'"$("$EX/pipeline" -I | sed -n 's/.*-s \([a-z0-9]*\).*/\1/p')"* ]]
+    [[ "$output" == *$'sim\t'"$("$SCRIPTS/pipeline" -I | sed -n 's/.*-s \([a-z0-9]*\).*/\1/p')"* ]]
     if command -v parallel >/dev/null; then
         awk -F'\t' -v d="$T/m" '!/^#/ && NF { print d "/" $1 "\t" $2 }' "$T/m/labels.tsv" > "$T/list.tsv"
         PATH="$T/inst/bin:/usr/bin:/bin" mocapidx-parallel -S : -j 2 -o "$T/par.idx" "$T/list.tsv"

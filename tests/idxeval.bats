@@ -301,21 +301,20 @@ mk_queries() {
     expect_status 2 "idxeval: Unknown similarity 'zcos2' for --sim; use first, kwas, eros or zcos."
 }
 
-# The CMU development set held out (examples/evaluate.sh's split: by
+# The CMU development set held out (eval/evaluate.sh's split: by
 # subject for walk and run, by take within the one-subject classes) with
 # the recommended pipeline: no entry may be the top hit of more than a
 # third of the queries, and the figures are printed.
 @test "idxeval --queries: the recommended pipeline on the CMU set held out, no hub" {
-    need_path_without_space 'examples/evaluate.sh (examples/Makefile)'
+    need_path_without_space 'eval/evaluate.sh (examples/Makefile)'
     need_cmu
     not_under_valgrind
-    EX=$BATS_TEST_DIRNAME/../examples
-    # the configuration is examples/pipeline's stages
-    grep -q 'bvh2ang" --no-root-rotation --repr 6d --stride ' "$EX/pipeline"
-    ! grep -q '"${bin}somtrain"' "$EX/pipeline"
-    grep -q 'pcavec" --summary=mean,std,drms --frame-time ' "$EX/pipeline"
+    # the configuration is scripts/pipeline's stages
+    grep -q 'bvh2ang" --no-root-rotation --repr 6d --stride ' "$SCRIPTS/pipeline"
+    ! grep -q '"${bin}somtrain"' "$SCRIPTS/pipeline"
+    grep -q 'pcavec" --summary=mean,std,drms --frame-time ' "$SCRIPTS/pipeline"
     printf 'recommended\t--no-root-rotation --repr 6d --stride 4\tnomap\t--summary=mean,std,drms -t 0.0333332\t-s zcos\t-\n' > "$T/c.tsv"
-    run "$EX/evaluate.sh" -d "$CMU" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/c.tsv"
+    run "$EVAL/evaluate.sh" -d "$CMU" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/c.tsv"
     expect_status 0
     row=$(grep '^| recommended |' <<<"$output")
     echo "$row" >&3
@@ -341,9 +340,9 @@ mk_queries() {
     [ "$(awk -F'\t' '$1 == "hubness" { printf "%.3f (%s)", $6, $2 }' "$w/held2-out.tsv")" = "$(sed 's/^ //; s/ $//' <<<"$hubb")" ]
 }
 
-# examples/split.awk, shared by examples/evaluate.sh and evaluate-cross.sh.
-@test "examples/split.awk: sides by subject or by take, the second split swapped, a SOURCE- prefix ignored" {
-    A=$BATS_TEST_DIRNAME/../examples/split.awk
+# eval/split.awk, shared by eval/evaluate.sh and evaluate-cross.sh.
+@test "eval/split.awk: sides by subject or by take, the second split swapped, a SOURCE- prefix ignored" {
+    A=$BATS_TEST_DIRNAME/../eval/split.awk
     for p in "" cmu-; do
         printf "d/${p}%s.vec\t%s\n" 01_01 playground 01_02 playground 07_01 walk 08_01 walk 08_02 walk \
             02_03 run 09_01 run > "$T/list.tsv"

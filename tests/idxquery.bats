@@ -366,8 +366,8 @@ mk_zcos() {
     expect_status 2 "idxquery: Unknown similarity 'cosine' for --sim; use first, kwas, eros or zcos."
 }
 
-@test "examples/pipeline: vectors of bundled motions, an index by zcos, queries ranked with no flags" {
-    P=$BATS_TEST_DIRNAME/../examples/pipeline
+@test "scripts/pipeline: vectors of bundled motions, an index by zcos, queries ranked with no flags" {
+    P=$BATS_TEST_DIRNAME/../scripts/pipeline
     M=$BATS_TEST_DIRNAME/../examples/motions
     [ -x "$P" ]
     : > "$T/list.tsv"

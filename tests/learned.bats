@@ -64,7 +64,7 @@ setup() {
     EX="$MOCAPIDX_SRCDIR/examples"
     awk -F'\t' '!/^#/ && NF >= 2 { print $1 "\t" $2 }' "$CMU/labels.tsv" > files
     while IFS=$'\t' read -r f lab; do
-        "$EX/pipeline" -B "$MOCAPIDX_BUILDDIR" "$CMU/$f" > "${f%.bvh.gz}.vec"
+        "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$CMU/$f" > "${f%.bvh.gz}.vec"
     done < files
     # the true labels shuffled (Fisher-Yates with awk's generator, seeds 1 to 3)
     for seed in 1 2 3; do

@@ -11,7 +11,7 @@ FUZZ_HARNESSES = npy index bvh
 # The harnesses link the whole library, so a new library file needs no entry.
 FUZZ_LIB = $(filter %.c,$(lib_libmocapidx_a_SOURCES))
 FUZZ_CFLAGS = -g -O1 -std=c11 -fsanitize=fuzzer,address,undefined \
-	-fno-sanitize-recover=undefined -I$(srcdir)/lib -I$(top_builddir) \
+	-fno-sanitize-recover=undefined $(LIB_DIRS:%=-I$(srcdir)/lib/%) -I$(top_builddir) \
 	-D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
 
 if HAVE_CLANG

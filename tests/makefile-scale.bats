@@ -15,7 +15,7 @@ N=20000
 REAL=60
 
 # A tiny BVH take on stdout: a root and one joint of three rotations, two
-# frames (the fewest that examples/pipeline's drms row accepts), the second
+# frames (the fewest that scripts/pipeline's drms row accepts), the second
 # frame's numbers from $1.
 tiny_bvh() {
     printf 'HIERARCHY\nROOT hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Zrotation Xrotation Yrotation\n'

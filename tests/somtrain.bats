@@ -398,7 +398,7 @@ holds() { awk "BEGIN { exit !($1) }"; }
 }
 
 @test "somtrain: a BVH file where a .npy is expected says to run bvh2ang first" {
-    msg="This is a BVH file, not a .npy matrix; convert it first with bvh2ang (or examples/pipeline)."
+    msg="This is a BVH file, not a .npy matrix; convert it first with bvh2ang (or scripts/pipeline)."
     run somtrain "$DATA/bvh/small.bvh"
     expect_error 1 "somtrain: $DATA/bvh/small.bvh: $msg"
     run sh -c 'gzip -c "$1" | somtrain' sh "$DATA/bvh/small-crlf.bvh"

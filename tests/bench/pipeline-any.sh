@@ -1,7 +1,7 @@
 #!/bin/sh
 # pipeline-any.sh - benchmark (not a test): the 98 CMU motions to index
-# vectors through examples/pipeline (6d rotations) and through
-# examples/pipeline-any (canonical bone directions), 2 jobs (xargs -P 2),
+# vectors through scripts/pipeline (6d rotations) and through
+# scripts/pipeline-any (canonical bone directions), 2 jobs (xargs -P 2),
 # against bvh2ang alone on the same files with 2 jobs (output to
 # /dev/null): the target is at most 5x bvh2ang.  Wall and CPU seconds
 # (user + system of every process started); the machine may be shared, so
@@ -16,7 +16,7 @@ if ! ls "$cmu"/*.bvh.gz >/dev/null 2>&1; then
     echo "pipeline-any bench: skipped: no CMU motions in $cmu"
     exit 0
 fi
-ex="${MOCAPIDX_SRCDIR:-.}/examples"
+ex="${MOCAPIDX_SRCDIR:-.}/scripts"
 command -v bvh2ang >/dev/null 2>&1 || { echo "pipeline-any bench: bvh2ang is not on PATH" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -64,6 +64,6 @@ echo "pipeline-any bench: $n CMU motions, 2 jobs, best of $repeat interleaved ru
 awk -v n="$n" -v a="$*" 'BEGIN {
     split(a, t, " ")
     printf "  bvh2ang alone:          %6.2f s (%6.2f)\n", t[1], t[2]
-    printf "  examples/pipeline:      %6.2f s (%6.2f)  %5.1fx [%5.1fx]  %.3f s per motion\n", t[3], t[4], t[3] / t[1], t[4] / t[2], t[3] / n
-    printf "  examples/pipeline-any:  %6.2f s (%6.2f)  %5.1fx [%5.1fx]  %.3f s per motion   <- target <= 5x\n", t[5], t[6], t[5] / t[1], t[6] / t[2], t[5] / n
+    printf "  scripts/pipeline:      %6.2f s (%6.2f)  %5.1fx [%5.1fx]  %.3f s per motion\n", t[3], t[4], t[3] / t[1], t[4] / t[2], t[3] / n
+    printf "  scripts/pipeline-any:  %6.2f s (%6.2f)  %5.1fx [%5.1fx]  %.3f s per motion   <- target <= 5x\n", t[5], t[6], t[5] / t[1], t[6] / t[2], t[5] / n
 }'

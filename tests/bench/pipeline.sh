@@ -3,7 +3,7 @@
 # into its index vector with examples/Makefile and make -j2, then to build
 # the index and evaluate it, for the paper's default pipeline (bvh2ang |
 # somtrain | pcavec, the defaults) and for the recommended one
-# (examples/pipeline's stages: bvh2ang | pcavec, MAP=no).  Best of $BENCH_REPEAT runs (default 2).
+# (scripts/pipeline's stages: bvh2ang | pcavec, MAP=no).  Best of $BENCH_REPEAT runs (default 2).
 set -eu
 shared="${MOCAPIDX_SHARED:-${MOCAPIDX_SRCDIR:-.}/../shared}"
 cmu="$shared/data/cmu"
@@ -47,5 +47,5 @@ t_rec=$(time_build BVH2ANG_FLAGS='--no-root-rotation --repr 6d --stride 4' MAP=n
 
 echo "pipeline bench: $n CMU motions -> index vectors, make -j2 (best of $repeat)"
 awk -v t="$t_paper" -v n="$n" 'BEGIN { printf "  paper default (bvh2ang | somtrain | pcavec): %6.2f s  (%.3f s per motion)\n", t, t / n }'
-awk -v t="$t_rec" -v n="$n" 'BEGIN { printf "  recommended (examples/pipeline options):     %6.2f s  (%.3f s per motion)\n", t, t / n }'
+awk -v t="$t_rec" -v n="$n" 'BEGIN { printf "  recommended (scripts/pipeline options):     %6.2f s  (%.3f s per motion)\n", t, t / n }'
 awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN { printf "  idxbuild of the %s-entry index: %.3f s; idxeval leave-one-out: %.3f s\n", "'"$n"'", b - a, c - b }'

@@ -1,4 +1,4 @@
-/* fuzz_bvh.c - libFuzzer harness for the BVH parser (lib/bvh.c).
+/* fuzz_bvh.c - libFuzzer harness for the BVH parser (lib/bvh/bvh.c).
  * Parses the hierarchy and the motion as bvh2ang does, with every rotation
  * column, then converts to a rotation representation chosen by the input's
  * length so every converter is exercised. */

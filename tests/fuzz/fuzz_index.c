@@ -1,4 +1,4 @@
-/* fuzz_index.c - libFuzzer harness for the index reader (lib/index_read.c).
+/* fuzz_index.c - libFuzzer harness for the index reader (lib/index/index_read.c).
  * Validates an index image in memory and, when it is accepted, touches
  * every name, label, share and vector as idxquery would. */
 #include <stddef.h>

@@ -1,4 +1,4 @@
-/* fuzz_npy.c - libFuzzer harness for the .npy reader (lib/npy.c).
+/* fuzz_npy.c - libFuzzer harness for the .npy reader (lib/base/npy.c).
  * Reads every array of a stream held in memory, as programs read pipes. */
 #include <stddef.h>
 #include <stdint.h>

@@ -1,4 +1,4 @@
-/* test_bvh - checks of lib/bvh.c that tests/bvh2ang.bats runs:
+/* test_bvh - checks of lib/bvh/bvh.c that tests/bvh2ang.bats runs:
  *
  *   test_bvh number        the number parser equals strtod bit for bit, alone
  *                          and inside frame lines read in place

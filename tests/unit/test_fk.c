@@ -1,16 +1,16 @@
 /* test_fk.c - library-level checks of bvh2pos's algorithms, run by
  * tests/bvh2pos.bats:
  *
- *   test_fk chain      lib/fk.c against positions worked out by hand for a
+ *   test_fk chain      lib/body/fk.c against positions worked out by hand for a
  *                      four-joint chain with known rotations, channel orders
  *                      ZYX, XYZ, YXZ and ZXY, and position channels on a
  *                      non-root joint
- *   test_fk bodyroot   lib/bodyroot.c: the first joint whose positions move
- *   test_fk resample   lib/resample.c on a ramp and its edge cases
- *   test_fk skeleton   lib/skeleton.c: structural rules (a clavicle named
+ *   test_fk bodyroot   lib/body/bodyroot.c: the first joint whose positions move
+ *   test_fk resample   lib/body/resample.c on a ramp and its edge cases
+ *   test_fk skeleton   lib/body/skeleton.c: structural rules (a clavicle named
  *                      LeftShoulder, twist helpers, zero-length links) and
  *                      the --map reader's errors
- *   test_fk bodyframe  lib/bodyframe.c: heading, origin, floor, size, up
+ *   test_fk bodyframe  lib/body/bodyframe.c: heading, origin, floor, size, up
  *
  * Failed checks print "FAIL: ..." and exit 1; success prints "ok: ..." and
  * exits 0.

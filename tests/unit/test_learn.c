@@ -1,4 +1,4 @@
-/* test_learn.c - library-level checks of lib/learn.c, run by tests/learn.bats.
+/* test_learn.c - library-level checks of lib/index/learn.c, run by tests/learn.bats.
  *
  *   test_learn axis          Gaussian classes whose means differ along a known
  *                            direction: the first learned axis is that one

@@ -1,4 +1,4 @@
-/* test_npy.c - library-level checks of lib/npy.c and lib/text.c, run by
+/* test_npy.c - library-level checks of lib/base/npy.c and lib/base/text.c, run by
  * tests/npy.bats, tests/mat2txt.bats and tests/txt2mat.bats.
  *
  *   test_npy header TEXT      parse a header dict: "ROWS COLS f8|f4"

@@ -1,4 +1,4 @@
-/* test_pca.c - library-level checks of lib/pca.c, run by tests/pcavec.bats.
+/* test_pca.c - library-level checks of lib/feature/pca.c, run by tests/pcavec.bats.
  *
  *   test_pca known            matrices whose principal axes are known exactly
  *   test_pca sign             pca_canonical_sign on hand-made vectors

@@ -1,4 +1,4 @@
-/* test_query.c - drives lib/query.c and lib/eval.c for tests/idxquery.bats,
+/* test_query.c - drives lib/index/query.c and lib/index/eval.c for tests/idxquery.bats,
  * tests/idxeval.bats and tests/bench/idxquery.sh.
  *
  *   test_query check GROUP     hand-computed checks on in-memory indexes;

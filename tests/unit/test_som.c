@@ -1,4 +1,4 @@
-/* test_som.c - unit driver for lib/som.c, run by tests/somtrain.bats.
+/* test_som.c - unit driver for lib/feature/som.c, run by tests/somtrain.bats.
  *
  *   test_som schedule | bmu | online | batch | init | linear | normalize | errors
  *       check one part of the library against its formula or a naive

@@ -1,4 +1,4 @@
-/* test_window - drive lib/window.c from tests/matwin.bats.
+/* test_window - drive lib/feature/window.c from tests/matwin.bats.
  *
  *   test_window parse NAME...            "BASELEN START END" or "no" per name
  *   test_window spans ROWS LEN HOP RULE  "START END" per window (RULE end,

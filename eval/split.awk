@@ -1,5 +1,5 @@
 # split.awk - the held-out splits of a labelled CMU set, for
-# examples/evaluate.sh and examples/evaluate-cross.sh.
+# eval/evaluate.sh and eval/evaluate-cross.sh.
 #
 # Usage: awk -F'\t' -v want=index|queries [-v swapped=1] -f split.awk LIST
 #

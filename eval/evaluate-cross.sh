@@ -13,7 +13,7 @@
 #   mixamo  mixamorig: names, the whole take turned 90 degrees about y
 #   asf     CMU ASF names, resampled from 120 to 30 frames per second
 # Every motion of every source goes through PIPELINE (default
-# examples/pipeline-any beside this script; it must take -B BINDIR and
+# scripts/pipeline-any beside this script; it must take -B BINDIR and
 # print its idxbuild options with -I) to one vector, all vectors into one
 # index, and every vector queries that index (idxquery).  The scores are
 # mean average precision over the labels with at least MINCLASS motions
@@ -26,8 +26,8 @@
 #            of one source must find the other takes' walks in the others;
 #   +copies  the same with the copies kept (they should come first).
 # Then the first source alone (its own index, leave-one-out with idxeval:
-# macro-F1 at the best epsilon and mAP, as examples/evaluate.sh reports;
-# then held out on examples/evaluate.sh's two splits, split.awk: P@5, mAP
+# macro-F1 at the best epsilon and mAP, as eval/evaluate.sh reports;
+# then held out on eval/evaluate.sh's two splits, split.awk: P@5, mAP
 # and hubness of the queries),
 # and the mixed library: the files of EDGE (default
 # ../shared/data/bvh-edge; other exporters' skeletons) that bvh2pos maps
@@ -40,7 +40,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 motions=$here/../../shared/data/cmu edge=$here/../../shared/data/bvh-edge
-work=eval-cross bin='' jobs=2 minclass=3 pipeline=$here/pipeline-any
+work=eval-cross bin='' jobs=2 minclass=3 pipeline=$here/../scripts/pipeline-any
 usage() {
     echo "Usage: $0 [-d MOTIONS] [-E EDGE] [-w WORKDIR] [-B BINDIR] [-j JOBS] [-m MINCLASS] [-p PIPELINE]" >&2
     exit 2
@@ -173,7 +173,7 @@ awk -F'\t' -v minclass="$minclass" -v sources="$sources" '
         }
     }' "$work/labels.tsv" "$work/list.tsv" "$work/ranks.tsv"
 
-# The first source alone, leave-one-out (idxeval), as examples/evaluate.sh
+# The first source alone, leave-one-out (idxeval), as eval/evaluate.sh
 # scores a single-source index.
 first=$(head -n 1 <<< "$sources" | cut -f1)
 grep "/$first-[^/]*\.vec	" "$work/list.tsv" > "$work/single.tsv"
@@ -184,7 +184,7 @@ awk -F'\t' -v s="$first" -v n="$(wc -l < "$work/single.tsv")" '
     $1 == "best" && $3 == "macro" { f1 = $6 } $1 == "map" && $2 == "macro" { map = $4 }
     END { printf "\nsource %s alone (%d entries), leave-one-out: macro-F1 %.3f, mAP %.3f\n", s, n, f1, map }' \
     "$work/single-eval.tsv"
-# ... and held out, on examples/evaluate.sh's two splits (split.awk): the
+# ... and held out, on eval/evaluate.sh's two splits (split.awk): the
 # queries' precision at 5, mAP and hubness.
 for split in 1 2; do
     swapped=; [ "$split" = 1 ] || swapped=1

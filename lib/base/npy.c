@@ -214,7 +214,7 @@ static int not_npy(struct input *in, const unsigned char *pre, size_t got, struc
     size_t n = got + (more > 0 ? (size_t)more : 0);
     if (looks_like_bvh(head, n))
         return diag_set(d, 0, "This is a BVH file, not a .npy matrix; convert it first "
-                              "with bvh2ang (or examples/pipeline).");
+                              "with bvh2ang (or scripts/pipeline).");
     return diag_set(d, 0, "This is not a .npy array (no \\x93NUMPY magic at its start).");
 }
 

@@ -87,7 +87,7 @@ static inline void put64(unsigned char *p, uint64_t v)
     put32(p + 4, (uint32_t)(v >> 32));
 }
 
-/* zlib's CRC-32 of a buffer of any size (lib/crc32.c: the same value,
+/* zlib's CRC-32 of a buffer of any size (lib/base/crc32.c: the same value,
  * computed by carry-less multiplication where the CPU has it). */
 static inline uint32_t crc_of(const void *data, uint64_t len)
 {

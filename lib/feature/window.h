@@ -1,4 +1,4 @@
-/* window.h - overlapping windows of a frames matrix (matwin, examples/windows).
+/* window.h - overlapping windows of a frames matrix (matwin, scripts/windows).
  *
  * A motion of `rows` frames is cut into windows of `length` rows whose
  * starts are `hop` rows apart: [0, L), [H, H + L), [2H, 2H + L), ... as
@@ -68,7 +68,7 @@ int window_parse_name(const char *name, size_t *base_len, uint64_t *start, uint6
  * memory. */
 char *window_entry_name(const char *base, uint64_t start, uint64_t end);
 
-/* Read a window vector file (what examples/windows writes): N arrays of
+/* Read a window vector file (what scripts/windows writes): N arrays of
  * one shape, the window vectors in order, then one N x 2 array of their
  * [start, end) frames.  *vecs (N matrices, allocated here; free with
  * window_vectors_free) and spans receive them.  Errors name the array:

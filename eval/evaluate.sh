@@ -86,7 +86,7 @@ while IFS=$'\t' read -r name b2a som pca ib ie; do
     start=$(date +%s.%N)
     map=yes
     if [ "$som" = nomap ]; then map=no som=-; fi
-    make -s -j"$jobs" -f "$here/Makefile" PIPELINE=paper MOTIONS="$motions" OUT="$out" BIN="$bin" \
+    make -s -j"$jobs" -f "$here/../examples/Makefile" PIPELINE=paper MOTIONS="$motions" OUT="$out" BIN="$bin" \
         MAP="$map" BVH2ANG_FLAGS="$(dash "$b2a")" SOMTRAIN_FLAGS="$(dash "$som")" \
         PCAVEC_FLAGS="$(dash "$pca")" IDXBUILD_FLAGS="$(dash "$ib")" >&2
     end=$(date +%s.%N)

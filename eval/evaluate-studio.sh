@@ -6,7 +6,7 @@
 #
 # MOTIONS (default ../shared/data/bandai2-dev) holds NAME.bvh.gz files named
 # PREFIX_ACTION_STYLE_ID and a labels.tsv (FILE<TAB>ACTION).  Each PIPELINE
-# is a script of examples/ with its options ("pipeline", "pipeline -b",
+# is a script of scripts/ with its options ("pipeline", "pipeline -b",
 # "pipeline-any"; default: those three and "pipeline-any -b"): every
 # motion goes through it once (JOBS at a time, default 2; kept under
 # WORKDIR, default ./eval-studio, so a rerun redoes nothing), the index is
@@ -75,11 +75,11 @@ for p in "$@"; do
         done |
         xargs -r -P "$jobs" -I{} sh -c 'n=${1%.gz}; n=${n%.bvh}
             "$2/$3" ${4:+$4} ${5:+-B "$5"} "$6/$1" > "$7/$n.vec.tmp" && mv "$7/$n.vec.tmp" "$7/$n.vec"' \
-            sh {} "$here" "$script" "${opts:-}" "${bin%/}" "$motions" "$out/vec"
+            sh {} "$here/../scripts" "$script" "${opts:-}" "${bin%/}" "$motions" "$out/vec"
     awk -F'\t' -v dir="$out/vec" '!/^#/ && NF >= 2 { n = $1; sub(/\.gz$/, "", n); sub(/\.bvh$/, "", n)
         print dir "/" n ".vec\t" $2 }' "$motions/labels.tsv" > "$out/list.tsv"
     # shellcheck disable=SC2086
-    ib=$("$here/$script" $opts -I)
+    ib=$("$here/../scripts/$script" $opts -I)
     awk -F'\t' -v s="$index_styles" '{ n = $1; sub(/.*\//, "", n); split(n, f, "_"); st = f[length(f) - 1]
         if (st ~ "^(" s ")$") print > "/dev/stdout"; else print > "/dev/stderr" }' \
         "$out/list.tsv" > "$out/index.tsv" 2> "$out/queries.tsv"

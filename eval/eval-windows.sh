@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# eval-windows.sh - where in a long take: segment mAP and hit@1 of examples/windows.
+# eval-windows.sh - where in a long take: segment mAP and hit@1 of scripts/windows.
 #
 # Usage: eval-windows.sh [-d MOTIONS] [-w WORKDIR] [-B BINDIR] [-j JOBS] [-l LEN] [-p HOP] [-m MINUTES]
 #
@@ -7,17 +7,17 @@
 # (default ../shared/data/cmu) with splice-takes: every 4th clip of each
 # label with at least 3 clips is held out as a query, the others are
 # spliced end to end into 4 takes (WORKDIR/segments.tsv: where each clip
-# lies).  Each take goes through examples/windows (window length LEN, hop
+# lies).  Each take goes through scripts/windows (window length LEN, hop
 # HOP: its defaults unless given), into one index built with
-# `idxbuild $(examples/windows -I)`; each query clip goes through
-# examples/windows -q and `idxquery --suppress` ranks every window of the
+# `idxbuild $(scripts/windows -I)`; each query clip goes through
+# scripts/windows -q and `idxquery --suppress` ranks every window of the
 # takes against it.  score-windows scores the ranked lists: a hit is right
 # when it overlaps a segment of the query's label by at least half of the
 # shorter of the two, right hits on a segment already found are skipped.
 # Prints segment AP and hit@1 per label and over all queries (TSV).
 #
 # Then it splices a take of MINUTES minutes (default 10; 0: skip) and
-# prints how long examples/windows and idxbuild take to index it.
+# prints how long scripts/windows and idxbuild take to index it.
 # WORKDIR (default ./eval-windows-out) keeps everything; a rerun redoes it.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -43,12 +43,12 @@ shift $((OPTIND - 1))
 [ -f "$motions/labels.tsv" ] || { echo "$0: $motions/labels.tsv: no labelled motions there." >&2; exit 1; }
 python=$(for p in python3 /usr/bin/python3; do command -v "$p" && break; done) ||
     { echo "$0: needs python3." >&2; exit 1; }
-win=("$here/windows" ${bin:+-B "$bin"} "${wopts[@]}")
+win=("$here/../scripts/windows" ${bin:+-B "$bin"} "${wopts[@]}")
 rm -rf "$work" && mkdir -p "$work/q"
 
 "$python" "$here/splice-takes" "$motions" "$work"
 # The takes' window vectors, JOBS at a time.
-# xargs appends the file to examples/windows' words: run them, output beside it.
+# xargs appends the file to scripts/windows' words: run them, output beside it.
 printf '%s\n' "$work"/take*.bvh | xargs -P "$jobs" -n 1 bash -c \
     'f=${!#}; "${@:1:$#-1}" "$f" > "${f%.bvh}.vec"' bash "${win[@]}"
 cut -f1 "$work/queries.tsv" | xargs -P "$jobs" -n 1 bash -c \
@@ -72,6 +72,6 @@ if [ "$minutes" != 0 ]; then
     t2=$(date +%s.%N)
     windows=$("${bin}idxbuild" --info "$work/long.idx" | awk -F'\t' '$1 == "entries" { print $2 }')
     awk -v a="$t0" -v b="$t1" -v c="$t2" -v f="$frames" -v w="$windows" -v m="$minutes" 'BEGIN {
-        printf "long-take\t%s min, %d frames, %d windows\texamples/windows %.2f s\tidxbuild %.2f s\n",
+        printf "long-take\t%s min, %d frames, %d windows\tscripts/windows %.2f s\tidxbuild %.2f s\n",
                m, f, w, b - a, c - b }'
 fi
