@@ -150,6 +150,8 @@ TESTS += tests/blocks.bats
 TESTS += tests/bvh2root.bats
 # examples/Makefile at 20,000 motions (issue 21).
 TESTS += tests/makefile-scale.bats
+# The README's evaluation and performance figures (doc/) and history (NEWS).
+EXTRA_DIST += doc NEWS
 
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
