@@ -150,7 +150,9 @@ TESTS += tests/blocks.bats
 TESTS += tests/bvh2root.bats
 # examples/Makefile at 20,000 motions (issue 21).
 TESTS += tests/makefile-scale.bats
-# The README's evaluation and performance figures (doc/) and history (NEWS).
+# Every shell block of README.md, run as written on the bundled motions;
+# the README's evaluation and performance figures (doc/) and history (NEWS).
+TESTS += tests/readme.bats
 EXTRA_DIST += doc NEWS
 
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
