@@ -208,9 +208,14 @@ bench: all tests/bench/zlib_inflate$(EXEEXT)
 # make demo: build the index of the bundled CMU motions, rank it against
 # motions that are not in it, and print leave-one-out precision/recall.
 # Everything under examples/ (the Makefile route, the bundled motions and
-# their labels), scripts/ (the installed commands) and eval/ (make eval's
-# tooling) is distributed: a new file there needs no list entry.
-EXTRA_DIST += examples scripts eval HACKING.md
+# their labels) and scripts/ (the installed commands) is distributed: a new
+# file there needs no list entry.  eval/ (make eval's tooling) is listed by
+# its files: the folder's name is also the phony target eval, which
+# `make dist` would otherwise run as a prerequisite.
+EXTRA_DIST += examples scripts HACKING.md
+EXTRA_DIST += eval/eval-configs.tsv eval/eval-windows.sh eval/evaluate-cross.sh \
+	eval/evaluate-studio.sh eval/evaluate.sh eval/score-windows eval/splice-takes \
+	eval/split.awk
 
 DEMO_OUT = $(abs_top_builddir)/examples-out
 demo: all
