@@ -35,6 +35,7 @@ lib_libmocapidx_a_SOURCES += lib/body/bodyframe.c lib/body/bodyframe.h \
 lib_libmocapidx_a_SOURCES += lib/feature/pca.c lib/feature/pca.h \
 	lib/feature/som.c lib/feature/som.h lib/feature/som_init.c \
 	lib/feature/som_kernels.h lib/feature/window.c lib/feature/window.h
+lib_libmocapidx_a_SOURCES += lib/feature/summary.c lib/feature/summary.h
 # lib/index/: the index file, similarities, evaluation, the learned metric.
 lib_libmocapidx_a_SOURCES += lib/index/eval.c lib/index/eval.h \
 	lib/index/index.c lib/index/index.h lib/index/index_format.h \
@@ -66,6 +67,8 @@ bin_PROGRAMS += pos2limb
 pos2limb_SOURCES = cmd/pos2limb.c
 somtrain_SOURCES = cmd/somtrain.c
 pcavec_SOURCES = cmd/pcavec.c
+bin_PROGRAMS += matstat
+matstat_SOURCES = cmd/matstat.c
 idxbuild_SOURCES = cmd/idxbuild.c
 idxquery_SOURCES = cmd/idxquery.c
 idxeval_SOURCES = cmd/idxeval.c
@@ -84,6 +87,7 @@ GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1
 	man/bvh2pos.1 man/pos2dir.1 man/pos2svg.1 man/idxsheet.1 \
 	man/bvh2root.1 \
 	man/pos2limb.1 \
+	man/matstat.1 \
 	man/mocapidx-npy.5 man/mocapidx-index.5 man/mocapidx.7
 man_MANS = $(GEN_MANS)
 $(GEN_MANS) man/anim2bvh.1: %: %.in Makefile
@@ -145,6 +149,7 @@ TESTS = \
 # Canonical bone directions and the pipeline for mixed skeletons (issue 11).
 TESTS += tests/pos2dir.bats tests/pipeline-any.bats
 TESTS += tests/pos2limb.bats
+TESTS += tests/matstat.bats
 # Entries of several blocks (idxbuild --blocks, format 2.1).
 TESTS += tests/blocks.bats
 TESTS += tests/bvh2root.bats

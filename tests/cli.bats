@@ -5,7 +5,7 @@
 # and man pages that lint clean and document every option --help lists.
 load common
 
-PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat pos2svg idxsheet matwin bvh2root pos2limb"
+PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec matstat idxbuild idxquery idxeval mat2txt txt2mat pos2svg idxsheet matwin bvh2root pos2limb"
 
 @test "cli: --help prints usage to stdout, nothing to stderr, exit 0" {
     for p in $PROGRAMS; do
@@ -48,7 +48,7 @@ PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2
 # An input that does not exist: exit 1, one line, "PROGRAM: FILE: ...".
 @test "cli: a missing input file is named in a one-line error, exit 1" {
     local missing=$BATS_TEST_TMPDIR/no-such-file
-    for cmd in "bvh2ang $missing" "bvh2pos $missing" "pos2dir $missing" "somtrain $missing" "pcavec $missing" \
+    for cmd in "bvh2ang $missing" "bvh2pos $missing" "pos2dir $missing" "somtrain $missing" "pcavec $missing" "matstat $missing" \
                "mat2txt $missing" "txt2mat $missing" "matwin $missing" "idxquery $missing" \
                "idxeval $missing" "idxbuild -o $BATS_TEST_TMPDIR/x.idx $missing" \
                "pos2svg $missing" "idxsheet -d $BATS_TEST_TMPDIR $missing"; do

@@ -227,178 +227,68 @@ mat() { printf "$1" | txt2mat -o "$2"; }
     expect_status 0 "ok: stats"
 }
 
-@test "pcavec: --summary writes the column means and standard deviations, in the order listed" {
-    # columns: 1 2 3 6 (mean 3, sd sqrt(3.5)), constant 5, -4 4 -4 4 (mean 0, sd 4)
-    mat '1 5 -4\n2 5 4\n3 5 -4\n6 5 4\n' "$BATS_TEST_TMPDIR/m.npy"
-    run sh -c "pcavec --summary=mean,std '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
-    expect_status 0
-    [ "$output" = $'3 5 0\n1.87082869339 0 4' ]
-    run sh -c "pcavec --summary=std,mean '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
-    [ "$output" = $'1.87082869339 0 4\n3 5 0' ]
-    run sh -c "pcavec --summary=std '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
-    [ "$output" = "1.87082869339 0 4" ]
-    # axes among them: the -k axes at their place; axes alone is the default
-    run sh -c "pcavec --summary=std,axes -k 3 '$P/aniso.npy' | mat2txt -p 12"
-    expect_status 0
-    [ "$output" = $'1.73205080757 1.15470053838 0.57735026919\n1 0 0\n0 1 0\n0 0 1' ]
-    [ "$(pcavec --summary=axes -k 2 "$P/aniso.npy" | od -An -tx1)" = "$(pcavec -k 2 "$P/aniso.npy" | od -An -tx1)" ]
-    # without axes no principal axis is needed: a rank-1 input takes -k 5
-    run sh -c "pcavec -k 5 --summary=mean '$P/line.npy' | mat2txt -p 12"
-    expect_status 0
+
+@test "pcavec: --summary, deprecated, warns once naming matstat and writes matstat's bytes" {
+    T=$BATS_TEST_TMPDIR
+    warning="pcavec: warning: --summary is deprecated: matstat --rows writes the summary rows (matstat(1)); pcavec will write principal axes only."
+    mat '1 5 -4\n2 5 4\n3 5 -4\n6 5 4\n' "$T/m.npy"
+    mat '0 1 0 0.6 0 0.8\n0 0.6 0.8 1 0 0\n' "$T/d.npy"
+    for args in "mean:m" "std,mean:m" "mean,std,drms -t 0.5:m" "drms --frame-time=2:m" "dirhist --bins 8 --kappa 3:d" "dirhist:d"; do
+        list=${args%:*} in=$T/${args##*:}.npy
+        run --separate-stderr pcavec --summary=$list -o "$T/p.npy" "$in"
+        expect_status 0 || { echo "list $list"; return 1; }
+        [ "$stderr" = "$warning" ] || { echo "list $list: $stderr"; return 1; }
+        matstat --rows=$list "$in" | cmp - "$T/p.npy"
+    done
+    # one warning however many times it is given
+    run --separate-stderr pcavec --summary=std --summary=mean -o "$T/p.npy" "$T/m.npy"
+    [ "$stderr" = "$warning" ]
+    matstat --rows=mean "$T/m.npy" | cmp - "$T/p.npy"
 }
 
-@test "pcavec: --summary errors: unknown or repeated names, -s, zero rows" {
+@test "pcavec: --summary with axes: the -k axes at their place among the rows" {
+    run sh -c "pcavec --summary=std,axes -k 3 '$P/aniso.npy' 2>/dev/null | mat2txt -p 12"
+    expect_status 0
+    [ "$output" = $'1.73205080757 1.15470053838 0.57735026919\n1 0 0\n0 1 0\n0 0 1' ]
+    run sh -c "pcavec --summary=axes,std -k 2 '$P/aniso.npy' 2>/dev/null | mat2txt -p 12"
+    [ "$output" = $'1 0 0\n0 1 0\n1.73205080757 1.15470053838 0.57735026919' ]
+    mat '1 5 -4\n2 5 4\n3 5 -4\n6 5 1\n' "$BATS_TEST_TMPDIR/m.npy"
+    run sh -c "pcavec --summary=mean,axes,drms -t 0.5 '$BATS_TEST_TMPDIR/m.npy' 2>/dev/null | mat2txt -p 12"
+    [ "${lines[0]}" = "$(matstat -r mean "$BATS_TEST_TMPDIR/m.npy" | mat2txt -p 12)" ]
+    [ "${lines[1]}" = "$(pcavec "$BATS_TEST_TMPDIR/m.npy" | mat2txt -p 12)" ]
+    [ "${lines[2]}" = "$(matstat -r drms -t 0.5 "$BATS_TEST_TMPDIR/m.npy" | mat2txt -p 12)" ]
+    # axes alone is the default
+    [ "$(pcavec --summary=axes -k 2 "$P/aniso.npy" 2>/dev/null | od -An -tx1)" = "$(pcavec -k 2 "$P/aniso.npy" | od -An -tx1)" ]
+    # without axes no principal axis is needed: a rank-1 input takes -k 5
+    run sh -c "pcavec -k 5 --summary=mean '$P/line.npy' 2>/dev/null | mat2txt -p 12"
+    expect_status 0 "3.5 5.33333333333"
+}
+
+@test "pcavec: --summary errors: names, -s, the options of the summary rows" {
     run pcavec --summary=mean,median "$P/line.npy"
     expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, or dirhist alone, not 'mean,median'."
     run pcavec --summary= "$P/line.npy"
     expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, or dirhist alone, not ''."
-    run pcavec --summary=mean, "$P/line.npy"
-    expect_status 2 "pcavec: --summary takes a comma list of axes, mean, std and drms, or dirhist alone, not 'mean,'."
-    run pcavec --summary=std,mean,std "$P/line.npy"
-    expect_status 2 "pcavec: --summary lists 'std' twice in 'std,mean,std'."
+    run pcavec --summary=axes,mean,axes "$P/line.npy"
+    expect_status 2 "pcavec: --summary lists 'axes' twice in 'axes,mean,axes'."
+    run pcavec --summary=dirhist,axes "$P/line.npy"
+    expect_status 2 "pcavec: --summary=dirhist writes a row of another width than the other summaries; it must be alone."
     run pcavec -s --summary=mean,std "$P/line.npy"
     expect_status 2 "pcavec: -s writes the axes' variance shares; it needs --summary=axes alone."
-    mat '1 -1\n-1 1\n' "$BATS_TEST_TMPDIR/z.npy"
-    run pcavec --summary=mean -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/z.npy"
-    expect_error 1 "pcavec: $BATS_TEST_TMPDIR/z.npy: Every column mean of the 2 x 2 input is 0; a zero mean row has no direction to index."
-    [ ! -e "$BATS_TEST_TMPDIR/out.npy" ]
-    mat '1 2\n1 2\n1 2\n' "$BATS_TEST_TMPDIR/c.npy"
-    run pcavec --summary=mean,std "$BATS_TEST_TMPDIR/c.npy"
-    expect_error 1 "pcavec: $BATS_TEST_TMPDIR/c.npy: All 3 rows of the input are equal; their spread is a zero row, which has no direction to index."
-    mat '1 2\n' "$BATS_TEST_TMPDIR/one.npy"
-    run pcavec --summary=std "$BATS_TEST_TMPDIR/one.npy"
-    expect_error 1 "pcavec: $BATS_TEST_TMPDIR/one.npy: The input has a single row, so its spread is a zero row, which has no direction to index."
-    run sh -c "pcavec --summary=mean '$BATS_TEST_TMPDIR/one.npy' | mat2txt"
-    expect_status 0 "1 2"
-}
-
-@test "pcavec: --summary=drms is the size of the row-to-row differences, per row or per second with -t" {
-    # differences: 1 1 3 (root mean square sqrt(11/3)), 0 0 0, 8 -8 8 (8)
-    mat '1 5 -4\n2 5 4\n3 5 -4\n6 5 4\n' "$BATS_TEST_TMPDIR/m.npy"
-    run sh -c "pcavec --summary=drms '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
-    expect_status 0
-    [ "$output" = "1.91485421551 0 8" ]
-    # -t: seconds between rows; the row becomes per second (here x 2)
-    run sh -c "pcavec --summary=mean,drms,std -t 0.5 '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
-    expect_status 0
-    [ "$output" = $'3 5 0\n3.82970843103 0 16\n1.87082869339 0 4' ]
-    run sh -c "pcavec --summary=drms --frame-time=2 '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
-    [ "$output" = "0.957427107756 0 4" ]
-    # a steady drift is movement: a ramp's std is its spread, its drms its step
-    mat '1 2\n2 4\n3 6\n' "$BATS_TEST_TMPDIR/ramp.npy"
-    run sh -c "pcavec --summary=drms '$BATS_TEST_TMPDIR/ramp.npy' | mat2txt -p 12"
-    [ "$output" = "1 2" ]
-    # two rows are enough
-    mat '1 2\n4 -2\n' "$BATS_TEST_TMPDIR/r2.npy"
-    run sh -c "pcavec --summary=drms '$BATS_TEST_TMPDIR/r2.npy' | mat2txt -p 12"
-    [ "$output" = "3 4" ]
-    # one result per matrix of a stream, as for the other rows
-    cat "$BATS_TEST_TMPDIR/m.npy" "$BATS_TEST_TMPDIR/m.npy" > "$BATS_TEST_TMPDIR/two.npy"
-    [ "$(pcavec --summary=drms "$BATS_TEST_TMPDIR/two.npy" | mat2txt -p 12)" = $'1.91485421551 0 8\n\n1.91485421551 0 8' ]
-}
-
-@test "pcavec: --summary=drms and --frame-time errors: a single row, equal rows, -t without drms" {
-    run pcavec -t 0.5 --summary=mean,std "$P/line.npy"
-    expect_status 2 "pcavec: --frame-time scales the drms row; it needs drms in --summary."
+    run pcavec -s --summary=axes,mean "$P/line.npy"
+    expect_status 2 "pcavec: -s writes the axes' variance shares; it needs --summary=axes alone."
     run pcavec -t 0.5 "$P/line.npy"
     expect_status 2 "pcavec: --frame-time scales the drms row; it needs drms in --summary."
-    run pcavec --summary=drms -t 0 "$P/line.npy"
-    expect_status 2 "pcavec: --frame-time must be between 1e-09 and 3600, not '0'."
-    run pcavec --summary=drms -t fast "$P/line.npy"
-    expect_status 2 "pcavec: --frame-time takes a number, not 'fast'."
-    mat '1 2\n' "$BATS_TEST_TMPDIR/one.npy"
-    run pcavec --summary=mean,drms -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/one.npy"
-    expect_error 1 "pcavec: $BATS_TEST_TMPDIR/one.npy: The input has a single row; drms, the size of the differences between successive rows, needs two or more."
-    [ ! -e "$BATS_TEST_TMPDIR/out.npy" ]
-    mat '1 2\n1 2\n1 2\n' "$BATS_TEST_TMPDIR/c.npy"
-    run pcavec --summary=mean,drms "$BATS_TEST_TMPDIR/c.npy"
-    expect_error 1 "pcavec: $BATS_TEST_TMPDIR/c.npy: All 3 rows of the input are equal; their change from row to row is a zero row, which has no direction to index."
-}
-
-@test "pcavec: --summary=dirhist: each direction's soft histogram over the lattice, by hand" {
-    # --bins 2: the lattice points are at heights y = 0.5 and -0.5, so (0 1 0)
-    # has dot products 0.5 and -0.5 with them; with --kappa 1 its weights are
-    # 1 and e^-1 over their sum, and the row holds their square roots:
-    # sqrt(1 / (1 + e^-1)) = 0.8550196364, sqrt(1 / (1 + e)) = 0.5185956241.
-    mat '0 1 0 0 -1 0\n' "$BATS_TEST_TMPDIR/u.npy"
-    run sh -c "pcavec --summary=dirhist --bins 2 --kappa 1 '$BATS_TEST_TMPDIR/u.npy' | mat2txt -p 10"
-    expect_status 0
-    [ "$output" = "0.8550196364 0.5185956241 0.5185956241 0.8550196364" ]
-    # over two frames the weights are averaged: up then down is half each
-    mat '0 1 0\n0 -1 0\n' "$BATS_TEST_TMPDIR/ud.npy"
-    run sh -c "pcavec --summary=dirhist --bins 2 --kappa 1 '$BATS_TEST_TMPDIR/ud.npy' | mat2txt -p 12"
-    [ "$output" = "0.707106781187 0.707106781187" ]
-    # the defaults are 64 points and kappa 25: 1 x 64 per triple, each
-    # triple's squares summing to 1, its largest bin the point it is nearest
-    mat '0 1 0 0.6 0 0.8\n0 0.6 0.8 1 0 0\n' "$BATS_TEST_TMPDIR/m.npy"
-    [ "$(pcavec --summary=dirhist "$BATS_TEST_TMPDIR/m.npy" | od -An -tx1)" = "$(pcavec --summary=dirhist --bins 64 --kappa 25 "$BATS_TEST_TMPDIR/m.npy" | od -An -tx1)" ]
-    run sh -c "pcavec --summary=dirhist '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 17 | awk '{ print NF; for (g = 0; g < 2; g++) { s = 0; for (k = 1; k <= 64; k++) s += \$(64 * g + k) ^ 2; printf \"%.12f\\n\", s } }'"
-    expect_status 0
-    [ "$output" = $'128\n1.000000000000\n1.000000000000' ]
-    # a stream gives one histogram per matrix
-    cat "$BATS_TEST_TMPDIR/u.npy" "$BATS_TEST_TMPDIR/ud.npy" > "$BATS_TEST_TMPDIR/two.npy"
-    run sh -c "pcavec --summary=dirhist --bins 2 --kappa 1 '$BATS_TEST_TMPDIR/two.npy' | mat2txt -p 6"
-    [ "$output" = $'0.85502 0.518596 0.518596 0.85502\n\n0.707107 0.707107' ]
-    # a large kappa gives a hard histogram, never a NaN, even far from
-    # every point
-    run sh -c "pcavec --summary=dirhist --bins 2 --kappa 10000 '$BATS_TEST_TMPDIR/u.npy' | mat2txt"
-    [ "$output" = "1 0 0 1" ]
-}
-
-@test "pcavec: --summary=dirhist agrees with numpy on CMU bone directions" {
-    need_cmu
-    need_numpy
-    bvh2pos --bones --fps 30 "$CMU/09_01.bvh.gz" -o "$BATS_TEST_TMPDIR/b.npy"
-    pcavec --summary=dirhist --bins 40 --kappa 12 "$BATS_TEST_TMPDIR/b.npy" -o "$BATS_TEST_TMPDIR/h.npy"
-    run "$PYTHON" -c "
-import numpy as np, sys
-X = np.load(sys.argv[1]); H = np.load(sys.argv[2]); K, kap = 40, 12.0
-h = np.arange(K) + 0.5; y = 1 - 2 * h / K; r = np.sqrt(1 - y * y); a = np.pi * (1 + 5 ** 0.5) * h
-P = np.stack([np.cos(a) * r, y, np.sin(a) * r], 1)
-D = X.reshape(len(X), -1, 3) @ P.T
-W = np.exp(kap * (D - D.max(2, keepdims=True))); W /= W.sum(2, keepdims=True)
-ref = np.sqrt(W.mean(0)).reshape(1, -1)
-print(H.shape, ref.shape, np.abs(H - ref).max() < 1e-12)
-" "$BATS_TEST_TMPDIR/b.npy" "$BATS_TEST_TMPDIR/h.npy"
-    expect_status 0
-    [ "$output" = "(1, 600) (1, 600) True" ]
-}
-
-@test "pcavec: --summary=dirhist errors: not directions, not triples, no rows, other options" {
-    run pcavec --summary=mean,dirhist "$P/line.npy"
-    expect_status 2 "pcavec: --summary=dirhist writes a row of another width than the other summaries; it must be alone."
-    run pcavec --bins 10 "$P/line.npy"
+    run pcavec --bins 10 --summary=axes "$P/line.npy"
     expect_status 2 "pcavec: --bins sets dirhist's histogram; it needs --summary=dirhist."
-    run pcavec --summary=mean --kappa 3 "$P/line.npy"
+    run pcavec --kappa 3 "$P/line.npy"
     expect_status 2 "pcavec: --kappa sets dirhist's histogram; it needs --summary=dirhist."
-    run pcavec --summary=dirhist --bins 1 "$P/line.npy"
-    expect_status 2 "pcavec: --bins must be between 2 and 4096, not 1."
-    run pcavec --summary=dirhist --bins 5000 "$P/line.npy"
-    expect_status 2 "pcavec: --bins must be between 2 and 4096, not 5000."
-    run pcavec --summary=dirhist --kappa 0 "$P/line.npy"
-    expect_status 2 "pcavec: --kappa must be between 0.001 and 10000, not '0'."
-    run pcavec --summary=dirhist --kappa nan "$P/line.npy"
-    expect_status 2 "pcavec: --kappa takes a number, not 'nan'."
-    run pcavec --summary=dirhist -t 0.5 "$P/line.npy"
-    expect_status 2 "pcavec: --frame-time scales the drms row; it needs drms in --summary."
-    run pcavec --summary=dirhist -s "$P/line.npy"
-    expect_status 2 "pcavec: -s writes the axes' variance shares; it needs --summary=axes alone."
-    mat '0 1 0\n1 2 2\n' "$BATS_TEST_TMPDIR/pos.npy"
-    run pcavec --summary=dirhist -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/pos.npy"
-    expect_error 1 "pcavec: $BATS_TEST_TMPDIR/pos.npy: Frame 2, columns 1-3: (1, 2, 2) has length 3, not 1; dirhist summarises unit directions (bvh2pos --bones)."
+    # the rows' own errors are matstat's, after the warning
+    mat '1 2\n' "$BATS_TEST_TMPDIR/one.npy"
+    run --separate-stderr pcavec --summary=drms -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/one.npy"
+    [ "$status" -eq 1 ]
+    [ "${stderr_lines[1]}" = "pcavec: $BATS_TEST_TMPDIR/one.npy: The input has a single row; drms, the size of the differences between successive rows, needs two or more." ]
     [ ! -e "$BATS_TEST_TMPDIR/out.npy" ]
-    mat '0 1 0 0 0 0\n' "$BATS_TEST_TMPDIR/zero.npy"
-    run pcavec --summary=dirhist "$BATS_TEST_TMPDIR/zero.npy"
-    expect_error 1 "Frame 1, columns 4-6: (0, 0, 0) has length 0, not 1;"
-    mat '0 1 0 0\n' "$BATS_TEST_TMPDIR/four.npy"
-    run pcavec --summary=dirhist "$BATS_TEST_TMPDIR/four.npy"
-    expect_error 1 "pcavec: $BATS_TEST_TMPDIR/four.npy: The input has 4 columns, not a multiple of 3; dirhist reads them as x y z triples of unit directions (bvh2pos --bones)."
-    # the row's size is checked before it is allocated
-    awk 'BEGIN { for (i = 0; i < 300000; i++) printf "0 1 0 "; print "" }' | txt2mat -o "$BATS_TEST_TMPDIR/wide.npy"
-    run pcavec --summary=dirhist --bins 4096 "$BATS_TEST_TMPDIR/wide.npy"
-    expect_error 1 "pcavec: $BATS_TEST_TMPDIR/wide.npy: The histogram of 300000 directions over 4096 points would exceed the limit of 1073741824 elements."
-    run pcavec --summary=dirhist "$DATA/npy/empty-0x3.npy"
-    expect_error 1 "The input is a 0 x 3 matrix; a histogram of directions needs rows and columns."
 }
 
 @test "pcavec: library: orthonormal axes, C v = lambda v, shares sum to 1 (tall, wide, thin)" {
