@@ -1,6 +1,7 @@
 /* bvh2ang - the rotation channels of a BVH motion as a frames x channels
  * .npy matrix (position channels dropped), or their column names. */
 #include <getopt.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,12 +10,14 @@
 #include "cli.h"
 #include "io.h"
 #include "npy.h"
+#include "resample.h"
 
 /* Everything the command line says. */
 struct options {
     const char *in_path, *out_path;
     const char **exclude;       /* -x JOINT, nexclude of them */
     size_t nexclude, stride;
+    double fps;                 /* --fps; 0: not given */
     int channels, radians, no_root, strict, repr;
 };
 
@@ -36,6 +39,11 @@ static void usage(int status)
         "  -x, --exclude=JOINT     drop JOINT's rotation channels (repeatable)\n"
         "      --stride=N          keep every Nth frame, starting at the first\n"
         "                          (default 1: every frame)\n"
+        "      --fps=N             N frames a second: every Mth frame when the file's\n"
+        "                          rate is M times N, else each joint's rotation\n"
+        "                          interpolated between the frames around each time\n"
+        "                          k/N (Euler angles angle by angle); not with\n"
+        "                          --stride\n"
         "      --repr=REPR         rotation representation: euler (default: the\n"
         "                          file's angles), unwrap (euler without 360-degree\n"
         "                          jumps over time), expmap (3 per joint, radians),\n"
@@ -49,7 +57,7 @@ static void usage(int status)
         cli_program);
 }
 
-enum { OPT_STRIDE = 256, OPT_REPR };
+enum { OPT_STRIDE = 256, OPT_REPR, OPT_FPS };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -60,6 +68,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"no-root-rotation", no_argument, &o->no_root, 1},
         {"exclude", required_argument, NULL, 'x'},
         {"stride", required_argument, NULL, OPT_STRIDE},
+        {"fps", required_argument, NULL, OPT_FPS},
         {"strict", no_argument, &o->strict, 1},
         {"repr", required_argument, NULL, OPT_REPR},
         CLI_FILTER_LONGOPTS,
@@ -67,7 +76,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     };
     *o = (struct options){ .stride = 1, .repr = BVH_REPR_EULER };
     o->exclude = cli_malloc(NULL, ((size_t)argc + 1) * sizeof *o->exclude);
-    int c;
+    int c, strided = 0;
     while ((c = getopt_long(argc, argv, "x:o:h", longopts, NULL)) != -1) {
         switch (c) {
         case 'x':
@@ -75,6 +84,10 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             break;
         case OPT_STRIDE:
             o->stride = (size_t)cli_parse_long("--stride", optarg, 1, 1000000000L);
+            strided = 1;
+            break;
+        case OPT_FPS:
+            o->fps = cli_parse_double("--fps", optarg, 1e-3, 1e6);
             break;
         case OPT_REPR:
             if ((o->repr = bvh_repr_parse(optarg)) < 0)
@@ -84,6 +97,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         }
     }
     o->in_path = cli_single_operand(argc, argv, optind);
+    if (strided && o->fps > 0)
+        cli_usage_error("--fps and --stride both choose the frames; give one.");
 }
 
 /* Output rows buffered before each fwrite: 32 KiB (few pages to fault in). */
@@ -146,6 +161,75 @@ static void stream_motion(struct input *in, struct bvh *b, const struct matrix *
     npy_writer_free(&s.w);
 }
 
+/* The chosen columns of every frame into m: from the frames already read
+ * into all, or from the input. */
+static void read_columns(struct input *in, struct bvh *b, const struct matrix *all,
+                         const struct bvh_column *cols, size_t ncols, const struct options *o,
+                         struct matrix *m, const char *name)
+{
+    struct diag d = {0, ""};
+    if (!all->data) {
+        if (bvh_read_motion(in, b, cols, ncols, 1, o->strict, m, &d) < 0)
+            cli_fail(name, &d);
+        return;
+    }
+    if (matrix_alloc(m, all->rows, ncols, &d) < 0)
+        cli_fail(name, &d);
+    for (size_t i = 0; i < all->rows; i++)
+        for (size_t j = 0; j < ncols; j++)
+            MATRIX_ROW(m, i)[j] = MATRIX_ROW(all, i)[cols[j].source];
+}
+
+/* --fps at a rate that is not a whole fraction of the file's: the frames
+ * at times k / fps, each joint's rotation interpolated between the two
+ * frames around (bvh_convert_between), written as one matrix. */
+static void write_resampled(struct input *in, struct bvh *b, const struct matrix *all,
+                            const struct bvh_column *cols, size_t ncols, double step,
+                            const struct options *o, struct output *out, const char *name)
+{
+    struct diag d = {0, ""};
+    struct matrix m, res;
+    struct bvh_converter conv;
+    size_t rows;
+    read_columns(in, b, all, cols, ncols, o, &m, name);
+    if (bvh_converter_init(&conv, cols, ncols, o->repr, o->radians, &d) < 0 ||
+        resample_rows(m.rows, step, &rows, &d) < 0 ||
+        matrix_alloc(&res, rows, conv.out_cols, &d) < 0)
+        cli_fail(name, &d);
+    for (size_t k = 0; k < rows; k++) {
+        size_t i;
+        double w;
+        resample_at(step, k, m.rows, &i, &w);
+        if (w == 0)
+            bvh_convert_row(&conv, MATRIX_ROW(&m, i), MATRIX_ROW(&res, k));
+        else
+            bvh_convert_between(&conv, MATRIX_ROW(&m, i), MATRIX_ROW(&m, i + 1), w,
+                                MATRIX_ROW(&res, k));
+    }
+    npy_write(out->fp, &res);   /* write errors surface at the commit */
+    bvh_converter_free(&conv);
+    matrix_free(&res);
+    matrix_free(&m);
+}
+
+/* The input rows per output row of --fps, from the Frame Time; a whole
+ * number becomes o->stride (and 0 is returned: stream as --stride does). */
+static double fps_step(const struct bvh *b, struct options *o, const char *name)
+{
+    struct diag d = {0, ""};
+    double step;
+    if (!(b->frame_time > 0))
+        cli_die(name, b->frame_time_line, "The Frame Time is %g, so --fps cannot resample "
+                "the take (it must be above 0).", b->frame_time);
+    if (resample_step(b->frame_time, o->fps, &step, &d) < 0)
+        cli_fail(name, &d);
+    if (step >= 1 && step == floor(step) && step <= 1e9) {
+        o->stride = (size_t)step;
+        return 0;
+    }
+    return step;
+}
+
 /* Print the output's column names, one per line (--channels). */
 static void print_names(const struct bvh *b, const struct bvh_column *cols, size_t ncols,
                         int repr, FILE *fp, const char *name)
@@ -197,9 +281,13 @@ int main(int argc, char **argv)
     const char *name = cli_input_name(o.in_path);
     cli_bvh_open(&in, &b, o.in_path);
     choose_columns(&in, &b, &o, name, &all, &cols, &ncols);
+    double step = o.fps > 0 && !o.channels ? fps_step(&b, &o, name) : 0;
     cli_output_open(&out, o.out_path);
     if (o.channels) {
         print_names(&b, cols, ncols, o.repr, out.fp, name);
+    } else if (step > 0) {
+        write_resampled(&in, &b, &all, cols, ncols, step, &o, &out, name);
+        cli_bvh_warn_extra(name, &b);
     } else {
         stream_motion(&in, &b, &all, cols, ncols, &o, &out, name);
         cli_bvh_warn_extra(name, &b);

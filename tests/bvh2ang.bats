@@ -373,7 +373,7 @@ make_big() {
 @test "bvh2ang: --help lists every option on stdout and exits 0" {
     run bvh2ang --help
     expect_status 0 "Usage: bvh2ang"
-    for o in --channels --radians --no-root-rotation --exclude --stride --repr --strict --output --help --version; do
+    for o in --channels --radians --no-root-rotation --exclude --stride --fps --repr --strict --output --help --version; do
         [[ "$output" == *"$o"* ]]
     done
     run bvh2ang -h
@@ -719,4 +719,151 @@ Spine.Yrotation" ]
     [[ "$stderr" == *"warning: Frames: says 3 but 1 more frame line follows"* ]]
     run bvh2ang --no-root-rotation --strict "$BATS_TEST_TMPDIR/extra.bvh"
     expect_status 1
+}
+
+# ------------------------------------------------------------ --fps
+
+@test "bvh2ang: --fps 30 on the bundled 120 fps CMU takes is --stride 4, byte for byte, in every --repr" {
+    for f in "$MOCAPIDX_SRCDIR"/examples/motions/*.bvh.gz; do
+        for r in euler unwrap expmap quat 6d; do
+            cmp <(bvh2ang --repr "$r" --fps 30 "$f") <(bvh2ang --repr "$r" --stride 4 "$f") || { echo "$f $r"; return 1; }
+        done
+        cmp <(bvh2ang --no-root-rotation --repr 6d --fps=30 "$f") <(bvh2ang --no-root-rotation --repr 6d --stride 4 "$f")
+        # a rate the file's is a whole multiple of: every 2nd, every 3rd, every frame
+        cmp <(bvh2ang --fps 60 "$f") <(bvh2ang --stride 2 "$f")
+        cmp <(bvh2ang --fps 40 "$f") <(bvh2ang --stride 3 "$f")
+        cmp <(bvh2ang --fps 120 "$f") <(bvh2ang "$f")
+    done
+    # the body root found from the frames (the whole take read first) too
+    cmp <(bvh2ang --no-root-rotation --fps 5 "$B/static-root.bvh") <(bvh2ang --no-root-rotation --stride 2 "$B/static-root.bvh")
+}
+
+# A 120 fps take (Frame Time .0083333, as CMU's) of a joint turning at a
+# constant 100 degrees a second about the axis (1 2 3) (channels Z X Y)
+# and of one turning about its X axis alone, written by numpy.
+constant_rate_bvh() {
+    "$PYTHON" - "$1" <<'PY'
+import numpy as np, sys
+ft, n = 0.0083333, 181
+axis = np.array([1.0, 2, 3]) / np.sqrt(14)
+def rot(t):
+    a = np.radians(100 * t); K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K
+def zxy(R):   # R = Rz(a) Rx(b) Ry(c)
+    return np.degrees([np.arctan2(-R[0, 1], R[1, 1]), np.arcsin(R[2, 1]), np.arctan2(-R[2, 0], R[2, 2])])
+with open(sys.argv[1], 'w') as f:
+    f.write("HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n"
+            " JOINT Arm\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+            "  JOINT Hand\n  {\n   OFFSET 0 1 0\n   CHANNELS 1 Xrotation\n"
+            "   End Site\n   {\n    OFFSET 0 1 0\n   }\n  }\n }\n}\n")
+    f.write("MOTION\nFrames: %d\nFrame Time: %s\n" % (n, ft))
+    for i in range(n):
+        f.write("0 0 %r %s %r\n" % (i * 0.1, " ".join(repr(v) for v in zxy(rot(i * ft))), 170 + 100 * i * ft))
+PY
+}
+
+@test "bvh2ang: --fps 30 and 50 of a constant-rate rotation at 120 fps: the rotation itself at each time (numpy)" {
+    need_numpy
+    T=$BATS_TEST_TMPDIR
+    constant_rate_bvh "$T/turn.bvh"
+    for fps in 30 50; do
+        for r in euler quat 6d expmap; do
+            bvh2ang --repr "$r" --fps "$fps" -o "$T/$r-$fps.npy" "$T/turn.bvh"
+        done
+        run "$PYTHON" - "$T" "$fps" <<'PY'
+import numpy as np, sys
+d, fps = sys.argv[1], int(sys.argv[2])
+ft, n = 0.0083333, 181
+axis = np.array([1.0, 2, 3]) / np.sqrt(14)
+# output row k is at time k / fps, up to the last frame's (180 ft); at a
+# whole fraction of the file's rate (within 0.1%: .0083333 is 120.0005 fps)
+# it is frame k m itself, at time k m ft
+step = 1 / (fps * ft)
+if abs(step - round(step)) <= 1e-3 * round(step): step = round(step)
+t = np.arange(int(np.floor(180 / step + 1e-9)) + 1) * step * ft
+a = np.radians(100 * t)
+q = np.stack([np.cos(a / 2)] + [np.sin(a / 2) * c for c in axis], 1)
+K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+R = np.array([np.eye(3) + np.sin(x) * K + (1 - np.cos(x)) * K @ K for x in a])
+six = np.concatenate([R[:, :, 0], R[:, :, 1]], 1)
+hand = 170 + 100 * t                        # X alone: its angle, the shorter way round
+hand_q = np.stack([np.cos(np.radians(hand) / 2), np.sin(np.radians(hand) / 2), 0 * t, 0 * t], 1)
+ok = []
+Q = np.load(d + "/quat-%d.npy" % fps); ok.append(Q.shape == (len(t), 8))
+ok.append(np.abs(Q[:, :4] - q).max() < 1e-9)
+s = np.where(np.sum(Q[:, 4:] * hand_q, 1) < 0, -1, 1)[:, None]
+ok.append(np.abs(Q[:, 4:] - s * hand_q).max() < 1e-9)
+S = np.load(d + "/6d-%d.npy" % fps); ok.append(np.abs(S[:, :6] - six).max() < 1e-9)
+E = np.load(d + "/expmap-%d.npy" % fps); ok.append(np.abs(E[:, :3] - a[:, None] * axis).max() < 1e-9)
+# Euler angles: each angle linearly between the two frames around, the
+# shorter way round; for the Hand turning about X alone that is its angle
+X = np.array([[float(v) for v in line.split()[3:]] for line in open(d + "/turn.bvh").read().split("Frame Time: 0.0083333\n")[1].splitlines()])
+tin = np.arange(n) * ft
+lin = np.stack([np.interp(t, tin, np.unwrap(X[:, j], period=360)) for j in range(4)], 1)
+U = np.load(d + "/euler-%d.npy" % fps)
+wrap = lambda v: (v + 180) % 360 - 180
+ok.append(np.abs(wrap(U - lin)).max() < 1e-9)
+ok.append(np.abs(wrap(U[:, 3] - hand)).max() < 1e-9)
+print(len(t), all(ok), ok)
+PY
+        expect_status 0
+        [ "${lines[0]}" = "$([ "$fps" = 30 ] && echo 46 || echo 75) True [True, True, True, True, True, True, True]" ] || { echo "fps $fps"; return 1; }
+    done
+    # 30 fps is the 4th frames themselves
+    cmp "$T/6d-30.npy" <(bvh2ang --repr 6d --stride 4 "$T/turn.bvh")
+}
+
+@test "bvh2ang: --fps above the file's rate interpolates between every two frames; rows up to the last frame's time" {
+    T=$BATS_TEST_TMPDIR
+    printf 'HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 2 Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 3\nFrame Time: 0.5\n0 170\n10 -170\n40 -150\n' > "$T/a.bvh"
+    run as_text --fps 4 "$T/a.bvh"
+    expect_status 0
+    # Y from 170 to -170 goes the shorter way, through 180
+    [ "$output" = "0 170
+5 180
+10 -170
+25 -160
+40 -150" ]
+    # 2/3 of a frame apart: each angle from the frame before, plus that share
+    # of its change to the next taken the shorter way (so 170 + 2/3 x 20)
+    run as_text --fps 3 "$T/a.bvh"
+    [ "$output" = "0 170
+6.666666667 183.3333333
+20 -163.3333333
+40 -150" ]
+    run as_text --fps 3 --repr unwrap "$T/a.bvh"
+    [ "$output" = "0 170
+6.666666667 183.3333333
+20 196.6666667
+40 210" ]
+    # a single frame gives itself; Frames: 0 gives 0 rows
+    printf 'HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.5\n7\n' > "$T/one.bvh"
+    run as_text --fps 3 "$T/one.bvh"
+    expect_status 0 "7"
+    sed 's/^Frames: 1/Frames: 0/; $d' "$T/one.bvh" > "$T/none.bvh"
+    run sh -c "bvh2ang --fps 3 '$T/none.bvh' | head -c 128"
+    [[ "$output" == *"'shape': (0, 1)"* ]]
+}
+
+@test "bvh2ang: --fps errors: with --stride, out of range, a Frame Time of 0, bad frames while resampling" {
+    run bvh2ang --fps 30 --stride 4 "$B/small.bvh"
+    expect_status 2 "bvh2ang: --fps and --stride both choose the frames; give one."
+    run bvh2ang --stride 1 --fps 30 "$B/small.bvh"
+    expect_status 2 "bvh2ang: --fps and --stride both choose the frames; give one."
+    run bvh2ang --fps 0 "$B/small.bvh"
+    expect_status 2 "bvh2ang: --fps must be between 0.001 and 1e+06, not '0'."
+    run bvh2ang --fps fast "$B/small.bvh"
+    expect_status 2 "bvh2ang: --fps takes a number, not 'fast'."
+    sed 's/^Frame Time:.*/Frame Time: 0/' "$B/small.bvh" > "$BATS_TEST_TMPDIR/ft0.bvh"
+    run bvh2ang --fps 30 -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/ft0.bvh"
+    expect_error 1 "bvh2ang: $BATS_TEST_TMPDIR/ft0.bvh:27: The Frame Time is 0, so --fps cannot resample the take (it must be above 0)."
+    [ ! -e "$BATS_TEST_TMPDIR/out.npy" ]
+    # --channels needs no Frame Time
+    run bvh2ang --channels --fps 30 "$BATS_TEST_TMPDIR/ft0.bvh"
+    expect_status 0
+    # a bad frame line while reading the take to interpolate: no output file
+    { head -n 28 "$B/small.bvh"; echo "1 2"; } > "$BATS_TEST_TMPDIR/bad.bvh"
+    run bvh2ang --fps 7 -o "$BATS_TEST_TMPDIR/out.npy" "$BATS_TEST_TMPDIR/bad.bvh"
+    expect_error 1 "bad.bvh:29: Frame 2 has 2 numbers"
+    [ ! -e "$BATS_TEST_TMPDIR/out.npy" ]
 }

@@ -9,7 +9,8 @@
  * Frame Time makes it (.0083333 s is 120.0005 fps), output row k is input
  * row k m exactly.  Positions interpolate well linearly;
  * angles would not, which is why bvh2pos resamples after forward
- * kinematics.
+ * kinematics and bvh2ang interpolates rotations (bvh_convert_between)
+ * at the places resample_at gives.
  */
 #ifndef MOCAPIDX_RESAMPLE_H
 #define MOCAPIDX_RESAMPLE_H
@@ -22,6 +23,21 @@
  * rates in use (23.976 and 24 differ by 0.1%, and 24 fps to 24 keeps the
  * rows either way). */
 #define RESAMPLE_SNAP 1e-3
+
+/* Input rows per output row for a take of frame_time seconds a row
+ * resampled to fps rows a second, into *step: 1 / (fps frame_time), or the
+ * whole number within RESAMPLE_SNAP of it.  frame_time and fps must be
+ * above 0 (else an error saying so). */
+int resample_step(double frame_time, double fps, double *step, struct diag *d);
+
+/* The number of output rows of in_rows input rows at step into *rows
+ * (0 for none; too many is an error). */
+int resample_rows(size_t in_rows, double step, size_t *rows, struct diag *d);
+
+/* Where output row k of in_rows >= 1 input rows at step lies: between
+ * input rows *i and *i + 1, a fraction *w of the way (*w is exactly 0 on
+ * row *i itself and at the last row). */
+void resample_at(double step, size_t k, size_t in_rows, size_t *i, double *w);
 
 /* Resample in (rows at frame_time seconds apart) to fps rows per second
  * into out (allocated here).  frame_time must be > 0 and fps > 0 (else an

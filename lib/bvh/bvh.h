@@ -153,6 +153,7 @@ struct bvh_converter {
     int repr, radians;
     size_t rows;                /* rows converted so far */
     double *prev;               /* unwrap: previous row; quat: quaternions */
+    double *mix;                /* bvh_convert_between's Euler row */
 };
 
 /* Prepare c (the column list must outlive it).  An unknown repr is an
@@ -163,6 +164,16 @@ int bvh_converter_init(struct bvh_converter *c, const struct bvh_column *cols,
 /* Convert the next row: src has c->ncols values, dst gets c->out_cols
  * (dst may equal src when out_cols == ncols, i.e. euler and unwrap). */
 void bvh_convert_row(struct bvh_converter *c, const double *src, double *dst);
+
+/* Convert the next row as a fraction w (0 <= w < 1) of the way from the
+ * Euler row src to the one after it, next (bvh2ang --fps between
+ * frames): euler and unwrap interpolate each angle linearly the shorter
+ * way round (exactly the rotation for a joint turning about one of its
+ * channels' axes); expmap, quat and 6d interpolate each joint's rotation
+ * itself, at constant angular speed along the shorter arc (slerp), and
+ * write that. */
+void bvh_convert_between(struct bvh_converter *c, const double *src, const double *next,
+                         double w, double *dst);
 
 /* Release c. */
 void bvh_converter_free(struct bvh_converter *c);

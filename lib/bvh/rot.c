@@ -70,27 +70,17 @@ size_t bvh_repr_width(int repr)
     return w[repr];
 }
 
-/* Write one joint's rotation in the chosen representation to dst; prev is
- * the same joint's quaternion in the previous row (or NULL). */
-static void joint_repr(int repr, const int *ch, const double *a, int n,
-                       double *prev, int first, double *dst)
+/* Write a joint's unit quaternion q as quat or expmap to dst; prev is
+ * the same joint's quaternion in the previous row. */
+static void quat_repr(int repr, double q[4], double *prev, int first, double *dst)
 {
-    if (repr == BVH_REPR_6D) {
-        double R[9];
-        bvh_euler_matrix(ch, a, n, R);
-        const double v[6] = { R[0], R[3], R[6], R[1], R[4], R[7] };
-        memcpy(dst, v, sizeof v);
-        return;
-    }
-    double q[4];
-    euler_quat(ch, a, n, q);
     if (repr == BVH_REPR_QUAT) {
         double dot = q[0] * prev[0] + q[1] * prev[1] + q[2] * prev[2] + q[3] * prev[3];
         if (first ? q[0] < 0 : dot < 0)
             for (int k = 0; k < 4; k++)
                 q[k] = -q[k];
-        memcpy(prev, q, sizeof q);
-        memcpy(dst, q, sizeof q);
+        memcpy(prev, q, 4 * sizeof *q);
+        memcpy(dst, q, 4 * sizeof *q);
         return;
     }
     /* expmap: axis times angle, angle in [0, pi]. */
@@ -101,6 +91,67 @@ static void joint_repr(int repr, const int *ch, const double *a, int n,
     double f = s > 0 ? 2 * atan2(s, q[0]) / s : 2.0;
     for (int k = 0; k < 3; k++)
         dst[k] = f * q[1 + k];
+}
+
+/* The 6d representation (the first two columns of the rotation matrix R,
+ * row-major) into dst. */
+static void matrix_6d(const double R[9], double *dst)
+{
+    const double v[6] = { R[0], R[3], R[6], R[1], R[4], R[7] };
+    memcpy(dst, v, sizeof v);
+}
+
+/* Write one joint's rotation in the chosen representation to dst; prev is
+ * the same joint's quaternion in the previous row (or NULL). */
+static void joint_repr(int repr, const int *ch, const double *a, int n,
+                       double *prev, int first, double *dst)
+{
+    if (repr == BVH_REPR_6D) {
+        double R[9];
+        bvh_euler_matrix(ch, a, n, R);
+        matrix_6d(R, dst);
+        return;
+    }
+    double q[4];
+    euler_quat(ch, a, n, q);
+    quat_repr(repr, q, prev, first, dst);
+}
+
+/* The rotation a fraction w of the way from unit quaternion p to q along
+ * the shorter arc (spherical linear interpolation), into r. */
+static void quat_slerp(const double p[4], const double q[4], double w, double r[4])
+{
+    double dot = p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3];
+    double sign = dot < 0 ? -1 : 1, a = 1 - w, b = w;
+    dot = fabs(dot);
+    if (dot < 1 - 1e-12) {
+        double theta = acos(dot), s = sin(theta);
+        a = sin((1 - w) * theta) / s;
+        b = sin(w * theta) / s;
+    }
+    double len = 0;
+    for (int k = 0; k < 4; k++) {
+        r[k] = a * p[k] + sign * b * q[k];
+        len += r[k] * r[k];
+    }
+    len = sqrt(len);
+    for (int k = 0; k < 4; k++)
+        r[k] /= len;
+}
+
+/* The rotation matrix of the unit quaternion q (w x y z), row-major. */
+static void quat_matrix(const double q[4], double R[9])
+{
+    double w = q[0], x = q[1], y = q[2], z = q[3];
+    R[0] = 1 - 2 * (y * y + z * z);
+    R[1] = 2 * (x * y - w * z);
+    R[2] = 2 * (x * z + w * y);
+    R[3] = 2 * (x * y + w * z);
+    R[4] = 1 - 2 * (x * x + z * z);
+    R[5] = 2 * (y * z - w * x);
+    R[6] = 2 * (x * z - w * y);
+    R[7] = 2 * (y * z + w * x);
+    R[8] = 1 - 2 * (x * x + y * y);
 }
 
 /* Prepare row-wise conversion for bvh2ang's streaming output and for
@@ -123,7 +174,8 @@ int bvh_converter_init(struct bvh_converter *c, const struct bvh_column *cols,
     /* unwrap: the previous row; quat: each joint's previous quaternion. */
     size_t nprev = repr == BVH_REPR_UNWRAP ? ncols : repr == BVH_REPR_QUAT ? 4 * joints : 0;
     c->prev = malloc((nprev ? nprev : 1) * sizeof *c->prev);
-    if (!c->prev)
+    c->mix = malloc((ncols ? ncols : 1) * sizeof *c->mix);
+    if (!c->prev || !c->mix)
         return diag_set(d, 0, "Out of memory for %zu columns.", ncols);
     return 0;
 }
@@ -171,10 +223,54 @@ void bvh_convert_row(struct bvh_converter *c, const double *src, double *dst)
     c->rows++;
 }
 
+/* The next row, a fraction w of the way from row src to row next (see
+ * bvh.h): Euler angles angle by angle the shorter way round, the other
+ * representations from each joint's rotation interpolated on the sphere. */
+void bvh_convert_between(struct bvh_converter *c, const double *src, const double *next,
+                         double w, double *dst)
+{
+    const double f = M_PI / 180.0;
+    size_t ncols = c->ncols;
+    if (c->repr == BVH_REPR_EULER || c->repr == BVH_REPR_UNWRAP) {
+        for (size_t j = 0; j < ncols; j++) {
+            double step = next[j] - src[j];
+            step -= 360.0 * floor((step + 180.0) / 360.0);
+            c->mix[j] = src[j] + w * step;
+        }
+        bvh_convert_row(c, c->mix, dst);
+        return;
+    }
+    const struct bvh_column *cols = c->cols;
+    size_t width = bvh_repr_width(c->repr), g = 0;
+    for (size_t j = 0; j < ncols; g++) {
+        int ch[3], n = 0;
+        double a[3], b[3], qa[4], qb[4], q[4];
+        for (size_t j0 = j; j < ncols && cols[j].joint == cols[j0].joint; j++) {
+            if (n < 3) {
+                ch[n] = cols[j].channel;
+                a[n] = src[j] * f;
+                b[n++] = next[j] * f;
+            }
+        }
+        euler_quat(ch, a, n, qa);
+        euler_quat(ch, b, n, qb);
+        quat_slerp(qa, qb, w, q);
+        if (c->repr == BVH_REPR_6D) {
+            double R[9];
+            quat_matrix(q, R);
+            matrix_6d(R, dst + width * g);
+        } else {
+            quat_repr(c->repr, q, c->prev + 4 * g, c->rows == 0, dst + width * g);
+        }
+    }
+    c->rows++;
+}
+
 /* Release a converter. */
 void bvh_converter_free(struct bvh_converter *c)
 {
     free(c->prev);
+    free(c->mix);
     memset(c, 0, sizeof *c);
 }
 
