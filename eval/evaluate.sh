@@ -29,9 +29,11 @@
 # alone); a hub on one split only is a hub of that split's actors.
 #
 # A configuration line has tab-separated fields:
-#   NAME  BVH2ANG_FLAGS  SOMTRAIN_FLAGS  PCAVEC_FLAGS  IDXBUILD_FLAGS  IDXEVAL_FLAGS
-# ('-' for none; SOMTRAIN_FLAGS 'nomap' leaves somtrain out, so pcavec
-# summarises the frames: examples/Makefile MAP=no; '#' starts a comment).  Indexes built for a configuration
+#   NAME  BVH2ANG_FLAGS  SOMTRAIN_FLAGS  SUMMARY_FLAGS  IDXBUILD_FLAGS  IDXEVAL_FLAGS
+# ('-' for none; SOMTRAIN_FLAGS 'nomap' leaves somtrain out, so the last
+# stage summarises the frames: examples/Makefile MAP=no; SUMMARY_FLAGS
+# are matstat's when they start with --rows (examples/Makefile
+# MATSTAT_FLAGS), else pcavec's (PCAVEC_FLAGS); '#' starts a comment).  Indexes built for a configuration
 # are kept under WORKDIR/NAME (default ./eval-out), so a rerun only redoes
 # what changed.
 set -euo pipefail
@@ -86,9 +88,11 @@ while IFS=$'\t' read -r name b2a som pca ib ie; do
     start=$(date +%s.%N)
     map=yes
     if [ "$som" = nomap ]; then map=no som=-; fi
+    mst=-
+    case $pca in --rows*) mst=$pca pca=- ;; esac
     make -s -j"$jobs" -f "$here/../examples/Makefile" PIPELINE=paper MOTIONS="$motions" OUT="$out" BIN="$bin" \
         MAP="$map" BVH2ANG_FLAGS="$(dash "$b2a")" SOMTRAIN_FLAGS="$(dash "$som")" \
-        PCAVEC_FLAGS="$(dash "$pca")" IDXBUILD_FLAGS="$(dash "$ib")" >&2
+        PCAVEC_FLAGS="$(dash "$pca")" MATSTAT_FLAGS="$(dash "$mst")" IDXBUILD_FLAGS="$(dash "$ib")" >&2
     end=$(date +%s.%N)
     # shellcheck disable=SC2046
     "${bin}idxeval" --sweep --min-class "$minclass" -e 0:1:0.005 $(dash "$ie") "$out/motions.idx" > "$out/eval.tsv"

@@ -22,9 +22,12 @@
 #                              README.md); BVH2ANG_FLAGS, SOMTRAIN_FLAGS and
 #                              PCAVEC_FLAGS pass options to its stages, e.g.
 #                              SOMTRAIN_FLAGS='-x 12 -y 12' (eval/evaluate.sh
-#                              explores configurations this way); MAP=no
-#                              leaves somtrain out (bvh2ang | pcavec: pcavec
-#                              summarises the frames, as scripts/pipeline does)
+#                              explores configurations this way);
+#                              MATSTAT_FLAGS, when set, puts matstat with
+#                              them in pcavec's place (summary rows, not
+#                              principal axes); MAP=no leaves somtrain out
+#                              (the last stage summarises the frames, as
+#                              scripts/pipeline does)
 # Changing PIPELINE or those flags remakes the vectors of OUT.
 # IDXBUILD_FLAGS, IDXQUERY_FLAGS and IDXEVAL_FLAGS pass options to the index
 # stages with either pipeline.
@@ -45,6 +48,7 @@ PIPELINE ?= recommended
 BVH2ANG_FLAGS ?=
 SOMTRAIN_FLAGS ?=
 PCAVEC_FLAGS ?=
+MATSTAT_FLAGS ?=
 MAP ?= yes
 IDXBUILD_FLAGS ?=
 IDXQUERY_FLAGS ?= -H -k 5
@@ -77,12 +81,14 @@ PIPELINE_IDXBUILD_FLAGS = $(shell $(PIPELINE_SCRIPT) -I)
 PIPELINE_ID = recommended
 PIPELINE_NOTE = the recommended pipeline (make demo PIPELINE=paper: the paper's method)
 else ifeq ($(PIPELINE),paper)
+# The last stage: principal axes (pcavec), or summary rows (matstat).
+last_stage = $(if $(MATSTAT_FLAGS),matstat $(MATSTAT_FLAGS),pcavec $(PCAVEC_FLAGS))
 ifeq ($(MAP),yes)
-to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2)
-PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | somtrain $(SOMTRAIN_FLAGS) | pcavec $(PCAVEC_FLAGS)
+to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)$(last_stage) -o $(2)
+PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | somtrain $(SOMTRAIN_FLAGS) | $(last_stage)
 else ifeq ($(MAP),no)
-to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2)
-PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | pcavec $(PCAVEC_FLAGS)
+to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)$(last_stage) -o $(2)
+PIPELINE_ID = paper bvh2ang $(BVH2ANG_FLAGS) | $(last_stage)
 else
 $(error examples/Makefile: MAP is 'yes' (the default) or 'no', not '$(MAP)')
 endif

@@ -92,21 +92,17 @@ few_motions() {
     cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
 }
 
-@test "examples: pipeline keeps about 30 frames a second, from the file's Frame Time, with drms per second" {
+@test "examples: pipeline resamples to 30 frames a second (bvh2ang --fps 30), with drms per second (matstat --fps 30)" {
     need_edge
-    # FILE  STRIDE  FRAME TIME AFTER IT: 120 fps -> every 4th frame; 24 and
-    # 25 fps keep every frame; a tab and CRLF around the Frame Time are read
-    while read -r f stride ft; do
+    # 120 fps takes keep every 4th frame, 24 and 25 fps ones are
+    # interpolated up to 30; a tab and CRLF around the Frame Time are read
+    for f in pybvh-yxz_crlf.bvh pybvh-full_precision_frame_time.bvh pybvh-rotation_first_root.bvh bvhpython-mocapbank_crlf.bvh; do
         "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EDGE/$f" > "$T/a.vec"
-        bvh2ang --no-root-rotation --repr 6d --stride "$stride" "$EDGE/$f" |
-            pcavec --summary=mean,std,drms --frame-time "$ft" > "$T/b.vec"
+        bvh2ang --no-root-rotation --repr 6d --fps 30 "$EDGE/$f" |
+            matstat --rows=mean,std,drms --fps 30 > "$T/b.vec"
         cmp "$T/a.vec" "$T/b.vec" || { echo "$f"; return 1; }
-    done <<'EOF'
-pybvh-yxz_crlf.bvh 4 0.033332000000000001
-pybvh-full_precision_frame_time.bvh 1 0.0417083750417
-pybvh-rotation_first_root.bvh 1 0.04
-bvhpython-mocapbank_crlf.bvh 1 0.033333
-EOF
+    done
+    cmp <(bvh2ang --no-root-rotation --repr 6d --fps 30 "$EDGE/pybvh-yxz_crlf.bvh") <(bvh2ang --no-root-rotation --repr 6d --stride 4 "$EDGE/pybvh-yxz_crlf.bvh")
     # A CMU take (120 fps) and its every 4th frame written as a 30 fps file
     # (Frame Time 4 x .0083333) give the same vector, byte for byte: the
     # same frames and the same seconds between them.
@@ -128,15 +124,13 @@ EOF
     not_under_valgrind
     few_motions
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" MOTIONS="$T/m" PIPELINE=paper MAP=no \
-        BVH2ANG_FLAGS='--no-root-rotation --repr 6d --stride 4' \
-        PCAVEC_FLAGS='--summary=mean,std,drms --frame-time 0.0333332' IDXBUILD_FLAGS='-s zcos' all
+        BVH2ANG_FLAGS='--no-root-rotation --repr 6d --fps 30' \
+        MATSTAT_FLAGS='--rows=mean,std,drms --fps 30' IDXBUILD_FLAGS='-s zcos' all
     expect_status 0
-    # CMU's Frame Time .0083333 (120 fps): the pipeline takes every 4th
-    # frame, and 4 x .0083333 s (.0333332) as the frame time of its drms row
     "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$T/m/09_01.bvh.gz" > "$T/rec.vec"
     cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
-    bvh2ang --no-root-rotation --repr 6d --stride 4 "$T/m/07_02.bvh.gz" |
-        pcavec --summary=mean,std,drms --frame-time 0.0333332 > "$T/nomap.vec"
+    bvh2ang --no-root-rotation --repr 6d --fps 30 "$T/m/07_02.bvh.gz" |
+        matstat --rows=mean,std,drms --fps 30 > "$T/nomap.vec"
     cmp "$T/nomap.vec" "$T/out/vec/07_02.vec"
     # the frames' summary, not a map's: 3 rows of 6 x 30 joints
     [ "$(mat2txt "$T/out/vec/07_02.vec" | awk '{ print NF }' | tr '\n' ' ')" = "180 180 180 " ]

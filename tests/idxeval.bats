@@ -310,10 +310,10 @@ mk_queries() {
     need_cmu
     not_under_valgrind
     # the configuration is scripts/pipeline's stages
-    grep -q 'bvh2ang" --no-root-rotation --repr 6d --stride ' "$SCRIPTS/pipeline"
+    grep -q 'bvh2ang" --no-root-rotation --repr 6d --fps 30 ' "$SCRIPTS/pipeline"
     ! grep -q '"${bin}somtrain"' "$SCRIPTS/pipeline"
-    grep -q 'pcavec" --summary=mean,std,drms --frame-time ' "$SCRIPTS/pipeline"
-    printf 'recommended\t--no-root-rotation --repr 6d --stride 4\tnomap\t--summary=mean,std,drms -t 0.0333332\t-s zcos\t-\n' > "$T/c.tsv"
+    grep -q 'matstat" --rows=mean,std,drms --fps 30 ' "$SCRIPTS/pipeline"
+    printf 'recommended\t--no-root-rotation --repr 6d --fps 30\tnomap\t--rows=mean,std,drms --fps 30\t-s zcos\t-\n' > "$T/c.tsv"
     run "$EVAL/evaluate.sh" -d "$CMU" -w "$T/w" -B "$MOCAPIDX_BUILDDIR" "$T/c.tsv"
     expect_status 0
     row=$(grep '^| recommended |' <<<"$output")

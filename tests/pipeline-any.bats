@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
 # scripts/pipeline-any: the index vector of one motion for a library of
-# mixed skeletons (bvh2pos --bones --local | pcavec).
+# mixed skeletons (bvh2pos --bones --local | matstat).
 load common
 
 PA="$MOCAPIDX_SRCDIR/scripts/pipeline-any"
@@ -12,7 +12,7 @@ teardown() { rm -rf "$T"; }
 @test "pipeline-any: -h prints the header comment, -I the idxbuild options" {
     run sh "$PA" -h
     expect_status 0 "Usage: scripts/pipeline-any [-B BINDIR] [-m MAPFILE] [-b] FILE.bvh[.gz] > NAME.vec"
-    [[ "$output" == *"bvh2pos --bones --local --fps 30 FILE"* && "$output" == *"| pcavec --summary=dirhist"* && "$output" != *"set -eu"* ]]
+    [[ "$output" == *"bvh2pos --bones --local --fps 30 FILE"* && "$output" == *"| matstat --rows=dirhist"* && "$output" != *"set -eu"* ]]
     run sh "$PA" -I
     expect_status 0
     [ "$output" = "-s zcos" ]
@@ -40,7 +40,7 @@ teardown() { rm -rf "$T"; }
     [ "$output" = "1536" ]
     # The stages by hand give the same bytes.
     bvh2pos --fps 30 "$CMU/09_01.bvh.gz" | pos2dir --local |
-            pcavec --summary=dirhist --bins 64 --kappa 25 > "$T/c.vec"
+            matstat --rows=dirhist --bins 64 --kappa 25 > "$T/c.vec"
     cmp "$T/a.vec" "$T/c.vec"
 }
 
@@ -57,7 +57,7 @@ teardown() { rm -rf "$T"; }
     sh "$PA" "$CMU/09_01.bvh.gz" > "$T/a.vec"
     sh "$PA" -m "$T/map.tsv" "$CMU/09_01.bvh.gz" > "$T/b.vec"
     bvh2pos --fps 30 --map "$T/map.tsv" "$CMU/09_01.bvh.gz" | pos2dir --local |
-            pcavec --summary=dirhist > "$T/c.vec"
+            matstat --rows=dirhist > "$T/c.vec"
     ! cmp -s "$T/a.vec" "$T/b.vec"
     cmp "$T/b.vec" "$T/c.vec"
     printf 'elbow\tLeftArm\n' > "$T/bad.tsv"
