@@ -9,12 +9,8 @@
 
 static const char *const row_names[SUMMARY_KINDS] = {"mean", "std", "drms", "dirhist"};
 
-const char *summary_row_name(enum summary_row r)
-{
-    return row_names[r];
-}
-
-int summary_has(const struct summary_spec *s, enum summary_row r)
+/* True when s lists row r. */
+static int summary_has(const struct summary_spec *s, enum summary_row r)
 {
     for (size_t i = 0; i < s->nrows; i++)
         if (s->row[i] == r)

@@ -32,15 +32,13 @@ struct summary_spec {
     double kappa;               /* dirhist's kernel concentration */
 };
 
-/* The name of a row kind ("mean", "std", "drms", "dirhist"). */
-const char *summary_row_name(enum summary_row r);
-
 /* Parse a comma list of row names into s->row and s->nrows (the other
  * fields untouched).  extra, unless NULL, is one more name the caller
  * writes itself (pcavec's axes): *extra_at gets the number of rows listed
  * before it, or SIZE_MAX when the list lacks it.  An unknown name, an
  * empty item, a repeat, or dirhist beside another name is an error
- * that completes "--OPTION" (the first two quote the list).  Returns 0 or -1. */
+ * whose message completes "--OPTION" (the first two quote the list).
+ * Returns 0 or -1. */
 int summary_parse(const char *list, const char *extra, size_t *extra_at,
                   struct summary_spec *s, struct diag *d);
 
@@ -51,9 +49,6 @@ int summary_parse(const char *list, const char *extra, size_t *extra_at,
  * lists the rows.  Returns 0 or -1. */
 int summary_check(struct summary_spec *s, const char *list_option, const char *time_option,
                   struct diag *d);
-
-/* True when s lists row r. */
-int summary_has(const struct summary_spec *s, enum summary_row r);
 
 /* The s->nrows x width matrix of x's summary rows in s's order into out
  * (allocated here; free with matrix_free).  An input without rows or
