@@ -24,15 +24,20 @@ static int cmp_ranked(const void *pa, const void *pb)
     return a->entry < b->entry ? -1 : (a->entry > b->entry);
 }
 
-/* Sort helper: entry numbers by label, then entry number. */
-static const char *const *sort_labels;
-static int cmp_by_label(const void *pa, const void *pb)
+/* An entry and its label, for grouping the entries by label. */
+struct labelled {
+    const char *label;
+    uint64_t entry;
+};
+
+/* By label, then entry number. */
+static int cmp_labelled(const void *pa, const void *pb)
 {
-    uint64_t a = *(const uint64_t *)pa, b = *(const uint64_t *)pb;
-    int c = strcmp(sort_labels[a], sort_labels[b]);
+    const struct labelled *a = pa, *b = pb;
+    int c = strcmp(a->label, b->label);
     if (c)
         return c;
-    return a < b ? -1 : (a > b);
+    return a->entry < b->entry ? -1 : (a->entry > b->entry);
 }
 
 /* Where pair (i, j), i < j, sits in the packed upper triangle. */
@@ -56,14 +61,19 @@ static size_t retrieved_at(const struct ranked *row, size_t len, double eps)
     return lo;
 }
 
+/* Free a class's sweep. */
+static void class_free(struct eval_class *c)
+{
+    free(c->precision);
+    free(c->recall);
+    free(c->f1);
+}
+
 /* Free what eval_run allocated (safe on a partly filled result). */
 void eval_result_free(struct eval_result *r)
 {
-    for (size_t c = 0; c < r->nclasses; c++) {
-        free(r->c[c].precision);
-        free(r->c[c].recall);
-        free(r->c[c].f1);
-    }
+    for (size_t c = 0; c < r->nclasses; c++)
+        class_free(&r->c[c]);
     free(r->c);
     free(r->eps);
     free(r->macro_p);
@@ -99,19 +109,19 @@ static double f1_of(double p, double r)
 static int make_classes(const char *const *labels, uint64_t count, const struct eval_opts *o,
                         struct eval_result *r, long *cls, struct diag *d)
 {
-    uint64_t *order = xcalloc(count, sizeof *order);
+    struct labelled *order = xcalloc(count, sizeof *order);
     if (!order)
         return diag_set(d, 0, "Out of memory grouping %llu entries by label.",
                         (unsigned long long)count);
     for (uint64_t i = 0; i < count; i++) {
-        order[i] = i;
+        order[i].label = labels[i];
+        order[i].entry = i;
         cls[i] = -1;
     }
-    sort_labels = labels;
-    qsort(order, count, sizeof *order, cmp_by_label);
+    qsort(order, count, sizeof *order, cmp_labelled);
     size_t ngroups = 0;
     for (uint64_t i = 0; i < count; i++)
-        if (i == 0 || strcmp(labels[order[i]], labels[order[i - 1]]))
+        if (i == 0 || strcmp(order[i].label, order[i - 1].label))
             ngroups++;
     r->c = xcalloc(ngroups, sizeof *r->c);
     if (!r->c) {
@@ -119,9 +129,9 @@ static int make_classes(const char *const *labels, uint64_t count, const struct 
         return diag_set(d, 0, "Out of memory for %zu classes.", ngroups);
     }
     for (uint64_t i = 0, j; i < count; i = j) {
-        for (j = i + 1; j < count && !strcmp(labels[order[j]], labels[order[i]]); j++)
+        for (j = i + 1; j < count && !strcmp(order[j].label, order[i].label); j++)
             ;
-        const char *lab = labels[order[i]];
+        const char *lab = order[i].label;
         if (!lab[0] || !strcmp(lab, "-"))
             continue;               /* unlabelled: competes, never queries */
         if (j - i < o->min_class) {
@@ -139,7 +149,7 @@ static int make_classes(const char *const *labels, uint64_t count, const struct 
             return diag_set(d, 0, "Out of memory for the sweep of class %s.", lab);
         }
         for (uint64_t t = i; t < j; t++)
-            cls[order[t]] = (long)(r->nclasses - 1);
+            cls[order[t].entry] = (long)(r->nclasses - 1);
     }
     free(order);
     if (r->nclasses == 0)
@@ -204,9 +214,7 @@ static int drop_empty_classes(struct eval_result *r, long *qcls, uint64_t nq,
     size_t k = 0;
     for (size_t c = 0; c < r->nclasses; c++) {
         if (r->c[c].queries == 0) {
-            free(r->c[c].precision);
-            free(r->c[c].recall);
-            free(r->c[c].f1);
+            class_free(&r->c[c]);
             map[c] = -1;
             continue;
         }
@@ -225,13 +233,48 @@ static int drop_empty_classes(struct eval_result *r, long *qcls, uint64_t nq,
     return 0;
 }
 
+/* What the queries add up: per class (and epsilon) their precision,
+ * recall, precision at K and average precision; per entry of the index
+ * the queries it tops. */
+struct query_sums {
+    double *p, *r;              /* nclasses x neps */
+    double *pk, *ap;            /* nclasses */
+    double ap_total;            /* average precision over every query */
+    uint64_t *top, *wtop;       /* queries topped, and those of another label */
+    size_t *relpre;             /* scratch: relevant entries in a ranking's first t */
+};
+
+static int sums_alloc(struct query_sums *q, size_t nclasses, size_t neps, uint64_t n)
+{
+    q->p = xcalloc(nclasses * neps, sizeof *q->p);
+    q->r = xcalloc(nclasses * neps, sizeof *q->r);
+    q->pk = xcalloc(nclasses, sizeof *q->pk);
+    q->ap = xcalloc(nclasses, sizeof *q->ap);
+    q->top = xcalloc(n, sizeof *q->top);
+    q->wtop = xcalloc(n, sizeof *q->wtop);
+    q->relpre = xcalloc(n + 1, sizeof *q->relpre);
+    return q->p && q->r && q->pk && q->ap && q->top && q->wtop && q->relpre ? 0 : -1;
+}
+
+static void sums_free(struct query_sums *q)
+{
+    free(q->p);
+    free(q->r);
+    free(q->pk);
+    free(q->ap);
+    free(q->top);
+    free(q->wtop);
+    free(q->relpre);
+}
+
 /* Score one query's ranking row[0..len) (best first) for class c with
  * rel relevant entries among the candidates; cls gives every candidate's
  * class.  Adds to the class's sums and returns the average precision. */
 static double score_query(const struct ranked *row, size_t len, const long *cls, size_t c,
-                          double rel, const struct eval_opts *o, uint64_t at_k, size_t *relpre,
-                          double *sum_p, double *sum_r, double *sum_pk)
+                          double rel, const struct eval_opts *o, uint64_t at_k,
+                          struct query_sums *q)
 {
+    size_t *relpre = q->relpre;
     double ap = 0;
     relpre[0] = 0;
     for (size_t t = 0; t < len; t++) {
@@ -243,12 +286,31 @@ static double score_query(const struct ranked *row, size_t len, const long *cls,
     for (size_t e = 0; e < o->neps; e++) {
         size_t got = retrieved_at(row, len, o->eps[e]);
         double tp = (double)relpre[got];
-        sum_p[c * o->neps + e] += got ? tp / (double)got : 0.0;
-        sum_r[c * o->neps + e] += tp / rel;
+        q->p[c * o->neps + e] += got ? tp / (double)got : 0.0;
+        q->r[c * o->neps + e] += tp / rel;
     }
     size_t kk = at_k < len ? (size_t)at_k : len;
-    *sum_pk += kk ? (double)relpre[kk] / (double)kk : 0.0;
+    q->pk[c] += kk ? (double)relpre[kk] / (double)kk : 0.0;
     return ap / rel;
+}
+
+/* Add one query's ranking: its top hit, and, when its label is a class
+ * (qc >= 0), its scores.  Held out, every entry of the class is relevant;
+ * left out, all but the query itself. */
+static void add_query(struct eval_result *r, const struct ranked *row, size_t len, const long *cls,
+                      long qc, const struct eval_opts *o, struct query_sums *q)
+{
+    q->top[row[0].entry]++;
+    if (qc >= 0 && cls[row[0].entry] != qc)
+        q->wtop[row[0].entry]++;
+    if (qc < 0)
+        return;
+    size_t c = (size_t)qc;
+    double rel = (double)(r->c[c].members - (r->held_out ? 0 : 1));
+    double ap = score_query(row, len, cls, c, rel, o, r->at_k, q);
+    q->ap[c] += ap;
+    q->ap_total += ap;
+    r->queries++;
 }
 
 /* The entry that is the top hit of the most queries (first on ties), from
@@ -275,25 +337,136 @@ static void set_hub(struct eval_result *r, const uint64_t *top, const uint64_t *
     r->whub_share = queries ? (double)r->whub_hits / (double)queries : 0.0;
 }
 
-/* Leave-one-out (qix NULL) or held-out evaluation (see eval.h). */
-static int eval_core(const struct index *ix, const char *const *labels, const struct index *qix,
-                     const struct eval_opts *o, struct eval_result *r, struct diag *d)
+/* Sum up nq queries of an index of n entries: per class the means of
+ * its queries, F1 and the best epsilon; the macro and overall figures;
+ * the hubs. */
+static void sum_up(struct eval_result *r, const struct query_sums *q, const struct eval_opts *o,
+                   uint64_t n, uint64_t nq)
 {
-    uint64_t n = ix->count, nq = qix ? qix->count : n;
-    const char **own = NULL;
-    long *cls = NULL, *qcls = NULL;
-    double *tri_m = NULL, *full_m = NULL, *sum_p = NULL, *sum_r = NULL, *sum_pk = NULL, *class_ap = NULL;
-    uint64_t *top = NULL, *wtop = NULL;
-    struct ranked *row = NULL;
-    size_t *relpre = NULL;
-    struct query_result qr = {NULL, 0, 0};
-    int rc = -1;
-    struct query_sim s;
+    double pk_total = 0;
+    set_hub(r, q->top, q->wtop, n, nq);
+    for (size_t c = 0; c < r->nclasses; c++) {
+        struct eval_class *k = &r->c[c];
+        double m = (double)k->queries;
+        for (size_t e = 0; e < o->neps; e++) {
+            k->precision[e] = q->p[c * o->neps + e] / m;
+            k->recall[e] = q->r[c * o->neps + e] / m;
+            k->f1[e] = f1_of(k->precision[e], k->recall[e]);
+            r->macro_p[e] += k->precision[e] / (double)r->nclasses;
+            r->macro_r[e] += k->recall[e] / (double)r->nclasses;
+            r->macro_f1[e] += k->f1[e] / (double)r->nclasses;
+        }
+        k->best = argmax(k->f1, o->neps);
+        k->map = q->ap[c] / m;
+        k->p_at_k = q->pk[c] / m;
+        r->macro_map += k->map / (double)r->nclasses;
+        r->macro_p_at_k += k->p_at_k / (double)r->nclasses;
+        pk_total += q->pk[c];
+    }
+    r->macro_best = argmax(r->macro_f1, o->neps);
+    r->all_map = q->ap_total / (double)r->queries;
+    r->all_p_at_k = pk_total / (double)r->queries;
+}
 
-    memset(&s, 0, sizeof s);
-    memset(r, 0, sizeof *r);
-    r->held_out = qix != NULL;
-    r->at_k = o->at_k ? o->at_k : 1;
+/* Where the queries' rankings come from: leave-one-out over the packed
+ * pair similarities; leave-one-out of a learned index, row i from the
+ * model refitted without entry i's label (index_learn_loo), so that no
+ * query ranks by a model that saw its own label; or held out, each entry
+ * of qix scanned against the index. */
+struct ranking_source {
+    const struct index *ix, *qix;       /* qix NULL: leave-one-out */
+    const struct eval_opts *o;
+    struct query_sim s;
+    double *pairs;              /* leave-one-out: packed upper triangle */
+    double *refit;              /* learned leave-one-out: n x n, row by row */
+    struct query_result qr;     /* held out: the last scan */
+};
+
+static int source_open(struct ranking_source *src, const struct index *ix,
+                       const struct index *qix, const char *const *labels,
+                       const struct eval_opts *o, struct diag *d)
+{
+    uint64_t n = ix->count;
+    src->ix = ix;
+    src->qix = qix;
+    src->o = o;
+    if ((o->learned ? query_sim_init_learned(&src->s, ix, d) : query_sim_init(&src->s, ix, o->sim, d)) < 0)
+        return -1;
+    if (qix)
+        return 0;
+    if (!o->learned)
+        return (src->pairs = pair_matrix(ix, &src->s, o, d)) ? 0 : -1;
+    if (n > EVAL_MAX_LEARNED)
+        return diag_set(d, 0, "The index has %llu entries; idxeval refits the learned similarity for "
+                        "each and handles at most %u.", (unsigned long long)n, EVAL_MAX_LEARNED);
+    if (!(src->refit = xcalloc((size_t)n * n, sizeof *src->refit)))
+        return diag_set(d, 0, "Out of memory for %llu x %llu similarities.", (unsigned long long)n,
+                        (unsigned long long)n);
+    return index_learn_loo(ix, &src->s, labels, src->refit, d);
+}
+
+static void source_close(struct ranking_source *src)
+{
+    query_sim_free(&src->s);
+    query_result_free(&src->qr);
+    free(src->pairs);
+    free(src->refit);
+}
+
+/* Held out: query i of qix against every entry of the index. */
+static int rank_held_out(struct ranking_source *src, uint64_t i, struct ranked *row, size_t *len,
+                         struct diag *d)
+{
+    const struct index *qix = src->qix;
+    struct query q = {index_vector(qix, i), qix->axes,
+                      qix->has_shares ? qix->shares + i * qix->axes : NULL};
+    struct query_opts all = {0, 0, 0, 0, 0};
+    if (query_scan(&src->s, src->ix, &q, &all, &src->qr, d) < 0)
+        return -1;
+    for (*len = 0; *len < src->qr.count; (*len)++) {
+        row[*len].sim = src->qr.m[*len].sim;
+        row[*len].entry = src->qr.m[*len].entry;
+    }
+    if (src->o->progress)
+        src->o->progress(src->o->progress_arg, i + 1, qix->count);
+    return 0;
+}
+
+/* Left out: entry i against every other entry, from the similarities
+ * computed beforehand. */
+static void rank_left_out(const struct ranking_source *src, uint64_t i, struct ranked *row,
+                          size_t *len)
+{
+    uint64_t n = src->ix->count;
+    size_t k = 0;
+    for (uint64_t j = 0; j < n; j++) {
+        if (j == i)
+            continue;
+        row[k].sim = src->refit ? src->refit[i * n + j]
+                                : j < i ? src->pairs[tri(j, i, n)] : src->pairs[tri(i, j, n)];
+        row[k++].entry = j;
+    }
+    qsort(row, k, sizeof *row, cmp_ranked);
+    *len = k;
+    if (src->o->progress)
+        src->o->progress(src->o->progress_arg, n * (n - 1) / 2 + (i + 1) * (n - 1),
+                         n * (n - 1) / 2 + n * (n - 1));
+}
+
+/* Query i's ranking of the index's entries, best first, into row. */
+static int source_rank(struct ranking_source *src, uint64_t i, struct ranked *row, size_t *len,
+                       struct diag *d)
+{
+    if (src->qix)
+        return rank_held_out(src, i, row, len, d);
+    rank_left_out(src, i, row, len);
+    return 0;
+}
+
+/* What leave-one-out (qix NULL) or held out needs of the indexes. */
+static int check_indexes(const struct index *ix, const struct index *qix, struct diag *d)
+{
+    uint64_t n = ix->count;
     if (!qix && n < 2)
         return diag_set(d, 0, "The index has %llu entries; leave-one-out needs at least 2.",
                         (unsigned long long)n);
@@ -312,6 +485,43 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
                         index_layout_format(&qix->layout, 1, lq, sizeof lq),
                         index_layout_format(&ix->layout, 1, li, sizeof li));
     }
+    return 0;
+}
+
+/* Every query's class (held out: by its label; -1, and counted as
+ * skipped, when the index has no such class) and the classes' queries. */
+static void count_queries(struct eval_result *r, const struct index *qix, long *qcls, uint64_t nq)
+{
+    for (uint64_t i = 0; i < nq; i++) {
+        if (qix) {
+            const char *lab = index_label(qix, i);
+            qcls[i] = (!lab[0] || !strcmp(lab, "-")) ? -1 : find_class(r, lab);
+            r->skipped += qcls[i] < 0;
+        }
+        if (qcls[i] >= 0)
+            r->c[qcls[i]].queries++;
+    }
+}
+
+/* Leave-one-out (qix NULL) or held-out evaluation (see eval.h). */
+static int eval_core(const struct index *ix, const char *const *labels, const struct index *qix,
+                     const struct eval_opts *o, struct eval_result *r, struct diag *d)
+{
+    uint64_t n = ix->count, nq = qix ? qix->count : n;
+    const char **own = NULL;
+    long *cls = NULL, *qcls = NULL;
+    struct ranked *row = NULL;
+    struct query_sums q;
+    struct ranking_source src;
+    int rc = -1;
+
+    memset(&q, 0, sizeof q);
+    memset(&src, 0, sizeof src);
+    memset(r, 0, sizeof *r);
+    r->held_out = qix != NULL;
+    r->at_k = o->at_k ? o->at_k : 1;
+    if (check_indexes(ix, qix, d) < 0)
+        return -1;
     if (!labels) {
         own = xcalloc(n, sizeof *own);
         if (!own)
@@ -327,138 +537,39 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
     r->macro_f1 = xcalloc(o->neps, sizeof(double));
     cls = xcalloc(n, sizeof *cls);
     qcls = qix ? xcalloc(nq, sizeof *qcls) : cls;
-    top = xcalloc(n, sizeof *top);
-    wtop = xcalloc(n, sizeof *wtop);
     row = xcalloc(n, sizeof *row);
-    relpre = xcalloc(n + 1, sizeof *relpre);
-    if (!r->eps || !r->macro_p || !r->macro_r || !r->macro_f1 || !cls || !qcls || !top || !wtop || !row ||
-        !relpre) {
+    if (!r->eps || !r->macro_p || !r->macro_r || !r->macro_f1 || !cls || !qcls || !row) {
         diag_set(d, 0, "Out of memory evaluating %llu entries.", (unsigned long long)n);
         goto out;
     }
     memcpy(r->eps, o->eps, o->neps * sizeof *r->eps);
     if (make_classes(labels, n, o, r, cls, d) < 0)
         goto out;
-    for (uint64_t i = 0; i < nq; i++) {
-        if (qix) {
-            const char *lab = index_label(qix, i);
-            qcls[i] = (!lab[0] || !strcmp(lab, "-")) ? -1 : find_class(r, lab);
-            r->skipped += qcls[i] < 0;
-        }
-        if (qcls[i] >= 0)
-            r->c[qcls[i]].queries++;
-    }
+    count_queries(r, qix, qcls, nq);
     if (qix && drop_empty_classes(r, qcls, nq, o->min_class, d) < 0)
         goto out;
-    sum_p = xcalloc(r->nclasses * o->neps, sizeof *sum_p);
-    sum_r = xcalloc(r->nclasses * o->neps, sizeof *sum_r);
-    sum_pk = xcalloc(r->nclasses, sizeof *sum_pk);
-    class_ap = xcalloc(r->nclasses, sizeof *class_ap);
-    if (!sum_p || !sum_r || !sum_pk || !class_ap) {
+    if (sums_alloc(&q, r->nclasses, o->neps, n) < 0) {
         diag_set(d, 0, "Out of memory evaluating %llu entries.", (unsigned long long)n);
         goto out;
     }
-    if ((o->learned ? query_sim_init_learned(&s, ix, d) : query_sim_init(&s, ix, o->sim, d)) < 0)
+    if (source_open(&src, ix, qix, labels, o, d) < 0)
         goto out;
-    if (!qix && o->learned) {
-        /* Honest: row i ranks in the model fitted without entry i's label. */
-        if (n > EVAL_MAX_LEARNED) {
-            diag_set(d, 0, "The index has %llu entries; idxeval refits the learned similarity for "
-                     "each and handles at most %u.", (unsigned long long)n, EVAL_MAX_LEARNED);
-            goto out;
-        }
-        if (!(full_m = xcalloc((size_t)n * n, sizeof *full_m))) {
-            diag_set(d, 0, "Out of memory for %llu x %llu similarities.", (unsigned long long)n,
-                     (unsigned long long)n);
-            goto out;
-        }
-        if (index_learn_loo(ix, &s, labels, full_m, d) < 0)
-            goto out;
-    } else if (!qix && !(tri_m = pair_matrix(ix, &s, o, d))) {
-        goto out;
-    }
-
-    double ap_total = 0, pk_total = 0;
-    struct query_opts all = {0, 0, 0, 0, 0};
     for (uint64_t i = 0; i < nq; i++) {
-        size_t len = 0;
-        if (qix) {
-            struct query q = {index_vector(qix, i), qix->axes,
-                              qix->has_shares ? qix->shares + i * qix->axes : NULL};
-            if (query_scan(&s, ix, &q, &all, &qr, d) < 0)
-                goto out;
-            for (; len < qr.count; len++) {
-                row[len].sim = qr.m[len].sim;
-                row[len].entry = qr.m[len].entry;
-            }
-            if (o->progress)
-                o->progress(o->progress_arg, i + 1, nq);
-        } else {
-            for (uint64_t j = 0; j < n; j++) {
-                if (j == i)
-                    continue;
-                row[len].sim = full_m ? full_m[i * n + j]
-                                      : j < i ? tri_m[tri(j, i, n)] : tri_m[tri(i, j, n)];
-                row[len++].entry = j;
-            }
-            qsort(row, len, sizeof *row, cmp_ranked);
-            if (o->progress)
-                o->progress(o->progress_arg, n * (n - 1) / 2 + (i + 1) * (n - 1),
-                            n * (n - 1) / 2 + n * (n - 1));
-        }
-        top[row[0].entry]++;
-        if (qcls[i] >= 0 && cls[row[0].entry] != qcls[i])
-            wtop[row[0].entry]++;
-        if (qcls[i] < 0)
-            continue;
-        size_t c = (size_t)qcls[i];
-        double rel = (double)(r->c[c].members - (qix ? 0 : 1));
-        double ap = score_query(row, len, cls, c, rel, o, r->at_k, relpre, sum_p, sum_r,
-                                 &sum_pk[c]);
-        class_ap[c] += ap;
-        ap_total += ap;
-        r->queries++;
+        size_t len;
+        if (source_rank(&src, i, row, &len, d) < 0)
+            goto out;
+        add_query(r, row, len, cls, qcls[i], o, &q);
     }
-    set_hub(r, top, wtop, n, nq);
-    for (size_t c = 0; c < r->nclasses; c++) {
-        struct eval_class *k = &r->c[c];
-        double m = (double)k->queries;
-        for (size_t e = 0; e < o->neps; e++) {
-            k->precision[e] = sum_p[c * o->neps + e] / m;
-            k->recall[e] = sum_r[c * o->neps + e] / m;
-            k->f1[e] = f1_of(k->precision[e], k->recall[e]);
-            r->macro_p[e] += k->precision[e] / (double)r->nclasses;
-            r->macro_r[e] += k->recall[e] / (double)r->nclasses;
-            r->macro_f1[e] += k->f1[e] / (double)r->nclasses;
-        }
-        k->best = argmax(k->f1, o->neps);
-        k->map = class_ap[c] / m;
-        k->p_at_k = sum_pk[c] / m;
-        r->macro_map += k->map / (double)r->nclasses;
-        r->macro_p_at_k += k->p_at_k / (double)r->nclasses;
-        pk_total += sum_pk[c];
-    }
-    r->macro_best = argmax(r->macro_f1, o->neps);
-    r->all_map = ap_total / (double)r->queries;
-    r->all_p_at_k = pk_total / (double)r->queries;
+    sum_up(r, &q, o, n, nq);
     rc = 0;
 out:
-    query_sim_free(&s);
-    query_result_free(&qr);
+    source_close(&src);
+    sums_free(&q);
     free(own);
     if (qcls != cls)
         free(qcls);
     free(cls);
-    free(top);
-    free(wtop);
-    free(tri_m);
-    free(full_m);
-    free(sum_p);
-    free(sum_r);
-    free(sum_pk);
     free(row);
-    free(relpre);
-    free(class_ap);
     if (rc < 0)
         eval_result_free(r);
     return rc;
