@@ -286,3 +286,15 @@ uninstall-local:
 # ---------------------------------------------------------------- fuzzing, valgrind
 # make fuzz and make check-valgrind: their rules are in tests/local.mk.
 include $(srcdir)/tests/local.mk
+
+# ---------------------------------------------------------------- dead code
+# make check-dead: every external symbol that lib/libmocapidx.a and
+# prog/libprog.a define has a user among the programs, the test drivers
+# and the other library objects (tests/deadcode.sh, run by .ci/run too);
+# tests/deadcode.bats proves the check can fail.
+check-dead: all $(check_PROGRAMS)
+	$(SHELL) $(srcdir)/tests/deadcode.sh .
+.PHONY: check-dead
+TESTS += tests/deadcode.bats
+EXTRA_DIST += tests/deadcode.sh
+AM_TESTS_ENVIRONMENT += MOCAPIDX_CC='$(CC)'; export MOCAPIDX_CC;

@@ -127,17 +127,6 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 
-/* Read the --map file into map (entries it gives; the rest stay -1). */
-static void read_map(const char *path, const struct bvh *b, skel_map map)
-{
-    struct input in;
-    struct diag d = {0, ""};
-    cli_input_open(&in, path);
-    if (skel_map_read(&in, b, map, &d) < 0)
-        cli_fail(cli_input_name(path), &d);
-    input_close(&in);
-}
-
 /* Read the frames, compute the positions or the bones' directions, or fail
  * with the mapping's message; warn about frame lines after the Frames:
  * count. */
@@ -146,12 +135,8 @@ static void compute(struct input *in, struct bvh *b, const struct options *o, sk
 {
     struct diag d = {0, ""};
     unsigned missing;
-    if (bvhpos_read(in, b, &o->pos, map, &missing, out, &d) < 0) {
-        char *msg = missing ? skel_missing_message(b, missing) : NULL;
-        if (msg)
-            cli_die(name, 0, "%s", msg);
-        cli_fail(name, &d);
-    }
+    if (bvhpos_read(in, b, &o->pos, map, &missing, out, &d) < 0)
+        cli_fail_skeleton(name, b, missing, &d);
     cli_bvh_warn_extra(name, b);
 }
 
@@ -171,7 +156,7 @@ int main(int argc, char **argv)
     skel_map_clear(map);
     cli_bvh_open(&in, &b, o.in_path);
     if (o.map_path)
-        read_map(o.map_path, &b, map);
+        cli_skel_map_read(o.map_path, &b, map);
     struct matrix m = {0, 0, NULL};
     char **names = NULL;
     size_t nnames = 0;

@@ -80,9 +80,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }
-    o->in_path = cli_single_operand(argc, argv, optind);
-    if (o->channels && o->in_path)
-        cli_usage_error("--channels prints the fixed column names; it reads no FILE.");
+    o->in_path = cli_channels_operand(argc, argv, optind, o->channels);
 }
 
 /* Read the header, the --map file and the frames of o's input into the
@@ -91,25 +89,17 @@ static void parse_command_line(int argc, char **argv, struct options *o)
 static void compute(const struct options *o, struct matrix *m)
 {
     const char *name = cli_input_name(o->in_path);
-    struct input in, min;
+    struct input in;
     struct diag d = {0, ""};
     struct bvh b;
     skel_map map;
     unsigned missing;
     skel_map_clear(map);
     cli_bvh_open(&in, &b, o->in_path);
-    if (o->map_path) {
-        cli_input_open(&min, o->map_path);
-        if (skel_map_read(&min, &b, map, &d) < 0)
-            cli_fail(cli_input_name(o->map_path), &d);
-        input_close(&min);
-    }
-    if (rootmotion_read(&in, &b, &o->root, map, &missing, m, &d) < 0) {
-        char *msg = missing ? skel_missing_message(&b, missing) : NULL;
-        if (msg)
-            cli_die(name, 0, "%s", msg);
-        cli_fail(name, &d);
-    }
+    if (o->map_path)
+        cli_skel_map_read(o->map_path, &b, map);
+    if (rootmotion_read(&in, &b, &o->root, map, &missing, m, &d) < 0)
+        cli_fail_skeleton(name, &b, missing, &d);
     cli_bvh_warn_extra(name, &b);
     input_close(&in);
     bvh_free(&b);

@@ -15,6 +15,7 @@
 #include "index_inputs.h"
 #include "index_learn.h"
 #include "io.h"
+#include "window.h"
 
 #define DEFAULT_LABEL "-"
 
@@ -237,14 +238,55 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     check_options(o, list_stdin);
 }
 
+/* --list: name, label and shares (or '-') of every entry, as TSV. */
+static void print_list(FILE *fp, const struct index *ix)
+{
+    for (uint64_t i = 0; i < ix->count; i++) {
+        fprintf(fp, "%s\t%s\t", index_name(ix, i), index_label(ix, i));
+        if (!ix->has_shares)
+            fputs("-", fp);
+        for (uint32_t j = 0; ix->has_shares && j < ix->axes; j++)
+            fprintf(fp, "%s%.6g", j ? "," : "", ix->shares[i * ix->axes + j]);
+        fputc('\n', fp);
+    }
+}
+
+/* --info: counts, sizes, similarity, kind and, when some entries are
+ * windows (NAME@START-END), how many and of how many takes; where names
+ * the index in messages. */
+static void print_info(FILE *fp, const struct index *ix, const char *where)
+{
+    struct window_table t;
+    uint64_t windows = 0;
+    fprintf(fp, "entries\t%llu\naxes\t%u\ndim\t%u\nsim\t%s\nshares\t%s\ncompressed\t%s\n"
+            "kind\t%s%s\n",
+            (unsigned long long)ix->count, ix->axes, ix->dim, index_sim_name(ix->sim),
+            ix->has_shares ? "yes" : "no", ix->compressed ? "yes" : "no",
+            index_kind_name(ix->kind), ix->kind_recorded ? "" : " (not recorded: format 1)");
+    if (ix->learned)
+        fprintf(fp, "learned\t%u axes from %u labels (outlier limit %.6g)\n", ix->learn.out_dim,
+                ix->learn.classes, ix->learn.outlier_limit);
+    if (ix->layout.nblocks > 1) {
+        char lay[512];
+        fprintf(fp, "blocks\t%s\n", index_layout_format(&ix->layout, 1, lay, sizeof lay));
+    }
+    cli_index_windows(&t, ix, where);
+    for (uint64_t i = 0; i < ix->count; i++)
+        windows += t.take[i] >= 0;
+    if (windows)
+        fprintf(fp, "windows\t%llu\ntakes\t%zu\n", (unsigned long long)windows, t.ntakes);
+    window_table_free(&t);
+}
+
 /* --list and --info: print what the index at path holds. */
 static void show(const char *path, int list)
 {
     struct index ix;
-    struct diag d = {0, ""};
     cli_index_open(&ix, path);
-    if ((list ? index_write_list(stdout, &ix, &d) : index_write_info(stdout, &ix, &d)) < 0)
-        cli_fail(cli_input_name(path), &d);
+    if (list)
+        print_list(stdout, &ix);
+    else
+        print_info(stdout, &ix, cli_input_name(path));
     index_close(&ix);
     if (fflush(stdout) != 0 || ferror(stdout))
         cli_die(NULL, 0, "Cannot write to standard output: %s.", strerror(errno));

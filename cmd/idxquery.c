@@ -174,12 +174,6 @@ static void read_queries(struct qfile *f, const struct index *ix, const struct q
         cli_die(NULL, 0, "Out of memory.");
 }
 
-/* The name of entry i of the index ctx, for window_table_init. */
-static const char *ix_name(const void *ctx, uint64_t i)
-{
-    return index_name(ctx, i);
-}
-
 /* With the learned similarity, a warning for a query unlike every label
  * the index learned from (idxquery(1), "Learned similarity"). */
 static void warn_outlier(const struct index *ix, const struct query_sim *qs,
@@ -228,7 +222,6 @@ int main(int argc, char **argv)
     struct index ix;
     struct query_sim qs;
     struct output out;
-    struct diag d = {0, ""};
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
@@ -242,8 +235,8 @@ int main(int argc, char **argv)
     if (o.header)
         fputs("query\trank\tname\tlabel\tcos\tangle_deg\n", out.fp);
     struct window_table wt = {0, NULL, NULL, NULL, 0};
-    if (o.suppress && window_table_init(&wt, ix.count, ix_name, &ix, &d) < 0)
-        cli_fail(NULL, &d);
+    if (o.suppress)
+        cli_index_windows(&wt, &ix, NULL);
     for (int i = 0; i < nfiles; i++)
         print_matches(&ix, &qs, &o.qo, &files[i], out.fp, o.suppress ? &wt : NULL, o.keep);
     window_table_free(&wt);

@@ -59,37 +59,25 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }
+    if (o->channels)
+        cli_print_columns(argc, argv, optind, o->local ? BONEDIR_ALL_COLS : BONEDIR_OUT_COLS,
+                          bonedir_column_name);
     o->in_path = cli_single_operand(argc, argv, optind);
-    if (o->channels && o->in_path)
-        cli_usage_error("--channels prints the fixed column names; it reads no FILE.");
 }
 
-/* pos2dir's main: options, then the column names or the directions. */
+/* pos2dir's main: options (--channels prints the names and exits), then the directions. */
 int main(int argc, char **argv)
 {
     struct options o;
     struct diag d = {0, ""};
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    if (o.channels) {
-        char name[40];
-        for (int c = 0; c < (o.local ? BONEDIR_ALL_COLS : BONEDIR_OUT_COLS); c++) {
-            bonedir_column_name(c, name, sizeof name);
-            puts(name);
-        }
-        if (fflush(stdout) != 0 || ferror(stdout))
-            cli_die(NULL, 0, "Cannot write the column names to standard output.");
-        return 0;
-    }
     struct matrix pos, dir;
     npy_read_single(o.in_path, &pos);
     if (bonedir_features(&pos, o.local, &dir, &d) < 0)
         cli_fail(cli_input_name(o.in_path), &d);
     matrix_free(&pos);
-    struct output out;
-    cli_output_open(&out, o.out_path);
-    npy_write(out.fp, &dir);   /* a write error surfaces at the commit */
-    cli_output_commit(&out, o.out_path);
+    npy_write_single(o.out_path, &dir);
     matrix_free(&dir);
     return 0;
 }

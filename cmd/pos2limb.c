@@ -63,28 +63,18 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }
+    if (o->channels)
+        cli_print_columns(argc, argv, optind, LIMB_COLS, limb_column_name);
     o->in_path = cli_single_operand(argc, argv, optind);
-    if (o->channels && o->in_path)
-        cli_usage_error("--channels prints the fixed column names; it reads no FILE.");
 }
 
-/* pos2limb's main: options, then the column names or the row. */
+/* pos2limb's main: options (--channels prints the names and exits), then the row. */
 int main(int argc, char **argv)
 {
     struct options o;
     struct diag d = {0, ""};
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    if (o.channels) {
-        char name[32];
-        for (int c = 0; c < LIMB_COLS; c++) {
-            limb_column_name(c, name, sizeof name);
-            puts(name);
-        }
-        if (fflush(stdout) != 0 || ferror(stdout))
-            cli_die(NULL, 0, "Cannot write the column names to standard output.");
-        return 0;
-    }
     struct matrix pos;
     double v[LIMB_COLS];
     npy_read_single(o.in_path, &pos);
@@ -92,9 +82,6 @@ int main(int argc, char **argv)
         cli_fail(cli_input_name(o.in_path), &d);
     matrix_free(&pos);
     struct matrix row = {1, LIMB_COLS, v};
-    struct output out;
-    cli_output_open(&out, o.out_path);
-    npy_write(out.fp, &row);   /* a write error surfaces at the commit */
-    cli_output_commit(&out, o.out_path);
+    npy_write_single(o.out_path, &row);
     return 0;
 }

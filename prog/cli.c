@@ -69,6 +69,15 @@ const char *cli_single_operand(int argc, char **argv, int first)
     return first < argc ? argv[first] : NULL;
 }
 
+/* A filter's operand, none with --channels. */
+const char *cli_channels_operand(int argc, char **argv, int first, int channels)
+{
+    const char *path = cli_single_operand(argc, argv, first);
+    if (channels && path)
+        cli_usage_error("--channels prints the fixed column names; it reads no FILE.");
+    return path;
+}
+
 /* Report a library failure and exit 1, removing partial outputs. */
 void cli_fail(const char *file, const struct diag *d)
 {
@@ -103,8 +112,8 @@ void cli_warn(const char *file, long line, const char *fmt, ...)
     fputc('\n', stderr);
 }
 
-/* The hint GNU tools give after a usage error. */
-void cli_try_help(void)
+/* Print "Try 'PROGRAM --help' for more information." to stderr. */
+static void cli_try_help(void)
 {
     fprintf(stderr, "Try '%s --help' for more information.\n", cli_program);
 }

@@ -86,6 +86,17 @@ const char *cli_input_name(const char *operand);
  * error. */
 const char *cli_single_operand(int argc, char **argv, int first);
 
+/* The same for a filter whose --channels (channels set) prints its fixed
+ * column names: an operand with it is a usage error. */
+const char *cli_channels_operand(int argc, char **argv, int first, int channels);
+
+/* --channels of a filter whose n column names are fixed, once the options
+ * are parsed: an operand (from argv[first]) is a usage error; else the
+ * names, name(c, buf, size) giving column c's, one per line on standard
+ * output, and exit 0 (1 when they cannot be written). */
+noreturn void cli_print_columns(int argc, char **argv, int first, int n,
+                                void (*name)(int c, char *buf, size_t size));
+
 /* "PROGRAM: FILE:LINE: message" (or "PROGRAM: FILE: message" when d->line is
  * 0, or "PROGRAM: message" when file is NULL) on stderr; removes any
  * temporary output file not yet committed; exit 1. */
@@ -119,9 +130,6 @@ noreturn void cli_usage_error(const char *fmt, ...)
 noreturn void cli_usage(int status, const char *help, ...)
     __attribute__((format(printf, 2, 3)));
 
-/* Print "Try 'PROGRAM --help' for more information." to stderr. */
-void cli_try_help(void);
-
 /* Print "PROGRAM (mocapidx) VERSION" and the licence line to stdout, exit 0. */
 noreturn void cli_version(void);
 
@@ -154,6 +162,17 @@ void cli_bvh_open(struct input *in, struct bvh *b, const char *path);
  * Frames: count, which were read but ignored; nothing when there are none. */
 void cli_bvh_warn_extra(const char *name, const struct bvh *b);
 
+/* For the programs with --map: read the CANONICAL<TAB>JOINT lines of the
+ * file at path into map (a skel_map: the entries it gives; the rest stay
+ * as they were), or fail naming it (exit 1). */
+void cli_skel_map_read(const char *path, const struct bvh *b, long *map);
+
+/* Fail (exit 1) about name after the canonical body of b could not be
+ * computed: the mapping's whole message when canonical joints are missing
+ * (bits of missing, skel_missing_message), else d's. */
+noreturn void cli_fail_skeleton(const char *name, const struct bvh *b, unsigned missing,
+                                const struct diag *d);
+
 /* Open the named input (NULL or "-": standard input) or fail naming it. */
 void cli_input_open(struct input *in, const char *path);
 
@@ -178,13 +197,9 @@ void *cli_malloc(const char *file, size_t n);
  * error. */
 void npy_read_single(const char *path, struct matrix *m);
 
-/* For programs that handle a stream of matrices, one result per array:
- * the next array of in (named name in messages) into m.  *count is the
- * number of arrays read so far (start it at 0).  Returns 1 for an array,
- * 0 at the end of the stream.  A stream without any array, or a bad array,
- * fails (exit 1); a bad array after the first is named by its position:
- * "Array 2 of the stream: ...". */
-int cli_npy_next(struct input *in, const char *name, long *count, struct matrix *m);
+/* For programs that write one matrix: m to the named output (NULL or "-":
+ * stdout), committed (cli_output_open, cli_output_commit), or fail. */
+void npy_write_single(const char *path, const struct matrix *m);
 
 /* What a stream program does with one array m (number index, from 1, of
  * the stream name): write its result to fp.  0 goes on; -1 stops reading
@@ -216,5 +231,11 @@ int cli_parse_sim(const char *arg);
 /* Open an index file, or standard input for NULL or "-", or fail naming
  * it (exit 1); close it with index_close. */
 void cli_index_open(struct index *ix, const char *path);
+
+struct window_table;
+/* The window table of ix's entries (window.h: which are windows
+ * NAME@START-END of which take), or fail (exit 1) naming where (NULL:
+ * no file); release it with window_table_free. */
+void cli_index_windows(struct window_table *t, const struct index *ix, const char *where);
 
 #endif

@@ -8,6 +8,43 @@
 #include "bvh.h"
 #include "cli.h"
 #include "npy.h"
+#include "skeleton.h"
+
+/* --map: read the file at path into map, or fail naming it. */
+void cli_skel_map_read(const char *path, const struct bvh *b, long *map)
+{
+    struct input in;
+    struct diag d = {0, ""};
+    cli_input_open(&in, path);
+    if (skel_map_read(&in, b, map, &d) < 0)
+        cli_fail(cli_input_name(path), &d);
+    input_close(&in);
+}
+
+/* A failed canonical body: the mapping's message, or d's. */
+noreturn void cli_fail_skeleton(const char *name, const struct bvh *b, unsigned missing,
+                                const struct diag *d)
+{
+    char *msg = missing ? skel_missing_message(b, missing) : NULL;
+    if (msg)
+        cli_die(name, 0, "%s", msg);
+    cli_fail(name, d);
+}
+
+/* --channels: no operand, the column names on standard output. */
+noreturn void cli_print_columns(int argc, char **argv, int first, int n,
+                                void (*name)(int c, char *buf, size_t size))
+{
+    char buf[64];
+    cli_channels_operand(argc, argv, first, 1);
+    for (int c = 0; c < n; c++) {
+        name(c, buf, sizeof buf);
+        puts(buf);
+    }
+    if (fflush(stdout) != 0 || ferror(stdout))
+        cli_die(NULL, 0, "Cannot write the column names to standard output.");
+    exit(0);
+}
 
 /* Open an input operand or fail with its name and the reason. */
 void cli_input_open(struct input *in, const char *path)
@@ -67,8 +104,13 @@ void cli_die_array(const char *name, long index, const char *fmt, ...)
     cli_fail_array(name, index, &d);
 }
 
-/* The next array of a stream of motions (one result per array). */
-int cli_npy_next(struct input *in, const char *name, long *count, struct matrix *m)
+/* For programs that handle a stream of matrices, one result per array:
+ * the next array of in (named name in messages) into m.  *count is the
+ * number of arrays read so far (start it at 0).  Returns 1 for an array,
+ * 0 at the end of the stream.  A stream without any array, or a bad array,
+ * fails (exit 1); a bad array after the first is named by its position:
+ * "Array 2 of the stream: ...". */
+static int cli_npy_next(struct input *in, const char *name, long *count, struct matrix *m)
 {
     struct diag d = {0, ""};
     int rc = npy_read(in, m, &d);
@@ -98,6 +140,15 @@ void cli_each_array(const char *in_path, const char *out_path, cli_array_fn *fn,
     }
     input_close(&in);
     cli_output_commit(&out, out_path);
+}
+
+/* Programs that write one matrix: write it, commit or fail. */
+void npy_write_single(const char *path, const struct matrix *m)
+{
+    struct output out;
+    cli_output_open(&out, path);
+    npy_write(out.fp, m);   /* a write error surfaces at the commit */
+    cli_output_commit(&out, path);
 }
 
 /* Programs that handle one matrix: read the first, warn about the rest. */

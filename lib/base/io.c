@@ -495,19 +495,3 @@ int output_commit(struct output *out, struct diag *d)
     memset(out, 0, sizeof *out);
     return err ? -1 : 0;
 }
-
-/* Discard an output that will not be completed. */
-void output_abort(struct output *out)
-{
-    if (out->direct)
-        fclose(out->fp);
-    else if (out->path) {
-        if (out->fp)
-            fclose(out->fp);
-        unlink(out->tmp_path);
-        untrack(out->tmp_path);
-        free(out->tmp_path);
-        free(out->path);
-    }
-    memset(out, 0, sizeof *out);
-}

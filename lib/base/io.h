@@ -90,10 +90,7 @@ int output_open(struct output *out, const char *path, struct diag *d);
  * rename a file into place.  On error the temporary file is removed. */
 int output_commit(struct output *out, struct diag *d);
 
-/* Give up: close and remove the temporary file (no-op for stdout). */
-void output_abort(struct output *out);
-
-/* Remove every temporary file of outputs not yet committed or aborted;
+/* Remove every temporary file of outputs not yet committed;
  * async-signal-safe (uses unlink only), for cli_fail and the programs'
  * signal handlers. */
 void output_abort_all(void);

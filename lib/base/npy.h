@@ -44,10 +44,6 @@ int npy_parse_header(const char *hdr, size_t len, size_t *rows, size_t *cols,
 /* Write m as one .npy v1.0 array.  Returns 0, or -1 with errno set. */
 int npy_write(FILE *fp, const struct matrix *m);
 
-/* Write only the header of a rows x cols array; the caller writes the
- * rows * cols little-endian doubles after it.  0, or -1 with errno. */
-int npy_write_header(FILE *fp, unsigned long long rows, size_t cols);
-
 /* Write a rows x cols block of doubles given as a pointer. */
 int npy_write_data(FILE *fp, size_t rows, size_t cols, const double *data);
 

@@ -8,8 +8,8 @@
 
 /* Write the preamble and header of a rows x cols '<f8' C-order array,
  * padded with spaces so the data starts at a multiple of 64 bytes; for
- * writers that stream the rows after it. */
-int npy_write_header(FILE *fp, unsigned long long rows, size_t cols)
+ * writers that stream the rows after it.  0, or -1 with errno. */
+static int npy_write_header(FILE *fp, unsigned long long rows, size_t cols)
 {
     char hdr[192];
     int n = snprintf(hdr + 10, sizeof hdr - 10,

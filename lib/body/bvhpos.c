@@ -24,8 +24,9 @@ void bvhpos_defaults(struct bvhpos_opts *o)
     o->local = 0;
 }
 
-/* Only --joints all --frame world --scale none needs no mapping. */
-int bvhpos_needs_map(const struct bvhpos_opts *o)
+/* 1 when the options need the canonical mapping (canonical joints, the body
+ * frame or the body scale); 0 for --joints all --frame world --scale none. */
+static int bvhpos_needs_map(const struct bvhpos_opts *o)
 {
     return !o->all_joints || o->frame == BVHPOS_BODY || o->scale_body;
 }
@@ -184,25 +185,6 @@ static int finish(const struct bvh *b, const struct bvhpos_opts *o, const skel_m
     }
     *out = pos;
     return 0;
-}
-
-/* The whole computation over a motion matrix. */
-int bvhpos_compute(const struct bvh *b, const struct matrix *motion,
-                   const struct bvhpos_opts *o, skel_map map, unsigned *missing,
-                   struct matrix *out, struct diag *d)
-{
-    struct collector c;
-    out->rows = out->cols = 0;
-    out->data = NULL;
-    if (prepare(b, o, map, missing, &c, d) < 0)
-        return -1;
-    int rc = 0;
-    for (size_t i = 0; i < motion->rows && rc == 0; i++)
-        rc = collector_row(&c, MATRIX_ROW(motion, i), d);
-    if (rc == 0)
-        rc = finish(b, o, map, &c, out, d);
-    collector_free(&c);
-    return rc;
 }
 
 /* The whole computation, reading the frames from in as they come. */

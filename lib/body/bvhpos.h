@@ -39,29 +39,20 @@ struct bvhpos_opts {
  * body scale, the file's rate, positions (not bones). */
 void bvhpos_defaults(struct bvhpos_opts *o);
 
-/* 1 when the options need the canonical mapping (canonical joints, the body
- * frame or the body scale); 0 for --joints all --frame world --scale none. */
-int bvhpos_needs_map(const struct bvhpos_opts *o);
-
-/* Compute the positions of skeleton b for motion (frames x b->nchannels
- * frame lines, angles in degrees) into out (allocated here): one row per
- * (resampled) frame, 3 columns per output joint.  map holds entries fixed by
- * a --map file (or all -1); the rules fill the rest when the options need
- * the mapping, and a joint they cannot find makes this return -1 with
- * *missing set (bit c for canonical joint c; see skel_missing_message) and
- * d set.  Other errors (a zero body size, a frame time of 0 with fps, with
- * bones a bone of length 0 or with local a torso without a frame, bones
- * with all_joints, local without bones) are -1 with d set and *missing 0. */
-int bvhpos_compute(const struct bvh *b, const struct matrix *motion,
-                   const struct bvhpos_opts *o, skel_map map, unsigned *missing,
-                   struct matrix *out, struct diag *d);
-
-/* The same as bvhpos_compute, reading the frame lines from in after
- * bvh_read_header() and computing each as it arrives (the frames are never
- * stored whole: memory is the output's).  A malformed frame line is an
- * error with its line number, as from bvh_read_frames; frame lines after
- * the Frames: count are counted in b->extra_lines.  The mapping is checked
- * before any frame is read. */
+/* Compute the positions of skeleton b into out (allocated here): one row
+ * per (resampled) frame, 3 columns per output joint.  The frame lines
+ * (angles in degrees) are read from in after bvh_read_header() and each
+ * is computed as it arrives (the frames are never stored whole: memory is
+ * the output's).  A malformed frame line is an error with its line
+ * number, as from bvh_read_frames; frame lines after the Frames: count
+ * are counted in b->extra_lines.  map holds entries fixed by a --map file
+ * (or all -1); the rules fill the rest when the options need the mapping,
+ * and a joint they cannot find makes this return -1 with *missing set
+ * (bit c for canonical joint c; see skel_missing_message) and d set; the
+ * mapping is checked before any frame is read.  Other errors (a zero body
+ * size, a frame time of 0 with fps, with bones a bone of length 0 or with
+ * local a torso without a frame, bones with all_joints, local without
+ * bones) are -1 with d set and *missing 0. */
 int bvhpos_read(struct input *in, struct bvh *b, const struct bvhpos_opts *o,
                 skel_map map, unsigned *missing, struct matrix *out, struct diag *d);
 

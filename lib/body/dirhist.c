@@ -9,8 +9,11 @@
  * angles) is not a direction and must not be binned as one. */
 #define DIRHIST_UNIT_TOL 1e-6
 
-/* The Fibonacci lattice of bins points (dirhist.h). */
-void dirhist_lattice(size_t bins, double *points)
+/* The bins points of the Fibonacci lattice, x y z each, into
+ * points[3 * bins]: point i at height y = 1 - 2 (i + 1/2) / bins and
+ * longitude pi (1 + sqrt 5) (i + 1/2), so the points cover the sphere
+ * evenly and the same bins always give the same points. */
+static void dirhist_lattice(size_t bins, double *points)
 {
     const double turn = M_PI * (1 + sqrt(5.0));
     for (size_t i = 0; i < bins; i++) {

@@ -19,12 +19,6 @@
 #include "diag.h"
 #include "matrix.h"
 
-/* The bins points of the Fibonacci lattice, x y z each, into
- * points[3 * bins]: point i at height y = 1 - 2 (i + 1/2) / bins and
- * longitude pi (1 + sqrt 5) (i + 1/2), so the points cover the sphere
- * evenly and the same bins always give the same points. */
-void dirhist_lattice(size_t bins, double *points);
-
 /* The soft histogram of every direction triple of x (x->cols a multiple of
  * 3, x->rows >= 1) over the lattice of bins points, with concentration
  * kappa > 0, as the 1 x (x->cols / 3 * bins) matrix *out (triple g's bins

@@ -66,9 +66,12 @@ static double gradient(const double *x, size_t stride, size_t n, size_t i, doubl
     return (x[(i + 1) * stride] - x[(i - 1) * stride]) / (2 * dt);
 }
 
-/* Velocity in the heading frame and heading rate, row by row. */
-int rootmotion_from_positions(const struct matrix *pos, double dt, struct matrix *out,
-                              struct diag *d)
+/* The root motion (above) of canonical positions pos (rows x 48, as
+ * bvhpos_read gives them: y up, world frame), rows dt seconds apart,
+ * into out (rows x 4, allocated here).  Fewer than 2 rows, a dt that is
+ * not above 0 and no row with a heading are errors. */
+static int rootmotion_from_positions(const struct matrix *pos, double dt, struct matrix *out,
+                                     struct diag *d)
 {
     out->rows = out->cols = 0;
     out->data = NULL;

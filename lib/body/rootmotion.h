@@ -1,5 +1,5 @@
 /* rootmotion.h - what bvh2root computes: the motion of the body root in
- * the body's own heading frame, for any skeleton (issue 21).
+ * the body's own heading frame, for any skeleton.
  *
  * The body root is the canonical hips joint (skeleton.h), where bvhpos.h
  * puts it: world positions turned to y up, resampled when asked, divided
@@ -46,13 +46,6 @@ struct rootmotion_opts {
 
 /* The default options: detected up axis, the file's rate. */
 void rootmotion_defaults(struct rootmotion_opts *o);
-
-/* The root motion (above) of canonical positions pos (rows x 48, as
- * bvhpos_compute gives them: y up, world frame), rows dt seconds apart,
- * into out (rows x 4, allocated here).  Fewer than 2 rows, a dt that is
- * not above 0 and no row with a heading are errors. */
-int rootmotion_from_positions(const struct matrix *pos, double dt, struct matrix *out,
-                              struct diag *d);
 
 /* The whole computation over a BVH take: read its frame lines from in
  * after bvh_read_header() (as bvhpos_read, whose errors, *missing and

@@ -119,8 +119,8 @@ int sheet_read_tsv(struct input *in, struct sheet_match **rows, size_t *n, struc
     return 0;
 }
 
-/* See sheet.h. */
-int sheet_name_ok(const char *name)
+/* 1 when name may be looked up as a file name: not empty, no '/', no "..". */
+static int sheet_name_ok(const char *name)
 {
     return *name && !strchr(name, '/') && !strstr(name, "..");
 }
@@ -202,8 +202,10 @@ int sheet_read_list(struct input *in, struct sheet_entry **list, size_t *n, stru
     return 0;
 }
 
-/* See sheet.h. */
-int sheet_find(const struct sheet_opts *o, const char *name, char **path, struct diag *d)
+/* Find the file of motion name: the list's entry, else the first
+ * DIR/NAME.bvh or DIR/NAME.bvh.gz that is a regular file.  *path is
+ * allocated (free it); NULL (and 0) when there is none. */
+static int sheet_find(const struct sheet_opts *o, const char *name, char **path, struct diag *d)
 {
     static const char *const ext[] = {".bvh", ".bvh.gz"};
     struct stat st;

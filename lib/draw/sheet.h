@@ -40,9 +40,6 @@ void sheet_free_matches(struct sheet_match *rows, size_t n);
 int sheet_read_list(struct input *in, struct sheet_entry **list, size_t *n, struct diag *d);
 void sheet_free_list(struct sheet_entry *list, size_t n);
 
-/* 1 when name may be looked up as a file name: not empty, no '/', no "..". */
-int sheet_name_ok(const char *name);
-
 /* Joint positions (canonical body, frames x 48) and seconds per frame of
  * the motion file path; 0, or -1 with d filled. */
 typedef int sheet_positions_fn(void *ctx, const char *path, struct matrix *pos,
@@ -57,11 +54,6 @@ struct sheet_opts {
     sheet_positions_fn *positions;
     void *ctx;
 };
-
-/* Find the file of motion name: the list's entry, else the first
- * DIR/NAME.bvh or DIR/NAME.bvh.gz that is a regular file.  *path is
- * allocated (free it); NULL (and 0) when there is none. */
-int sheet_find(const struct sheet_opts *o, const char *name, char **path, struct diag *d);
 
 /* Write the page: a section per query (in order of first appearance), the
  * query's strip and animation on top, then a row per match.  A motion that

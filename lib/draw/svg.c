@@ -53,9 +53,11 @@ static int bone_at(int i)
     return order[i];
 }
 
-/* See svg.h: SVG_ANIMATE_KEYS_PER_SECOND over the take's duration plus
- * one, at least 2, at most SVG_ANIMATE_MAX_KEYS and the frame count. */
-size_t svg_animate_keys(size_t count, double frame_time)
+/* The number of keyframes --animate uses for count frames at frame_time
+ * seconds each when no -n is given: SVG_ANIMATE_KEYS_PER_SECOND over the
+ * take's duration plus one, at least 2, at most SVG_ANIMATE_MAX_KEYS and
+ * the frame count. */
+static size_t svg_animate_keys(size_t count, double frame_time)
 {
     double secs = (double)(count > 0 ? count - 1 : 0) * frame_time;
     double keys = floor(secs * SVG_ANIMATE_KEYS_PER_SECOND + 0.5) + 1;

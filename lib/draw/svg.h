@@ -41,10 +41,6 @@ struct svg_opts {
  * than tab as U+FFFD (XML 1.0 cannot hold them).  0, or -1 on a write error. */
 int svg_escape(FILE *fp, const char *s);
 
-/* The number of keyframes --animate uses for count frames at frame_time
- * seconds each when no -n is given. */
-size_t svg_animate_keys(size_t count, double frame_time);
-
 /* Write the strip (or, with o->animate, the animated figure) of the
  * positions matrix m, which must have passed stickfig_check.  Returns 0,
  * or -1 with d filled (a write error sets errno too). */

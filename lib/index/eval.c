@@ -599,7 +599,7 @@ static void write_row(FILE *fp, const char *kind, double eps, const char *label,
 /* Print the result: three sections, each with a header line, separated by
  * two blank lines (gnuplot's "index"); the sweep has one block per class
  * (one blank line apart) so each class draws as its own curve. */
-void eval_write(FILE *fp, const struct eval_result *r)
+static void eval_write(FILE *fp, const struct eval_result *r)
 {
     fputs("kind\teps\tlabel\tprecision\trecall\tf1\n", fp);
     for (size_t c = 0; c < r->nclasses; c++) {

@@ -108,10 +108,6 @@ int eval_run_held_out(const struct index *ix, const struct index *queries,
  * the hubness line; names come from ix. */
 void eval_write_summary(FILE *fp, const struct eval_result *r, const struct index *ix);
 
-/* Print the three sections of the whole sweep (idxeval(1), OUTPUT):
- * sweep, best, map. */
-void eval_write(FILE *fp, const struct eval_result *r);
-
 /* eval_write, then the hubness line as a fourth section (idxeval --sweep). */
 void eval_write_sweep(FILE *fp, const struct eval_result *r, const struct index *ix);
 

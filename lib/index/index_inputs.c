@@ -4,6 +4,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -11,9 +12,9 @@
 #include "npy.h"
 #include "window.h"
 
-/* Append an input (path copied; label borrowed). */
-int index_inputs_add(struct index_inputs *s, const char *path, const char *label,
-                     struct diag *d)
+/* Append path (copied) under label (borrowed: it must outlive s). */
+static int index_inputs_add(struct index_inputs *s, const char *path, const char *label,
+                            struct diag *d)
 {
     if (s->n == s->cap) {
         size_t ncap = s->cap ? s->cap * 2 : 16;
@@ -59,9 +60,11 @@ static void free_names(char **names, size_t n)
     free(names);
 }
 
-/* Append the vector files of directory dir, sorted, under label. */
-int index_inputs_add_dir(struct index_inputs *s, const char *dir, const char *label,
-                         struct diag *d)
+/* Append the vector files of directory dir (names ending in .vec, .npy,
+ * .vec.gz or .npy.gz, not hidden), in byte order of their names; a
+ * directory without any is an error saying how else to name the inputs. */
+static int index_inputs_add_dir(struct index_inputs *s, const char *dir, const char *label,
+                                struct diag *d)
 {
     DIR *dp = opendir(dir);
     if (!dp)
@@ -561,55 +564,4 @@ void index_build_free(struct index_build *bd)
     free(bd->name);
     index_builder_free(bd->b);
     memset(bd, 0, sizeof *bd);
-}
-
-/* ------------------------------------------------------------ showing */
-
-/* idxbuild --list: name, label and shares (or '-') of every entry. */
-int index_write_list(FILE *fp, const struct index *ix, struct diag *d)
-{
-    (void)d;
-    for (uint64_t i = 0; i < ix->count; i++) {
-        fprintf(fp, "%s\t%s\t", index_name(ix, i), index_label(ix, i));
-        if (!ix->has_shares)
-            fputs("-", fp);
-        for (uint32_t j = 0; ix->has_shares && j < ix->axes; j++)
-            fprintf(fp, "%s%.6g", j ? "," : "", ix->shares[i * ix->axes + j]);
-        fputc('\n', fp);
-    }
-    return 0;
-}
-
-/* The name of entry i of the index ctx, for window_table_init. */
-static const char *ix_name(const void *ctx, uint64_t i)
-{
-    return index_name(ctx, i);
-}
-
-/* idxbuild --info: counts, sizes, similarity, kind and, when some
- * entries are windows (NAME@START-END), how many and of how many takes. */
-int index_write_info(FILE *fp, const struct index *ix, struct diag *d)
-{
-    struct window_table t;
-    uint64_t windows = 0;
-    fprintf(fp, "entries\t%llu\naxes\t%u\ndim\t%u\nsim\t%s\nshares\t%s\ncompressed\t%s\n"
-            "kind\t%s%s\n",
-            (unsigned long long)ix->count, ix->axes, ix->dim, index_sim_name(ix->sim),
-            ix->has_shares ? "yes" : "no", ix->compressed ? "yes" : "no",
-            index_kind_name(ix->kind), ix->kind_recorded ? "" : " (not recorded: format 1)");
-    if (ix->learned)
-        fprintf(fp, "learned\t%u axes from %u labels (outlier limit %.6g)\n", ix->learn.out_dim,
-                ix->learn.classes, ix->learn.outlier_limit);
-    if (ix->layout.nblocks > 1) {
-        char lay[512];
-        fprintf(fp, "blocks\t%s\n", index_layout_format(&ix->layout, 1, lay, sizeof lay));
-    }
-    if (window_table_init(&t, ix->count, ix_name, ix, d) < 0)
-        return -1;
-    for (uint64_t i = 0; i < ix->count; i++)
-        windows += t.take[i] >= 0;
-    if (windows)
-        fprintf(fp, "windows\t%llu\ntakes\t%zu\n", (unsigned long long)windows, t.ntakes);
-    window_table_free(&t);
-    return 0;
 }

@@ -2,7 +2,7 @@
  * files to read, from operands, directories and FILE<TAB>LABEL lists, and
  * the build itself, which reads each input (a vector file or an index,
  * told apart by content) into an index_builder and decides the recorded
- * similarity and kind; and what --list and --info print about an index.
+ * similarity and kind.
  * Pure: every failure is a struct diag, and index_build.where names the
  * file it is about.
  */
@@ -10,7 +10,6 @@
 #define MOCAPIDX_INDEX_INPUTS_H
 
 #include <stddef.h>
-#include <stdio.h>
 #include "diag.h"
 #include "index.h"
 #include "io.h"
@@ -31,16 +30,6 @@ struct index_inputs {
     char **labels;
     size_t nlabels;
 };
-
-/* Append path (copied) under label (borrowed: it must outlive s). */
-int index_inputs_add(struct index_inputs *s, const char *path, const char *label,
-                     struct diag *d);
-
-/* Append the vector files of directory dir (names ending in .vec, .npy,
- * .vec.gz or .npy.gz, not hidden), in byte order of their names; a
- * directory without any is an error saying how else to name the inputs. */
-int index_inputs_add_dir(struct index_inputs *s, const char *dir, const char *label,
-                         struct diag *d);
 
 /* Append an operand: the vector files of path when it is a directory
  * (index_inputs_add_dir), else path itself (index_inputs_add). */
@@ -113,10 +102,5 @@ int index_build_finish(struct index_build *bd, struct diag *d);
 
 /* Release the build (safe after any failure). */
 void index_build_free(struct index_build *bd);
-
-/* What idxbuild --list and --info print about ix, as TSV to fp (a window
- * table that cannot be built is an error). */
-int index_write_list(FILE *fp, const struct index *ix, struct diag *d);
-int index_write_info(FILE *fp, const struct index *ix, struct diag *d);
 
 #endif

@@ -7,9 +7,10 @@
 #include "query.h"
 #include "strmap.h"
 
-/* Class ids of n labels (index_learn.h). */
-int index_label_ids(const char *const *labels, uint64_t n, int32_t *cls, uint64_t *labelled,
-                    struct diag *d)
+/* Class ids of n labels for the fit: distinct labels numbered in order of
+ * first appearance, -1 for '-'; *labelled counts the others. */
+static int index_label_ids(const char *const *labels, uint64_t n, int32_t *cls,
+                           uint64_t *labelled, struct diag *d)
 {
     struct strmap ids = {0, 0, NULL, NULL};
     uint64_t next = 0, id;

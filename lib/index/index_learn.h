@@ -16,11 +16,6 @@
  * ...), out of memory. */
 int index_learn(struct index_builder *b, const struct learn_opts *o, struct diag *d);
 
-/* Class ids of n labels for the fit: distinct labels numbered in order of
- * first appearance, -1 for '-'; *labelled counts the others. */
-int index_label_ids(const char *const *labels, uint64_t n, int32_t *cls, uint64_t *labelled,
-                    struct diag *d);
-
 /* The honest leave-one-out similarities of a learned index ix (idxeval):
  * sim (n x n) as learn_loo_similarity gives them, from the entries'
  * embeddings by s (query_sim_init_learned on ix), the labels (labels[i]
