@@ -1,44 +1,12 @@
 #!/usr/bin/env bats
 # bvh2pos: BVH motion -> .npy matrix of joint positions (forward
 # kinematics, canonical body, body frame, body scale, resampling), and the
-# skeleton-independence tests of issue 11.
+# skeleton-independence tests: the same take under other joint names,
+# roots, units and headings gives the same output.
 load common
 
 B="$DATA/bvh"
 VARIANT="$MOCAPIDX_SRCDIR/tests/bvhvariant.py"
-
-# A matrix as text, values within 1e-9 of 0 printed as 0, others with %g
-# (6 significant digits), so hand-computed positions compare as text.
-as_text() {
-    bvh2pos "$@" | mat2txt | awk '{ for (i = 1; i <= NF; i++) printf "%s%g", (i > 1 ? " " : ""), (($i < 1e-9 && $i > -1e-9) ? 0 : $i); print "" }'
-}
-
-# The largest absolute difference between the .npy matrices $1 and $2 over
-# the rows both have; fails when the column counts differ or the row counts
-# by more than $3 (default 0).
-maxdiff() {
-    mat2txt "$1" > "$BATS_TEST_TMPDIR/maxdiff-a.txt" || return 1
-    mat2txt "$2" > "$BATS_TEST_TMPDIR/maxdiff-b.txt" || return 1
-    awk -v slack="${3:-0}" '
-        NR == FNR { a[FNR] = $0; na = FNR; next }
-        { nb = FNR
-          if (FNR <= na) {
-              n = split(a[FNR], x, " ")
-              if (n != NF) { print "columns differ: " n " and " NF; bad = 1; exit 1 }
-              for (i = 1; i <= NF; i++) { d = x[i] - $i; if (d < 0) d = -d; if (d > m) m = d }
-          } }
-        END { if (bad) exit 1
-              if (na - nb > slack || nb - na > slack) { print "rows differ: " na " and " nb; exit 1 }
-              printf "%.3g\n", m }' "$BATS_TEST_TMPDIR/maxdiff-a.txt" "$BATS_TEST_TMPDIR/maxdiff-b.txt"
-}
-
-# Assert maxdiff $1 $2 (row slack $4) is at most $3.
-expect_close() {
-    local d
-    d=$(maxdiff "$1" "$2" "${4:-0}") || { echo "$d" >&2; return 1; }
-    echo "max difference $d (tolerance $3)" >&2
-    awk -v d="$d" -v t="$3" 'BEGIN { exit !(d <= t) }'
-}
 
 # Each argument list $2 ... (split into words) with humanoid.bvh is a
 # usage error: the message $1, then the hint, on stderr; nothing on stdout.
@@ -99,7 +67,7 @@ expect_usage_each() {
     # fk-chain.bvh: A (ROOT, ZYX) - B (XYZ) - C (YXZ) - D (ZXY, position
     # channels replacing its offset); the positions below are worked out in
     # tests/unit/test_fk.c's comments.
-    run as_text --joints all --frame world --scale none --up y "$B/fk-chain.bvh"
+    run rounded_matrix bvh2pos --joints all --frame world --scale none --up y "$B/fk-chain.bvh"
     expect_status 0
     [ "$output" = "10 20 30 10 21 30 10 21 32 9 21 32
 0 0 0 1 0 0 1 0 2 1 1 2
@@ -108,9 +76,9 @@ expect_usage_each() {
 0 0 0 1 0 0 3 0 0 3 0 3.5" ]
     # Its offsets run more along z than y, so z is detected as up and
     # (x, y, z) becomes (x, z, -y); --up z says the same.
-    run as_text --joints all --frame world --scale none "$B/fk-chain.bvh"
+    run rounded_matrix bvh2pos --joints all --frame world --scale none "$B/fk-chain.bvh"
     [ "$(printf '%s\n' "$output" | sed -n 1p)" = "10 30 -20 10 30 -21 10 32 -21 9 32 -21" ]
-    [ "$output" = "$(as_text --joints all --frame world --scale none --up z "$B/fk-chain.bvh")" ]
+    [ "$output" = "$(rounded_matrix bvh2pos --joints all --frame world --scale none --up z "$B/fk-chain.bvh")" ]
 }
 
 @test "bvh2pos: --channels prints the canonical column names, or every joint's" {
@@ -209,12 +177,12 @@ Leg.z" ]
     bvh2pos --bones --local "$CMU/09_03.bvh.gz" | mat2txt -p 17 | cut -d' ' -f46-72 | txt2mat > "$BATS_TEST_TMPDIR/a.npy"
     for opts in "--frame world --scale none" "--frame world --up y"; do
         bvh2pos --bones --local $opts "$BATS_TEST_TMPDIR/t.bvh" | mat2txt -p 17 | cut -d' ' -f46-72 | txt2mat > "$BATS_TEST_TMPDIR/b.npy"
-        expect_close "$BATS_TEST_TMPDIR/a.npy" "$BATS_TEST_TMPDIR/b.npy" 1e-9
+        expect_npy_close "$BATS_TEST_TMPDIR/a.npy" "$BATS_TEST_TMPDIR/b.npy" 1e-9
     done
     # The global ones move with the heading in the world frame.
     bvh2pos --bones "$CMU/09_03.bvh.gz" > "$BATS_TEST_TMPDIR/g.npy"
     bvh2pos --bones --frame world "$BATS_TEST_TMPDIR/t.bvh" > "$BATS_TEST_TMPDIR/gw.npy"
-    ! expect_close "$BATS_TEST_TMPDIR/g.npy" "$BATS_TEST_TMPDIR/gw.npy" 0.1
+    ! expect_npy_close "$BATS_TEST_TMPDIR/g.npy" "$BATS_TEST_TMPDIR/gw.npy" 0.1
 }
 
 @test "bvh2pos: a position channel on a non-root joint replaces its offset" {
@@ -244,7 +212,7 @@ Leg.z" ]
     [ "$output" = "$want" ]
     run sh -c "bvh2pos --frame world --scale none '$B/humanoid.bvh' | mat2txt -p 6 | sed -n 2p | cut -d' ' -f1-3,31-33"
     [ "$output" = "1 9 2 1 8 1" ]
-    run as_text --scale none "$B/humanoid.bvh"
+    run rounded_matrix bvh2pos --scale none "$B/humanoid.bvh"
     [ "$(printf '%s\n' "$output" | sed -n 2p | cut -d' ' -f1-3,31-33)" = "0 9 0 1 8 0" ]
 }
 
@@ -421,23 +389,16 @@ Leg.z" ]
     expect_status 2
 }
 
-# ---- issue 11's independence tests: the same CMU takes written by
+# ---- skeleton independence: the same CMU takes written by
 # ---- tests/bvhvariant.py under other names, roots, units, headings and
 # ---- rates give the same canonical body.
-
-# Write variant $1 (its options in $2) of CMU take $3 and bvh2pos it
-# (options $4) into $BATS_TEST_TMPDIR/$1.npy.
-variant() {
-    "$PY" "$VARIANT" $2 "$CMU/$3.bvh.gz" "$BATS_TEST_TMPDIR/$1.bvh" || return 1
-    bvh2pos $4 -o "$BATS_TEST_TMPDIR/$1.npy" "$BATS_TEST_TMPDIR/$1.bvh"
-}
 
 @test "bvh2pos: CMU joints renamed to each convention give byte-identical output" {
     need_cmu
     need_python
     bvh2pos -o "$BATS_TEST_TMPDIR/orig.npy" "$CMU/09_03.bvh.gz"
     for conv in asf daz mb mixamo bip; do
-        variant "r-$conv" "--rename $conv" 09_03 ""
+        bvh_variant bvh2pos "r-$conv" "--rename $conv" "$CMU/09_03.bvh.gz" ""
         cmp "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/r-$conv.npy"
     done
     grep -q 'JOINT mixamorig:LeftForeArm' "$BATS_TEST_TMPDIR/r-mixamo.bvh"
@@ -451,45 +412,45 @@ variant() {
     need_cmu
     need_python
     bvh2pos -o "$BATS_TEST_TMPDIR/orig.npy" "$CMU/09_03.bvh.gz"
-    variant s "--static-root --six-channels --rename mb" 09_03 ""
+    bvh_variant bvh2pos s "--static-root --six-channels --rename mb" "$CMU/09_03.bvh.gz" ""
     grep -q '^ROOT joint_Root' "$BATS_TEST_TMPDIR/s.bvh"
     grep -q 'CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation' "$BATS_TEST_TMPDIR/s.bvh"
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/s.npy" 1e-9
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/s.npy" 1e-9
     # The static root turns and moves the world: only the body frame agrees.
     bvh2pos --frame world -o "$BATS_TEST_TMPDIR/orig-w.npy" "$CMU/09_03.bvh.gz"
     bvh2pos --frame world -o "$BATS_TEST_TMPDIR/sw.npy" "$BATS_TEST_TMPDIR/s.bvh"
-    ! expect_close "$BATS_TEST_TMPDIR/orig-w.npy" "$BATS_TEST_TMPDIR/sw.npy" 0.1
+    ! expect_npy_close "$BATS_TEST_TMPDIR/orig-w.npy" "$BATS_TEST_TMPDIR/sw.npy" 0.1
     # z up, detected or given; the world frame agrees too, turned to y up.
-    variant z "--z-up" 09_03 ""
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/z.npy" 1e-9
+    bvh_variant bvh2pos z "--z-up" "$CMU/09_03.bvh.gz" ""
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/z.npy" 1e-9
     bvh2pos --frame world --up z -o "$BATS_TEST_TMPDIR/zw.npy" "$BATS_TEST_TMPDIR/z.bvh"
-    expect_close "$BATS_TEST_TMPDIR/orig-w.npy" "$BATS_TEST_TMPDIR/zw.npy" 1e-9
+    expect_npy_close "$BATS_TEST_TMPDIR/orig-w.npy" "$BATS_TEST_TMPDIR/zw.npy" 1e-9
     bvh2pos --up y -o "$BATS_TEST_TMPDIR/zy.npy" "$BATS_TEST_TMPDIR/z.bvh"
-    ! expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/zy.npy" 0.1
+    ! expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/zy.npy" 0.1
 }
 
 @test "bvh2pos: offsets and positions scaled by 2.54: same output within 1e-9, 2.54 times with --scale none" {
     need_cmu
     need_python
     bvh2pos -o "$BATS_TEST_TMPDIR/orig.npy" "$CMU/09_03.bvh.gz"
-    variant k "--scale 2.54 --rename daz" 09_03 ""
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/k.npy" 1e-9
+    bvh_variant bvh2pos k "--scale 2.54 --rename daz" "$CMU/09_03.bvh.gz" ""
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/k.npy" 1e-9
     bvh2pos --scale none "$CMU/09_03.bvh.gz" | mat2txt | awk '{ for (i = 1; i <= NF; i++) printf "%s%.17g", (i > 1 ? " " : ""), $i * 2.54; print "" }' | txt2mat > "$BATS_TEST_TMPDIR/o254.npy"
     bvh2pos --scale none -o "$BATS_TEST_TMPDIR/kn.npy" "$BATS_TEST_TMPDIR/k.bvh"
-    expect_close "$BATS_TEST_TMPDIR/o254.npy" "$BATS_TEST_TMPDIR/kn.npy" 1e-9
+    expect_npy_close "$BATS_TEST_TMPDIR/o254.npy" "$BATS_TEST_TMPDIR/kn.npy" 1e-9
 }
 
 @test "bvh2pos: the take turned 90 degrees about the vertical: same body frame within 1e-9, turned world" {
     need_cmu
     need_python
     bvh2pos -o "$BATS_TEST_TMPDIR/orig.npy" "$CMU/09_03.bvh.gz"
-    variant t "--turn 90 --rename asf" 09_03 ""
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/t.npy" 1e-9
+    bvh_variant bvh2pos t "--turn 90 --rename asf" "$CMU/09_03.bvh.gz" ""
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/t.npy" 1e-9
     # In the world, a turn of 90 degrees about y takes (x, y, z) to (z, y, -x).
     bvh2pos --frame world "$CMU/09_03.bvh.gz" | mat2txt | awk '{ for (i = 1; i <= NF; i += 3) printf "%s%s %s %.17g", (i > 1 ? " " : ""), $(i + 2), $(i + 1), -$i; print "" }' | txt2mat > "$BATS_TEST_TMPDIR/turned.npy"
     bvh2pos --frame world -o "$BATS_TEST_TMPDIR/tw.npy" "$BATS_TEST_TMPDIR/t.bvh"
-    expect_close "$BATS_TEST_TMPDIR/turned.npy" "$BATS_TEST_TMPDIR/tw.npy" 1e-9
-    ! expect_close "$BATS_TEST_TMPDIR/turned.npy" "$BATS_TEST_TMPDIR/orig.npy" 0.1
+    expect_npy_close "$BATS_TEST_TMPDIR/turned.npy" "$BATS_TEST_TMPDIR/tw.npy" 1e-9
+    ! expect_npy_close "$BATS_TEST_TMPDIR/turned.npy" "$BATS_TEST_TMPDIR/orig.npy" 0.1
 }
 
 @test "bvh2pos: the take resampled from 120 to 30 fps: same --fps 30 output within 1e-3 of the body size" {
@@ -499,14 +460,14 @@ variant() {
     # The file's Frame Time (0.008333) is not exactly 1/120 s, so the two
     # differ by up to a fraction of a 120-fps frame, and may by a row at
     # the end.
-    variant f "--fps 30 --rename bip" 09_03 ""
+    bvh_variant bvh2pos f "--fps 30 --rename bip" "$CMU/09_03.bvh.gz" ""
     grep -q '^Frames: 33$' "$BATS_TEST_TMPDIR/f.bvh"
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/f.npy" 1e-3 1
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/f.npy" 1e-3 1
     bvh2pos --fps 30 -o "$BATS_TEST_TMPDIR/f30.npy" "$BATS_TEST_TMPDIR/f.bvh"
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/f30.npy" 1e-3 1
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/f30.npy" 1e-3 1
     # Without --fps the original keeps its 120 fps: 4 times the rows.
     bvh2pos -o "$BATS_TEST_TMPDIR/o120.npy" "$CMU/09_03.bvh.gz"
-    ! expect_close "$BATS_TEST_TMPDIR/o120.npy" "$BATS_TEST_TMPDIR/f.npy" 1e9 1
+    ! expect_npy_close "$BATS_TEST_TMPDIR/o120.npy" "$BATS_TEST_TMPDIR/f.npy" 1e9 1
 }
 
 @test "bvh2pos: every CMU take maps, and every mappable bvh-edge file" {

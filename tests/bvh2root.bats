@@ -9,35 +9,6 @@ VARIANT="$MOCAPIDX_SRCDIR/tests/bvhvariant.py"
 MOTIONS="$MOCAPIDX_SRCDIR/examples/motions"
 BANDAI="$MOCAPIDX_SHARED/data/bandai2-dev"
 
-# A matrix as text, values within 1e-9 of 0 printed as 0, others with %g.
-as_text() {
-    bvh2root "$@" | mat2txt | awk '{ for (i = 1; i <= NF; i++) printf "%s%g", (i > 1 ? " " : ""), (($i < 1e-9 && $i > -1e-9) ? 0 : $i); print "" }'
-}
-
-# Assert that .npy matrices $1 and $2 have the same shape and that every
-# value of $2 is within $3 of the value of $1 times the column's factor in
-# $4 (default "1 1 1 1"); prints the largest difference.
-expect_close() {
-    "$PYTHON" - "$1" "$2" "$3" "${4:-1 1 1 1}" <<'EOF'
-import sys
-import numpy as np
-a, b = np.load(sys.argv[1]), np.load(sys.argv[2])
-f = np.array([float(x) for x in sys.argv[4].split()])
-if a.shape != b.shape:
-    sys.exit("shapes differ: %s and %s" % (a.shape, b.shape))
-d = abs(a * f - b).max()
-print("max difference %.3g (tolerance %s)" % (d, sys.argv[3]), file=sys.stderr)
-sys.exit(0 if d <= float(sys.argv[3]) else 1)
-EOF
-}
-
-# Write variant $1 (bvhvariant.py options $2) of take $3 and bvh2root it
-# (options $4) into $BATS_TEST_TMPDIR/$1.npy.
-variant() {
-    "$PYTHON" "$VARIANT" $2 "$3" "$BATS_TEST_TMPDIR/$1.bvh" || return 1
-    bvh2root $4 -o "$BATS_TEST_TMPDIR/$1.npy" "$BATS_TEST_TMPDIR/$1.bvh"
-}
-
 # humanoid.bvh with frame line $1 (1-based) replaced by $2 as $3.
 humanoid_frame() {
     awk -v n="$1" -v line="$2" '
@@ -96,7 +67,7 @@ humanoid_frame() {
     # pi/4.  World velocities (numpy.gradient, / 12): (1 0 2) / 1.2,
     # (2 0.5 4) / 2.4, (1 0.5 2) / 1.2; heading rates pi/2 / 0.1,
     # pi/4 / 0.2, -pi/4 / 0.1.
-    run as_text "$B/humanoid.bvh"
+    run rounded_matrix bvh2root "$B/humanoid.bvh"
     expect_status 0
     [ "${lines[0]}" = "1.66667 0.833333 0 15.708" ]
     [ "${lines[1]}" = "0.833333 -1.66667 0.208333 3.92699" ]
@@ -117,14 +88,14 @@ humanoid_frame() {
     # other) keeps frame 1's heading 0: heading rates 0, pi/4 / 0.2,
     # pi/4 / 0.1; the velocity of row 1 in the heading 0 frame.
     humanoid_frame 2 "1 9 2 90 0 0$(printf ' 0%.0s' $(seq 51))" "$BATS_TEST_TMPDIR/mid.bvh"
-    run as_text "$BATS_TEST_TMPDIR/mid.bvh"
+    run rounded_matrix bvh2root "$BATS_TEST_TMPDIR/mid.bvh"
     expect_status 0
     [ "${lines[0]}" = "1.66667 0.833333 0 0" ]
     [ "${lines[1]}" = "1.66667 0.833333 0.208333 3.92699" ]
     # Frame 1 rolled: it takes frame 2's heading pi/2, so no turn is
     # invented before it (rates 0, -pi/4 / 0.2, -pi/4 / 0.1).
     humanoid_frame 1 "0 9 0 90 0 0$(printf ' 0%.0s' $(seq 51))" "$BATS_TEST_TMPDIR/first.bvh"
-    run as_text "$BATS_TEST_TMPDIR/first.bvh"
+    run rounded_matrix bvh2root "$BATS_TEST_TMPDIR/first.bvh"
     expect_status 0
     [ "${lines[0]}" = "0.833333 -1.66667 0 0" ]
     [ "${lines[1]}" = "0.833333 -1.66667 0.208333 -3.92699" ]
@@ -180,11 +151,11 @@ EOF
     need_numpy
     for t in 02_01 05_08; do
         bvh2root -o "$BATS_TEST_TMPDIR/orig.npy" "$MOTIONS/$t.bvh.gz"
-        variant turned "--turn 90" "$MOTIONS/$t.bvh.gz" ""
-        expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/turned.npy" 1e-9
-        variant turned "--turn 180" "$MOTIONS/$t.bvh.gz" "--fps 30"
+        bvh_variant bvh2root turned "--turn 90" "$MOTIONS/$t.bvh.gz" ""
+        expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/turned.npy" 1e-9
+        bvh_variant bvh2root turned "--turn 180" "$MOTIONS/$t.bvh.gz" "--fps 30"
         bvh2root --fps 30 -o "$BATS_TEST_TMPDIR/orig.npy" "$MOTIONS/$t.bvh.gz"
-        expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/turned.npy" 1e-9
+        expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/turned.npy" 1e-9
     done
     # The world positions did change.
     bvh2pos --frame world -o "$BATS_TEST_TMPDIR/pw.npy" "$MOTIONS/05_08.bvh.gz"
@@ -196,34 +167,34 @@ EOF
     need_numpy
     for t in 02_01 05_08; do
         bvh2root -o "$BATS_TEST_TMPDIR/orig.npy" "$MOTIONS/$t.bvh.gz"
-        variant mirrored "--mirror" "$MOTIONS/$t.bvh.gz" ""
+        bvh_variant bvh2root mirrored "--mirror" "$MOTIONS/$t.bvh.gz" ""
         grep -q 'JOINT RightUpLeg' "$BATS_TEST_TMPDIR/mirrored.bvh"
-        expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/mirrored.npy" 1e-9 "1 -1 1 -1"
-        ! expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/mirrored.npy" 1e-3
+        expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/mirrored.npy" 1e-9 0 "1 -1 1 -1"
+        ! expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/mirrored.npy" 1e-3
     done
     # The mirror of a CMU skeleton renamed to another convention, and of
     # the mb names: the sides are swapped in every one.
     bvh2root -o "$BATS_TEST_TMPDIR/orig.npy" "$MOTIONS/02_01.bvh.gz"
-    variant mirrored "--mirror --rename mb" "$MOTIONS/02_01.bvh.gz" ""
+    bvh_variant bvh2root mirrored "--mirror --rename mb" "$MOTIONS/02_01.bvh.gz" ""
     grep -q 'JOINT UpperLeg_L' "$BATS_TEST_TMPDIR/mirrored.bvh"
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/mirrored.npy" 1e-9 "1 -1 1 -1"
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/mirrored.npy" 1e-9 0 "1 -1 1 -1"
     "$PYTHON" "$VARIANT" --rename mb "$MOTIONS/02_01.bvh.gz" "$BATS_TEST_TMPDIR/mb.bvh"
-    variant mm "--mirror" "$BATS_TEST_TMPDIR/mb.bvh" ""
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/mm.npy" 1e-9 "1 -1 1 -1"
+    bvh_variant bvh2root mm "--mirror" "$BATS_TEST_TMPDIR/mb.bvh" ""
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/mm.npy" 1e-9 0 "1 -1 1 -1"
 }
 
 @test "bvh2root: the take scaled by 2.54 gives the same output within 1e-9" {
     need_numpy
     bvh2root -o "$BATS_TEST_TMPDIR/orig.npy" "$MOTIONS/02_01.bvh.gz"
-    variant scaled "--scale 2.54" "$MOTIONS/02_01.bvh.gz" ""
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/scaled.npy" 1e-9
+    bvh_variant bvh2root scaled "--scale 2.54" "$MOTIONS/02_01.bvh.gz" ""
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/scaled.npy" 1e-9
     # A static root above the hips, six channels everywhere, z up: the same.
-    variant s "--static-root --six-channels --rename mb --z-up" "$MOTIONS/02_01.bvh.gz" ""
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/s.npy" 1e-9
-    variant s "--z-up" "$MOTIONS/02_01.bvh.gz" "--up z"
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/s.npy" 1e-9
-    variant s "--z-up" "$MOTIONS/02_01.bvh.gz" "--up y"
-    ! expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/s.npy" 1e-3
+    bvh_variant bvh2root s "--static-root --six-channels --rename mb --z-up" "$MOTIONS/02_01.bvh.gz" ""
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/s.npy" 1e-9
+    bvh_variant bvh2root s "--z-up" "$MOTIONS/02_01.bvh.gz" "--up z"
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/s.npy" 1e-9
+    bvh_variant bvh2root s "--z-up" "$MOTIONS/02_01.bvh.gz" "--up y"
+    ! expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/s.npy" 1e-3
 }
 
 @test "bvh2root: a 120 fps take with --fps 30 against its copy of every 4th frame" {
@@ -232,10 +203,10 @@ EOF
     # --fps 30 keeps every 4th frame exactly, so with --fps 30 the copy
     # gives the same bytes; at its own Frame Time (4 x .0083333 s, not
     # 1/30 s) every value within 1e-3 (they differ by 6e-6 relative).
-    variant f "--fps 30" "$MOTIONS/02_01.bvh.gz" "--fps 30"
+    bvh_variant bvh2root f "--fps 30" "$MOTIONS/02_01.bvh.gz" "--fps 30"
     cmp "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/f.npy"
     bvh2root -o "$BATS_TEST_TMPDIR/f.npy" "$BATS_TEST_TMPDIR/f.bvh"
-    expect_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/f.npy" 1e-3
+    expect_npy_close "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/f.npy" 1e-3
     ! cmp -s "$BATS_TEST_TMPDIR/orig.npy" "$BATS_TEST_TMPDIR/f.npy"
     # At 120 fps, 4 times the rows (less 3).
     [ "$(bvh2root "$MOTIONS/02_01.bvh.gz" | mat2txt | wc -l)" -eq 344 ]

@@ -119,3 +119,62 @@ expect_error() {
         return 1
     fi
 }
+
+# ------------------------------------------------------------ matrices
+
+# The matrix that the command "$@" writes (a program and its arguments),
+# as text: values within 1e-9 of 0 printed as 0, others with %g (6
+# significant digits), so hand-computed values compare as text.
+rounded_matrix() {
+    "$@" | mat2txt | awk '{ for (i = 1; i <= NF; i++) printf "%s%g", (i > 1 ? " " : ""), (($i < 1e-9 && $i > -1e-9) ? 0 : $i); print "" }'
+}
+
+# The largest absolute difference between the text matrices in files $1
+# and $2 over the rows both have, each value of $1 first multiplied by
+# its column's factor in $4 (one number per column, the list repeated
+# along the row; default 1); fails, saying why, when the column counts
+# differ or the row counts by more than $3 (default 0).
+text_maxdiff() {
+    awk -v slack="${3:-0}" -v factors="${4:-1}" '
+        BEGIN { nf = split(factors, f, " ") }
+        NR == FNR { a[FNR] = $0; na = FNR; next }
+        { nb = FNR
+          if (FNR <= na) {
+              n = split(a[FNR], x, " ")
+              if (n != NF) { print "columns differ: " n " and " NF; bad = 1; exit 1 }
+              for (i = 1; i <= NF; i++) { d = x[i] * f[(i - 1) % nf + 1] - $i; if (d < 0) d = -d; if (d > m) m = d }
+          } }
+        END { if (bad) exit 1
+              if (na - nb > slack || nb - na > slack) { print "rows differ: " na " and " nb; exit 1 }
+              printf "%.17g\n", m }' "$1" "$2"
+}
+
+# text_maxdiff of the .npy matrices $1 and $2 (row slack $3, factors $4).
+npy_maxdiff() {
+    mat2txt "$1" > "$BATS_TEST_TMPDIR/maxdiff-a.txt" || return 1
+    mat2txt "$2" > "$BATS_TEST_TMPDIR/maxdiff-b.txt" || return 1
+    text_maxdiff "$BATS_TEST_TMPDIR/maxdiff-a.txt" "$BATS_TEST_TMPDIR/maxdiff-b.txt" "$3" "$4"
+}
+
+# Assert that npy_maxdiff $1 $2 (row slack $4, factors $5) is at most $3;
+# the difference goes to stderr.
+expect_npy_close() {
+    local d
+    d=$(npy_maxdiff "$1" "$2" "${4:-0}" "${5:-1}") || { echo "$d" >&2; return 1; }
+    echo "max difference $d (tolerance $3)" >&2
+    awk -v d="$d" -v t="$3" 'BEGIN { exit !(d + 0 <= t + 0) }'
+}
+
+# Write variant $2 of the BVH file $4 (tests/bvhvariant.py options $3,
+# split into words) as $BATS_TEST_TMPDIR/$2.bvh, and run program $1 on it
+# (its options $5) into $BATS_TEST_TMPDIR/$2.npy.  Needs need_python or
+# need_numpy.
+bvh_variant() {
+    "${PY:-$PYTHON}" "$MOCAPIDX_SRCDIR/tests/bvhvariant.py" $3 "$4" "$BATS_TEST_TMPDIR/$2.bvh" || return 1
+    "$1" $5 -o "$BATS_TEST_TMPDIR/$2.npy" "$BATS_TEST_TMPDIR/$2.bvh"
+}
+
+# The number of nodes that XPath $1 selects in the XML file $2.
+xpath_count() {
+    xmllint --xpath "count($1)" "$2"
+}

@@ -36,7 +36,7 @@ setup() {
 # Not libxml2's HTML4 parser (xmllint --html): it reports "error parsing
 # attribute name" when the "/" of a "/>" is the last byte of one of its
 # 4000-byte reads, so its verdict moved with the length of the paths that
-# the page holds (issue 23).
+# the page holds.
 parses() {
     xmllint --noout "$@" || return 1
     local py
@@ -148,11 +148,6 @@ sys.exit(bad)
 EOF
 }
 
-# count XPATH FILE
-count() {
-    xmllint --xpath "count($1)" "$2"
-}
-
 @test "idxsheet: --help prints the usage on stdout and exits 0; -h too" {
     run idxsheet --help
     expect_status 0 "Usage: idxsheet [OPTION]... -d DIR [FILE]"
@@ -191,20 +186,20 @@ count() {
     parses "$T/sheet.html"
     # Every match by name, in its row, with its label and rank.
     sed 1d "$D/two.tsv" | while IFS=$'\t' read -r q rank name label cos angle; do
-        n=$(count "//tr[td[@class='name']='$name'][td[@class='label']='$label'][td[1]='$rank']" "$T/sheet.html")
+        n=$(xpath_count "//tr[td[@class='name']='$name'][td[@class='label']='$label'][td[1]='$rank']" "$T/sheet.html")
         [ "$n" -ge 1 ] || { echo "no row for $q $rank $name" >&2; exit 1; }
     done
-    [ "$(count "//tr[@class='match']" "$T/sheet.html")" -eq "$(sed 1d "$D/two.tsv" | wc -l)" ]
+    [ "$(xpath_count "//tr[@class='match']" "$T/sheet.html")" -eq "$(sed 1d "$D/two.tsv" | wc -l)" ]
     # Two queries, two sections, each with its query drawn on top.
-    [ "$(count "//section" "$T/sheet.html")" -eq 2 ]
-    [ "$(count "//section[1]/h2/span[.='08_03']" "$T/sheet.html")" -eq 1 ]
-    [ "$(count "//section[2]/h2/span[.='09_06']" "$T/sheet.html")" -eq 1 ]
-    [ "$(count "//div[@class='query']//*[local-name()='svg'][@class='mocapidx-strip']" "$T/sheet.html")" -eq 2 ]
+    [ "$(xpath_count "//section" "$T/sheet.html")" -eq 2 ]
+    [ "$(xpath_count "//section[1]/h2/span[.='08_03']" "$T/sheet.html")" -eq 1 ]
+    [ "$(xpath_count "//section[2]/h2/span[.='09_06']" "$T/sheet.html")" -eq 1 ]
+    [ "$(xpath_count "//div[@class='query']//*[local-name()='svg'][@class='mocapidx-strip']" "$T/sheet.html")" -eq 2 ]
     # A strip of 8 poses and an animation per match; no note.
-    [ "$(count "//tr[@class='match']//*[local-name()='svg'][@class='mocapidx-strip']" "$T/sheet.html")" -eq 6 ]
-    [ "$(count "//tr[@class='match']//*[local-name()='svg'][@class='mocapidx-animation']" "$T/sheet.html")" -eq 6 ]
-    [ "$(count "(//tr[@class='match'])[1]//*[local-name()='g'][@class='pose']" "$T/sheet.html")" -eq 8 ]
-    [ "$(count "//*[@class='note']" "$T/sheet.html")" -eq 0 ]
+    [ "$(xpath_count "//tr[@class='match']//*[local-name()='svg'][@class='mocapidx-strip']" "$T/sheet.html")" -eq 6 ]
+    [ "$(xpath_count "//tr[@class='match']//*[local-name()='svg'][@class='mocapidx-animation']" "$T/sheet.html")" -eq 6 ]
+    [ "$(xpath_count "(//tr[@class='match'])[1]//*[local-name()='g'][@class='pose']" "$T/sheet.html")" -eq 8 ]
+    [ "$(xpath_count "//*[@class='note']" "$T/sheet.html")" -eq 0 ]
     # Self-contained: no URL of any kind, no script, no external reference.
     ! grep -q 'http://' "$T/sheet.html"
     ! grep -q 'https://' "$T/sheet.html"
@@ -226,15 +221,15 @@ count() {
     run idxsheet -d "$EX/motions" -o "$T/m.html" "$T/m.tsv"
     expect_status 0
     parses "$T/m.html"
-    [ "$(count "//tr[@class='match']" "$T/m.html")" -eq 5 ]
-    [ "$(count "//tr[@class='match'][td[@class='name']='02_01']//*[local-name()='svg']" "$T/m.html")" -eq 2 ]
+    [ "$(xpath_count "//tr[@class='match']" "$T/m.html")" -eq 5 ]
+    [ "$(xpath_count "//tr[@class='match'][td[@class='name']='02_01']//*[local-name()='svg']" "$T/m.html")" -eq 2 ]
     grep -qF "Not found: no nosuch.bvh or nosuch.bvh.gz in $EX/motions." "$T/m.html"
     grep -qF "Not looked up: the name &#39;../motions/02_01&#39; holds &#39;/&#39; or &#39;..&#39;." "$T/m.html"
     grep -qF "the name &#39;sub/02_01&#39; holds" "$T/m.html"
     grep -qF "the name &#39;..&#39; holds" "$T/m.html"
-    [ "$(count "//td[@class='note']" "$T/m.html")" -eq 4 ]
+    [ "$(xpath_count "//td[@class='note']" "$T/m.html")" -eq 4 ]
     # The query "q" is not found either: a note in its place.
-    [ "$(count "//div[@class='query']/div[@class='note']" "$T/m.html")" -eq 1 ]
+    [ "$(xpath_count "//div[@class='query']/div[@class='note']" "$T/m.html")" -eq 1 ]
 }
 
 @test "idxsheet: text from the input is escaped; no markup from data reaches the page" {
@@ -278,12 +273,12 @@ count() {
     printf 'q\t1\twalk\twalk\t0.9\t25\nq\t2\t02_03\trun\t0.8\t36\nq\t3\t05_03\tdance\t0.7\t45\n' > "$T/l.tsv"
     idxsheet -l "$T/list" "$T/l.tsv" > "$T/l.html"
     parses "$T/l.html"
-    [ "$(count "//tr[@class='match'][td[@class='name']='walk']//*[local-name()='svg']" "$T/l.html")" -eq 2 ]
-    [ "$(count "//tr[@class='match'][td[@class='name']='02_03']//*[local-name()='svg']" "$T/l.html")" -eq 2 ]
+    [ "$(xpath_count "//tr[@class='match'][td[@class='name']='walk']//*[local-name()='svg']" "$T/l.html")" -eq 2 ]
+    [ "$(xpath_count "//tr[@class='match'][td[@class='name']='02_03']//*[local-name()='svg']" "$T/l.html")" -eq 2 ]
     grep -qF "Not found: no 05_03.bvh or 05_03.bvh.gz in no directory nor the list." "$T/l.html"
     # The list first, then the directories.
     idxsheet -l "$T/list" -d "$EX/motions" "$T/l.tsv" > "$T/l2.html"
-    [ "$(count "//tr[@class='match'][td[@class='name']='05_03']//*[local-name()='svg']" "$T/l2.html")" -eq 2 ]
+    [ "$(xpath_count "//tr[@class='match'][td[@class='name']='05_03']//*[local-name()='svg']" "$T/l2.html")" -eq 2 ]
     cd "$T"
     mkdir -p m && cp "$EX/motions/02_01.bvh.gz" m/
     printf 'x/walk.bvh\nx/walk.txt\n' > bad
@@ -343,7 +338,7 @@ count() {
     grep -qF "02_01.bvh.gz has only " "$T/w.html"
     grep -qF "fewer than the window&#39;s end 99999." "$T/w.html"
     # The query walk:2 is walk's file.
-    [ "$(count "//div[@class='query']//*[local-name()='svg'][@class='mocapidx-strip']" "$T/w.html")" -eq 1 ]
+    [ "$(xpath_count "//div[@class='query']//*[local-name()='svg'][@class='mocapidx-strip']" "$T/w.html")" -eq 1 ]
     # A query known only by its number (idxquery without names) is a note.
     idxsheet -d "$EX/motions" "$D/08_03.raw" > "$T/n.html"
     grep -qF '<div class="note">Not found: no 1.bvh or 1.bvh.gz in' "$T/n.html"
@@ -360,13 +355,13 @@ count() {
     parses "$T/b.html"
     grep -qF "Cannot draw $T/bad/broken.bvh:" "$T/b.html"
     grep -qF "Cannot draw $T/bad/stub.bvh: The skeleton has no joint for the canonical" "$T/b.html"
-    [ "$(count "//tr[@class='match'][td[@class='name']='02_01']//*[local-name()='svg']" "$T/b.html")" -eq 2 ]
+    [ "$(xpath_count "//tr[@class='match'][td[@class='name']='02_01']//*[local-name()='svg']" "$T/b.html")" -eq 2 ]
 }
 
 @test "idxsheet: -n, --view and --size reach the strips" {
     idxsheet -d "$EX/motions" -d "$EX/queries" -n 4 --view front --size 60x100 "$D/08_03.tsv" > "$T/o.html"
     parses "$T/o.html"
-    [ "$(count "(//tr[@class='match'])[1]//*[local-name()='svg'][@class='mocapidx-strip']//*[local-name()='g'][@class='pose']" "$T/o.html")" -eq 4 ]
+    [ "$(xpath_count "(//tr[@class='match'])[1]//*[local-name()='svg'][@class='mocapidx-strip']//*[local-name()='g'][@class='pose']" "$T/o.html")" -eq 4 ]
     [ "$(xmllint --xpath "string((//*[local-name()='svg'][@class='mocapidx-strip'])[1]/@width)" "$T/o.html")" = 240 ]
     [ "$(xmllint --xpath "string((//*[local-name()='svg'][@class='mocapidx-strip'])[1]/@height)" "$T/o.html")" = 100 ]
     idxsheet -d "$EX/motions" -d "$EX/queries" -n 4 --size 60x100 "$D/08_03.tsv" > "$T/s.html"
@@ -400,13 +395,13 @@ count() {
     not_under_valgrind
     make -s -f "$EX/Makefile" BIN="$MOCAPIDX_BUILDDIR/" OUT="$T/out" PICTURES="$T/pictures" sheet
     parses "$T/out/sheet.html"
-    [ "$(count "//section" "$T/out/sheet.html")" -eq 3 ]
+    [ "$(xpath_count "//section" "$T/out/sheet.html")" -eq 3 ]
     for q in 05_10 08_03 09_06; do
-        [ "$(count "//section/h2/span[.='$q']" "$T/out/sheet.html")" -eq 1 ]
+        [ "$(xpath_count "//section/h2/span[.='$q']" "$T/out/sheet.html")" -eq 1 ]
         cmp "$EX/pictures/$q.svg" "$T/pictures/$q.svg"
     done
-    [ "$(count "//*[@class='note']" "$T/out/sheet.html")" -eq 0 ]
-    [ "$(count "//tr[@class='match']" "$T/out/sheet.html")" -eq 15 ]
+    [ "$(xpath_count "//*[@class='note']" "$T/out/sheet.html")" -eq 0 ]
+    [ "$(xpath_count "//tr[@class='match']" "$T/out/sheet.html")" -eq 15 ]
     # make demo writes it too.
     rm "$T/out/sheet.html"
     run make -s -f "$EX/Makefile" BIN="$MOCAPIDX_BUILDDIR/" OUT="$T/out" demo

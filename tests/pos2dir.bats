@@ -35,12 +35,6 @@ cols() {
     mat2txt -p 17 "$3" | cut -d' ' -f"$1-$2"
 }
 
-# The largest absolute difference between two equally shaped text matrices.
-maxdiff() {
-    paste -d' ' "$1" "$2" | awk '{ n = NF / 2; for (i = 1; i <= n; i++) { d = $i - $(i + n); if (d < 0) d = -d; if (d > m) m = d } }
-        END { printf "%.3g\n", m }'
-}
-
 @test "pos2dir: --help prints the usage on stdout and exits 0" {
     run pos2dir --help
     expect_status 0 "Usage: pos2dir [OPTION]... [FILE]"
@@ -139,13 +133,13 @@ maxdiff() {
     cols 46 72 "$T/a.npy" > "$T/a.txt"
     cols 46 72 "$T/b.npy" > "$T/b.txt"
     [ "$(wc -l < "$T/a.txt")" -eq "$(wc -l < "$T/p.txt")" ]
-    d=$(maxdiff "$T/a.txt" "$T/b.txt")
+    d=$(text_maxdiff "$T/a.txt" "$T/b.txt")
     echo "local columns: max difference $d" >&2
     awk -v d="$d" 'BEGIN { exit !(d < 1e-12) }'
     # The global columns do move (the rotation tilts the vertical).
     cols 1 45 "$T/a.npy" > "$T/a.txt"
     cols 1 45 "$T/b.npy" > "$T/b.txt"
-    d=$(maxdiff "$T/a.txt" "$T/b.txt")
+    d=$(text_maxdiff "$T/a.txt" "$T/b.txt")
     awk -v d="$d" 'BEGIN { exit !(d > 0.5) }'
     # Every row is 24 unit vectors.
     mat2txt -p 17 "$T/b.npy" | awk '{ if (NF != 72) exit 1

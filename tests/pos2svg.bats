@@ -17,11 +17,6 @@ setup() {
     tpose_text | txt2mat > "$T/tpose.npy"
 }
 
-# count XPATH FILE: the number of elements an XPath expression selects.
-count() {
-    xmllint --xpath "count($1)" "$2"
-}
-
 # attr BONE ATTR FILE: attribute ATTR of the first line of BONE.
 attr() {
     xmllint --xpath "string((//*[local-name()='line'][@data-bone='$1'])[1]/@$2)" "$3"
@@ -53,19 +48,19 @@ attr() {
     frames=$(bvh2pos "$WALK" | mat2txt | wc -l)
     pos2svg "$T/walk.npy" > "$T/walk.svg"
     xmllint --noout "$T/walk.svg"
-    [ "$(count "//*[local-name()='g'][@class='pose']" "$T/walk.svg")" -eq 8 ]
-    [ "$(count "//*[local-name()='line'][@data-bone]" "$T/walk.svg")" -eq $((8 * 15)) ]
-    [ "$(count "//*[local-name()='circle'][@class='head']" "$T/walk.svg")" -eq 8 ]
+    [ "$(xpath_count "//*[local-name()='g'][@class='pose']" "$T/walk.svg")" -eq 8 ]
+    [ "$(xpath_count "//*[local-name()='line'][@data-bone]" "$T/walk.svg")" -eq $((8 * 15)) ]
+    [ "$(xpath_count "//*[local-name()='circle'][@class='head']" "$T/walk.svg")" -eq 8 ]
     [ "$(xmllint --xpath 'string(/*/@width)' "$T/walk.svg")" -eq $((8 * 120)) ]
     pos2svg -n 3 "$T/walk.npy" > "$T/walk3.svg"
     xmllint --noout "$T/walk3.svg"
-    [ "$(count "//*[local-name()='g'][@class='pose']" "$T/walk3.svg")" -eq 3 ]
+    [ "$(xpath_count "//*[local-name()='g'][@class='pose']" "$T/walk3.svg")" -eq 3 ]
     got=$(xmllint --xpath "//*[local-name()='g'][@class='pose']/@data-frame" "$T/walk3.svg" | tr -dc '0-9 ')
     mid=$(( (frames - 1 + 1) / 2 ))   # round((frames-1)/2)
     [ "$got" = " 0 $mid $((frames - 1))" ]
     # One frame is drawn once however many poses are asked for.
     pos2svg -n 5 "$T/tpose.npy" > "$T/one.svg"
-    [ "$(count "//*[local-name()='g'][@class='pose']" "$T/one.svg")" -eq 1 ]
+    [ "$(xpath_count "//*[local-name()='g'][@class='pose']" "$T/one.svg")" -eq 1 ]
 }
 
 @test "pos2svg: a T-pose lands where the documented camera and scale put it (front view)" {
@@ -105,7 +100,7 @@ attr() {
     [ "$(attr lelbow-lwrist x2 "$T/p.svg")" = "10.00" ]
     [ "$(attr relbow-rwrist x2 "$T/p.svg")" = "110.00" ]
     [ "$(attr lelbow-lwrist y2 "$T/p.svg")" = "10.00" ]
-    [ "$(count "//*[local-name()='line'][@class='ground']" "$T/p.svg")" -eq 0 ]
+    [ "$(xpath_count "//*[local-name()='line'][@class='ground']" "$T/p.svg")" -eq 0 ]
     # --size 200x100: s = min(90 / 0.8, 70 / 1.75) = 40.
     pos2svg -v front --size 200x100 "$T/tpose.npy" > "$T/z.svg"
     [ "$(xmllint --xpath 'string(/*/@width)' "$T/z.svg")" = 200 ]
@@ -142,8 +137,8 @@ attr() {
     frames=$(mat2txt "$T/walk.npy" | wc -l)
     pos2svg --animate "$T/walk.npy" > "$T/anim.svg"
     xmllint --noout "$T/anim.svg"
-    [ "$(count "//*[local-name()='g'][contains(@class,'pose')]" "$T/anim.svg")" -eq 1 ]
-    [ "$(count "//*[local-name()='animate']" "$T/anim.svg")" -eq $((15 * 4 + 2)) ]
+    [ "$(xpath_count "//*[local-name()='g'][contains(@class,'pose')]" "$T/anim.svg")" -eq 1 ]
+    [ "$(xpath_count "//*[local-name()='animate']" "$T/anim.svg")" -eq $((15 * 4 + 2)) ]
     ! grep -qi "<script" "$T/anim.svg"
     # 25 keyframes a second plus one; the duration is first to last frame.
     keys=$(awk -v f="$frames" 'BEGIN { k = int((f - 1) / 120 * 25 + 0.5) + 1; print (k > 250 ? 250 : k) }')
@@ -159,8 +154,8 @@ attr() {
     # One frame: a still figure.
     pos2svg -a "$T/tpose.npy" > "$T/still.svg"
     xmllint --noout "$T/still.svg"
-    [ "$(count "//*[local-name()='animate']" "$T/still.svg")" -eq 0 ]
-    [ "$(count "//*[local-name()='line'][@data-bone]" "$T/still.svg")" -eq 15 ]
+    [ "$(xpath_count "//*[local-name()='animate']" "$T/still.svg")" -eq 0 ]
+    [ "$(xpath_count "//*[local-name()='line'][@data-bone]" "$T/still.svg")" -eq 15 ]
 }
 
 @test "pos2svg: --title and the input's name are escaped; standard input is named so" {
