@@ -75,9 +75,8 @@ pos2svg_SOURCES = cmd/pos2svg.c
 idxsheet_SOURCES = cmd/idxsheet.c
 matwin_SOURCES = cmd/matwin.c
 
-# Man pages.  Those with a .in file get their .TH date and version from
-# configure (MAN_DATE, PACKAGE_VERSION in configure.ac); the rest are
-# distributed as they are (phase 2 of issue 15 converts them).
+# Man pages: each is made from its .in file, which gets its .TH date and
+# version from configure (MAN_DATE, PACKAGE_VERSION in configure.ac).
 # man/anim2bvh.1 is generated too, but installed only with HAVE_ASSIMP (below).
 GEN_MANS = man/bvh2ang.1 man/somtrain.1 man/pcavec.1 man/mat2txt.1 man/txt2mat.1 \
 	man/idxbuild.1 man/idxquery.1 man/idxeval.1 man/matwin.1 \
@@ -142,20 +141,20 @@ TESTS = \
 	tests/fuzz.bats tests/faults.bats tests/limits.bats tests/examples.bats \
 	tests/anim2bvh.bats tests/pos2svg.bats tests/idxsheet.bats \
 	tests/matwin.bats tests/windows.bats
-# Canonical bone directions and the pipeline for mixed skeletons (issue 11).
+# Canonical bone directions and the pipeline for mixed skeletons.
 TESTS += tests/pos2dir.bats tests/pipeline-any.bats
 TESTS += tests/pos2limb.bats
 # Entries of several blocks (idxbuild --blocks, format 2.1).
 TESTS += tests/blocks.bats
 TESTS += tests/bvh2root.bats
-# examples/Makefile at 20,000 motions (issue 21).
+# examples/Makefile at 20,000 motions: nothing in it grows with the library.
 TESTS += tests/makefile-scale.bats
 
 EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
 	README.md .ci/run
 
-# The learned similarity (lib/learn.c, issue 22): its driver and bats file.
+# The learned similarity (lib/index/learn.c): its driver and bats file.
 check_PROGRAMS += tests/unit/test_learn
 tests_unit_test_learn_SOURCES = tests/unit/test_learn.c
 TESTS += tests/learn.bats

@@ -14,7 +14,8 @@
 #
 # PIPELINE chooses how a motion becomes a vector:
 #   recommended (the default)  scripts/pipeline (6d rotations, no root, the
-#                              frames' column means and deviations); the index
+#                              frames' column means, deviations and rates of
+#                              change); the index
 #                              is built with the idxbuild options the script
 #                              prints with -I (the similarity it records)
 #   paper                      bvh2ang | somtrain | pcavec with the programs'

@@ -1,6 +1,6 @@
 #!/usr/bin/env bats
 # learn.bats - lib/index/learn.c, the similarity learned from an index's labels
-# (issue 22), through its driver tests/unit/test_learn.
+# through its driver tests/unit/test_learn.
 
 load common
 

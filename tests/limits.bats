@@ -2,7 +2,7 @@
 # limits.bats - inputs that claim or hold absurd sizes: each must be a
 # clear one-line error (or, where the format allows it, a result) within
 # bounded time and memory, never an allocation sized by the claim, a crash
-# or a hang.  The list is issue 6's; the limits are in the man pages.
+# or a hang.  The limits are in the man pages.
 load common
 
 setup() {

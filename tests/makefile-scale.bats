@@ -1,5 +1,5 @@
 #!/usr/bin/env bats
-# makefile-scale.bats - examples/Makefile at a library's size (issue 21):
+# makefile-scale.bats - examples/Makefile at a library's size:
 # 20,000 motions, more names than one command line or one awk string can
 # hold.  The motions are 20,000 links (take_1.bvh ... take_20000.bvh) to
 # three tiny BVH takes; labels.tsv labels take_I cK, K = I % 7.  The vectors

@@ -1,4 +1,4 @@
-/* learn.h - a similarity learned from an index's own labels (issue 22).
+/* learn.h - a similarity learned from an index's own labels.
  *
  * The input is an n x D matrix X, one row per index entry: its zcos
  * embedding (query.h), or any other vector whose dot products the index
@@ -49,7 +49,7 @@
  * the centre of the other entries of its class in the model fitted with
  * it unlabelled (as learn_loo_similarity fits).  Their distances in the
  * model itself would not do: the fit draws its own entries to their
- * centres, and on the probes (issue 22) a limit from them flagged 70-85%
+ * centres, and on the probes (below) a limit from them flagged 70-85%
  * of held-out queries of known labels.  Only classes of 3 or more
  * entries give left-out distances (a class of 2 would be left with one);
  * when there are none, the entries' distances in the model are used.
@@ -65,7 +65,7 @@
 #include "diag.h"
 
 /* The documented defaults that a 0 in struct learn_opts stands for,
- * chosen on the probes of issue 22 (bandai2-dev held out by style and
+ * chosen on probes (bandai2-dev held out by style and
  * left out, CMU left out and held out, two pipelines): 30 principal axes
  * lose 0.02-0.06 mAP; 100 gain 0.00-0.025 but learn shuffled labels more
  * (CMU left out: 0.05 above the unlearned chance level against 0.04);

@@ -247,9 +247,9 @@ static void check_zcos(void)
     CHECK_EXPR(zcos_median_scale(sd + 1, 1, tmp) == 0.0);
 }
 
-/* The hijack of issue 10: twelve entries of dimension 6 whose last column
- * barely varies (spread 1e-8, like a joint that never moves in the
- * library).  Queries from outside equal an entry except in that column.
+/* A hijack by a near-constant column: twelve entries of dimension 6
+ * whose last column barely varies (spread 1e-8, like a joint that never
+ * moves in the library).  Queries from outside equal an entry except in that column.
  * With each column scaled by its own spread the column's z-score (about
  * 10^6 here) swamps the rest and one entry becomes every query's top hit;
  * shrunk towards the median spread, each query finds the entry it comes
