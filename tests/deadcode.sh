@@ -29,9 +29,10 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/deadcode.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 
 # The defined external symbols: code (T), data (D, B, R) and common (C),
-# with the object that defines them.
+# with the object that defines them.  Only C identifiers: names with a
+# dot are the compiler's own (clang's NAME.resolver for target_clones).
 "$nm" --defined-only -g -A "$build/lib/libmocapidx.a" "$build/prog/libprog.a" "$@" |
-    awk 'NF >= 3 && $(NF - 1) ~ /^[TDBRC]$/ { sub(/:[0-9a-fA-F]*$/, "", $1); print $NF "\t" $1 }' | sort -u > "$tmp/defined"
+    awk 'NF >= 3 && $(NF - 1) ~ /^[TDBRC]$/ && $NF ~ /^[A-Za-z_][A-Za-z0-9_]*$/ { sub(/:[0-9a-fA-F]*$/, "", $1); print $NF "\t" $1 }' | sort -u > "$tmp/defined"
 # Every symbol some object leaves undefined.
 find "$build/cmd" "$build/lib" "$build/prog" "$build/tests" -name '*.o' -type f 2>/dev/null |
     sort > "$tmp/objects"
