@@ -503,6 +503,20 @@ static void count_queries(struct eval_result *r, const struct index *qix, long *
     }
 }
 
+/* The result's epsilons (o's) and its macro sweep, zeroed. */
+static int result_sweep_alloc(struct eval_result *r, const struct eval_opts *o)
+{
+    r->neps = o->neps;
+    r->eps = xcalloc(o->neps, sizeof *r->eps);
+    r->macro_p = xcalloc(o->neps, sizeof(double));
+    r->macro_r = xcalloc(o->neps, sizeof(double));
+    r->macro_f1 = xcalloc(o->neps, sizeof(double));
+    if (!r->eps || !r->macro_p || !r->macro_r || !r->macro_f1)
+        return -1;
+    memcpy(r->eps, o->eps, o->neps * sizeof *r->eps);
+    return 0;
+}
+
 /* Leave-one-out (qix NULL) or held-out evaluation (see eval.h). */
 static int eval_core(const struct index *ix, const char *const *labels, const struct index *qix,
                      const struct eval_opts *o, struct eval_result *r, struct diag *d)
@@ -530,19 +544,13 @@ static int eval_core(const struct index *ix, const char *const *labels, const st
             own[i] = index_label(ix, i);
         labels = own;
     }
-    r->neps = o->neps;
-    r->eps = xcalloc(o->neps, sizeof *r->eps);
-    r->macro_p = xcalloc(o->neps, sizeof(double));
-    r->macro_r = xcalloc(o->neps, sizeof(double));
-    r->macro_f1 = xcalloc(o->neps, sizeof(double));
     cls = xcalloc(n, sizeof *cls);
     qcls = qix ? xcalloc(nq, sizeof *qcls) : cls;
     row = xcalloc(n, sizeof *row);
-    if (!r->eps || !r->macro_p || !r->macro_r || !r->macro_f1 || !cls || !qcls || !row) {
+    if (result_sweep_alloc(r, o) < 0 || !cls || !qcls || !row) {
         diag_set(d, 0, "Out of memory evaluating %llu entries.", (unsigned long long)n);
         goto out;
     }
-    memcpy(r->eps, o->eps, o->neps * sizeof *r->eps);
     if (make_classes(labels, n, o, r, cls, d) < 0)
         goto out;
     count_queries(r, qix, qcls, nq);
