@@ -216,10 +216,6 @@ void cli_each_array(const char *in_path, const char *out_path, cli_array_fn *fn,
  * position is given when the stream has had an array before it. */
 noreturn void cli_fail_array(const char *name, long index, const struct diag *d);
 
-/* Same, with a printf-style message instead of a diag. */
-noreturn void cli_die_array(const char *name, long index, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
 /* ---------------------------------------------------------- cli_index.c */
 
 struct index;

@@ -2,7 +2,6 @@
  * the output, commit it or fail, read a .npy matrix or a stream of them,
  * allocate or fail.  Every failure exits through cli_fail / cli_die (so:
  * programs only; the library returns a struct diag instead). */
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include "bvh.h"
@@ -91,17 +90,6 @@ void cli_fail_array(const char *name, long index, const struct diag *d)
     if (index > 1)
         cli_die(name, 0, "Array %ld of the stream: %s", index, d->msg);
     cli_fail(name, d);
-}
-
-/* A failure about one array of a stream, described in place. */
-void cli_die_array(const char *name, long index, const char *fmt, ...)
-{
-    struct diag d = {0, ""};
-    va_list ap;
-    va_start(ap, fmt);
-    diag_vset(&d, 0, fmt, ap);
-    va_end(ap);
-    cli_fail_array(name, index, &d);
 }
 
 /* For programs that handle a stream of matrices, one result per array:

@@ -1,25 +1,19 @@
 /* diag.c - error reports handed from library code to programs. */
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include "diag.h"
 
 /* Record a formatted message and a line number in d; returns -1. */
-int diag_vset(struct diag *d, long line, const char *fmt, va_list ap)
-{
-    if (d) {
-        d->line = line;
-        vsnprintf(d->msg, sizeof d->msg, fmt, ap);
-    }
-    return -1;
-}
-
-/* printf-style front end of diag_vset. */
 int diag_set(struct diag *d, long line, const char *fmt, ...)
 {
-    va_list ap;
-    va_start(ap, fmt);
-    diag_vset(d, line, fmt, ap);
-    va_end(ap);
+    if (d) {
+        va_list ap;
+        va_start(ap, fmt);
+        d->line = line;
+        vsnprintf(d->msg, sizeof d->msg, fmt, ap);
+        va_end(ap);
+    }
     return -1;
 }
 

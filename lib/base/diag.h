@@ -7,7 +7,6 @@
 #ifndef MOCAPIDX_DIAG_H
 #define MOCAPIDX_DIAG_H
 
-#include <stdarg.h>
 
 struct diag {
     long line;          /* 1-based line of the input; 0 when it has no lines */
@@ -18,7 +17,6 @@ struct diag {
  * can write "return diag_set(d, line, ...);".  d may be NULL. */
 int diag_set(struct diag *d, long line, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-int diag_vset(struct diag *d, long line, const char *fmt, va_list ap);
 
 /* Quote at most 40 bytes of s (for messages that name a bad token): control
  * characters and non-ASCII bytes are escaped, a longer token is cut with
