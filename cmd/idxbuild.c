@@ -62,7 +62,7 @@ static void usage(int status)
         "                      (default), kwas, eros or zcos; without -s, the similarity\n"
         "                      recorded in the first index read is kept\n"
         "  -k, --kind=KIND     what the vectors are: axes (principal axes, pcavec) or\n"
-        "                      summary (pcavec --summary); default summary with -s\n"
+        "                      summary (matstat); default summary with -s\n"
         "                      zcos, axes otherwise, or the first index read's kind\n"
         "  -b, --blocks=W,...  every vector file holds one array per weight, the\n"
         "                      blocks of one entry (summary rows of their own widths,\n"
