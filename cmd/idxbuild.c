@@ -18,12 +18,14 @@
 
 #define DEFAULT_LABEL "-"
 
-enum { OPT_REPLACE = 256, OPT_LIST, OPT_INFO, OPT_LEARN, OPT_LEARN_DIMS, OPT_LEARN_SHRINK };
+enum { OPT_REPLACE = 256, OPT_LIST, OPT_INFO, OPT_LEARN, OPT_LEARN_DIMS, OPT_LEARN_SHRINK,
+       OPT_PIPELINE };
 
 /* Everything the command line says. */
 struct options {
     const char *out_path;
     const char *sim_arg;        /* -s's argument, for messages */
+    const char *pipeline;       /* --pipeline: the name recorded, or NULL */
     struct index_inputs inputs; /* in command-line order */
     int gzip, append, replace, windows, sim, kind;
     int show;                   /* 0, OPT_LIST or OPT_INFO */
@@ -53,7 +55,8 @@ static void usage(int status)
         "                      failed or killed build leaves any old INDEX as it was\n"
         "  -l, --label=LABEL   label the vector files that follow (default '-')\n"
         "  -f, --files=LIST    read 'FILE<TAB>LABEL' lines from LIST ('-': standard\n"
-        "                      input); blank lines and lines starting with # are skipped\n"
+        "                      input), or 'FILE<TAB>LABEL<TAB>NAME' to name the entry;\n"
+        "                      blank lines and lines starting with # are skipped\n"
         "  -a, --append        start from the entries of INDEX (if it exists)\n"
         "      --replace       a name already present is replaced in place instead\n"
         "                      of being an error\n"
@@ -72,13 +75,18 @@ static void usage(int status)
         "                      and idxeval then use by default (needs zcos)\n"
         "      --learn-dims=P  principal axes kept before the discriminant (default 60)\n"
         "      --learn-shrink=S  within-class scatter shrunk by S in (0, 1] (default 0.2)\n"
+        "      --pipeline=NAME  record NAME (1 to 256 bytes of printable ASCII) as the\n"
+        "                      pipeline that made the vectors, which mocapidx-search\n"
+        "                      runs on its queries; without it, the first index read\n"
+        "                      that records one decides\n"
         "  -W, --windows       the vector files are window files (scripts/windows):\n"
         "                      N window vectors, then their N x 2 [start, end)\n"
         "                      frames; window i becomes the entry NAME@START-END\n"
         "  -z, --gzip          write the index gzip-compressed\n"
         "      --list          print each entry of INDEX: name, label, shares (TSV)\n"
         "      --info          print INDEX's entry count, sizes, similarity, kind and,\n"
-        "                      if any, its window entries (NAME@START-END) and takes\n"
+        "                      if any, its pipeline, window entries (NAME@START-END)\n"
+        "                      and takes\n"
         CLI_COMMON_HELP("       ")
         "\n"
         "An entry is named after its file, without directory and without .gz, .vec\n"
@@ -114,7 +122,8 @@ static void check_options(const struct options *o, int list_stdin)
     const struct index_inputs *s = &o->inputs;
     const char *mode = o->show == OPT_LIST ? "list" : "info";
     if (o->show && (o->out_path || o->append || o->replace || o->gzip || o->windows ||
-                    o->sim >= 0 || o->kind >= 0 || s->nlabels || o->nblocks || o->learn))
+                    o->sim >= 0 || o->kind >= 0 || s->nlabels || o->nblocks || o->learn ||
+                    o->pipeline))
         cli_usage_error("--%s takes one INDEX and no other option.", mode);
     if (o->show && s->n != 1)
         cli_usage_error("--%s takes exactly one INDEX.", mode);
@@ -162,6 +171,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"learn", no_argument, NULL, OPT_LEARN},
         {"learn-dims", required_argument, NULL, OPT_LEARN_DIMS},
         {"learn-shrink", required_argument, NULL, OPT_LEARN_SHRINK},
+        {"pipeline", required_argument, NULL, OPT_PIPELINE},
         {"list", no_argument, NULL, OPT_LIST},
         {"info", no_argument, NULL, OPT_INFO},
         CLI_COMMON_LONGOPTS,
@@ -225,6 +235,11 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 'W':
             o->windows = 1;
             break;
+        case OPT_PIPELINE:
+            if (index_check_pipeline(optarg, strlen(optarg), &d) < 0)
+                cli_usage_error("--pipeline: %s", d.msg);
+            o->pipeline = optarg;
+            break;
         case OPT_LIST:
         case OPT_INFO:
             if (o->show && o->show != c)
@@ -257,7 +272,8 @@ static void build(const struct options *o)
     struct diag d = {0, ""};
     struct output out;
     if (index_build_init(&bd, o->sim, o->kind, o->sim_arg, o->replace, o->windows, &d) < 0 ||
-        (o->nblocks && index_build_set_blocks(&bd, o->weights, o->nblocks, &d) < 0))
+        (o->nblocks && index_build_set_blocks(&bd, o->weights, o->nblocks, &d) < 0) ||
+        (o->pipeline && index_build_set_pipeline(&bd, o->pipeline, &d) < 0))
         cli_fail(NULL, &d);
     /* The temporary file exists from here on; any failure removes it. */
     cli_output_open(&out, o->out_path);

@@ -343,9 +343,9 @@ list() {
     printf '# c\nwalk01.vec\t\n' > l2
     run idxbuild -o db.idx -f l2
     expect_error 1 "idxbuild: l2:2: The label '' is empty or holds a tab"
-    printf 'walk01.vec\ta\tb\n' > l3
+    printf 'walk01.vec\ta\tb\tc\n' > l3
     run idxbuild -o db.idx -f l3
-    expect_error 1 "idxbuild: l3:1: The label 'a\\tb' is empty or holds a tab"
+    expect_error 1 "idxbuild: l3:1: The name 'b\\tc' is empty or holds a tab"
     printf '\twalk\n' > l4
     run idxbuild -o db.idx -f l4
     expect_error 1 "idxbuild: l4:1: The line has an empty FILE before its tab."
@@ -627,4 +627,135 @@ for s in range(4):
     off, size, crc = struct.unpack('<QQI', b[40 + 24 * s: 40 + 24 * s + 20])
     assert zlib.crc32(b[off:off + size]) & 0xffffffff == crc, "section %d CRC" % s
 PY
+}
+
+# ------------------------------------------------------------ the pipeline record
+
+@test "idxbuild: --pipeline records the pipeline (format 2.1, tag 3), shown by --info; merges keep it" {
+    idxbuild -o plain.idx -l walk walk01.vec
+    idxbuild --pipeline recommended -o rec.idx -l walk walk01.vec
+    run idxbuild --info rec.idx
+    expect_status 0 $'pipeline\trecommended'
+    [ "$(idxbuild --info plain.idx | grep -c '^pipeline')" -eq 0 ]
+    # an index without a record stays 2.0; with one it is 2.1, its extension area one record of tag 3
+    [ "$(od -An -tu2 -j10 -N2 plain.idx | tr -d ' ')" = 0 ]
+    [ "$(od -An -tu2 -j10 -N2 rec.idx | tr -d ' ')" = 1 ]
+    # the area: CRC, count 1; tag 3, zero, size 11; the name and 5 zeros
+    [ "$(tail -c 40 rec.idx | od -An -tu4 -j4 -N16 | tr -s ' ')" = " 1 3 0 11" ]
+    [ "$(tail -c 16 rec.idx | head -c 11)" = recommended ]
+    [ "$(tail -c 5 rec.idx | od -An -tx1 | tr -d ' ')" = 0000000000 ]
+    plain=$(stat -c %s plain.idx)
+    [ "$(stat -c %s rec.idx)" -eq $(( (plain + 7) / 8 * 8 + 40 )) ]
+    # deterministic; a merge or an append keeps the record, and a vector file added does not change it
+    idxbuild --pipeline recommended -o again.idx -l walk walk01.vec
+    cmp rec.idx again.idx
+    idxbuild -o merged.idx rec.idx -l run run01.npy
+    [ "$(idxbuild --info merged.idx | grep '^pipeline')" = $'pipeline\trecommended' ]
+    idxbuild -o rec.idx -a -l walk walk02.vec
+    [ "$(idxbuild --info rec.idx | grep '^pipeline')" = $'pipeline\trecommended' ]
+    # an index without a record merges with one that has it (the record is kept, wherever it comes)
+    idxbuild -o m2.idx plain.idx merged.idx --replace
+    [ "$(idxbuild --info m2.idx | grep '^pipeline')" = $'pipeline\trecommended' ]
+    # a name of 256 printable bytes, spaces and punctuation included
+    long=$(printf 'p%.0s' $(seq 256))
+    idxbuild --pipeline "$long" -o long.idx walk01.vec
+    [ "$(idxbuild --info long.idx | grep '^pipeline')" = "pipeline	$long" ]
+    idxbuild --pipeline 'paper bvh2ang | somtrain -x 4 -y 4 | pcavec' -o spaced.idx walk01.vec
+    [ "$(idxbuild --info spaced.idx | grep '^pipeline')" = $'pipeline\tpaper bvh2ang | somtrain -x 4 -y 4 | pcavec' ]
+}
+
+@test "idxbuild: indexes of different pipelines do not merge; --pipeline must agree with the indexes read" {
+    idxbuild --pipeline recommended -o rec.idx -l walk walk01.vec
+    idxbuild --pipeline any -o any.idx -l run run01.npy
+    run idxbuild -o both.idx rec.idx any.idx
+    expect_error 1 "idxbuild: any.idx: The index records pipeline 'any', but this build's is 'recommended' (from rec.idx); an index holds the vectors of one pipeline."
+    run idxbuild --pipeline paper -o both.idx rec.idx
+    expect_error 1 "idxbuild: rec.idx: The index records pipeline 'recommended', but this build's is 'paper' (from --pipeline); an index holds the vectors of one pipeline."
+    [ ! -e both.idx ]
+    # an index given as -a: its record is the first read
+    run idxbuild --pipeline any -a -o rec.idx -l run run02.vec.gz
+    expect_error 1 "idxbuild: rec.idx: The index records pipeline 'recommended', but this build's is 'any' (from --pipeline)"
+}
+
+@test "idxbuild: --pipeline takes 1 to 256 bytes of printable ASCII; not with --list or --info" {
+    idxbuild -o db.idx walk01.vec
+    run idxbuild --pipeline '' -o x.idx walk01.vec
+    expect_status 2 "idxbuild: --pipeline: The pipeline name '' is 0 bytes long; it is 1 to 256."
+    [[ "$output" == *"Try 'idxbuild --help' for more information."* ]]
+    run idxbuild --pipeline "$(printf 'p%.0s' $(seq 257))" -o x.idx walk01.vec
+    expect_status 2 "is 257 bytes long; it is 1 to 256."
+    run idxbuild --pipeline "$(printf 'a\tb')" -o x.idx walk01.vec
+    expect_status 2 "idxbuild: --pipeline: The pipeline name 'a\\tb' holds a byte that is not printable ASCII."
+    run idxbuild --pipeline "$(printf 'caf\303\251')" -o x.idx walk01.vec
+    expect_status 2 "holds a byte that is not printable ASCII."
+    [ ! -e x.idx ]
+    run idxbuild --info --pipeline any db.idx
+    expect_status 2 "idxbuild: --info takes one INDEX and no other option."
+    run idxbuild --help
+    [[ "$output" == *"--pipeline=NAME"* ]]
+}
+
+@test "idxbuild: a pipeline record is checked on open: its size, its bytes, given once" {
+    need_python
+    idxbuild --pipeline recommended -o rec.idx -l walk walk01.vec
+    # patch.py IN OUT AT VALUE: the byte (or, with AT "size", the record's
+    # u64 size; with AT "twice", the record doubled) in the pipeline
+    # record of IN, the extension area's CRC recomputed, to OUT.
+    cat > patch.py <<'PY'
+import struct, sys, zlib
+src, dst, at, val = sys.argv[1:5]
+b = bytearray(open(src, 'rb').read())
+ext = struct.unpack_from('<I', b, 40 + 3 * 24 + 20)[0]
+off = len(b) - ext
+if at == 'size':
+    struct.pack_into('<Q', b, off + 16, int(val))
+elif at == 'twice':
+    rec = bytes(b[off + 8:])
+    b += rec
+    struct.pack_into('<I', b, off + 4, 2)
+    struct.pack_into('<I', b, 40 + 3 * 24 + 20, ext + len(rec))
+    struct.pack_into('<I', b, 140, zlib.crc32(bytes(b[:140])))
+else:
+    b[off + 24 + int(at)] = int(val)
+struct.pack_into('<I', b, off, zlib.crc32(bytes(b[off + 4:])))
+open(dst, 'wb').write(bytes(b))
+PY
+    "$PY" patch.py rec.idx t.idx 3 9
+    run idxbuild --info t.idx
+    expect_error 1 "idxbuild: t.idx: The pipeline record is invalid: The pipeline name 'rec\\tmmended' holds a byte that is not printable ASCII."
+    "$PY" patch.py rec.idx t.idx size 0
+    run idxbuild --info t.idx
+    expect_error 1 "idxbuild: t.idx: The pipeline record is invalid: 0 bytes (1 to 256)."
+    "$PY" patch.py rec.idx t.idx size 12
+    run idxbuild --info t.idx
+    expect_error 1 "idxbuild: t.idx: The pipeline record is invalid: The pipeline name 'recommended\\x00' holds a byte that is not printable ASCII."
+    "$PY" patch.py rec.idx t.idx twice 0
+    run idxbuild --info t.idx
+    expect_error 1 "idxbuild: t.idx: Extension record 2 has tag 3, out of order or given twice."
+    # after a layout record: entries of two blocks
+    cat walk01.vec run01.npy > wr.vec
+    cat walk02.vec walk01.vec > ww.vec
+    idxbuild --pipeline studio -b 1,0.5 -o blocks.idx wr.vec ww.vec
+    run idxbuild --info blocks.idx
+    expect_status 0 $'pipeline\tstudio'
+    [[ "$output" == *$'blocks\t1x3:1,1x3:0.5'* ]]
+}
+
+@test "idxbuild: -f FILE<TAB>LABEL<TAB>NAME names the entry" {
+    printf 'walk01.vec\twalk\tlocomotion:walk:01\nrun01.npy\trun\tlocomotion:run:01\nwalk02.vec\twalk\n' > list.tsv
+    idxbuild -o db.idx -f list.tsv
+    [ "$(list db.idx)" = "$(printf 'locomotion:walk:01\twalk\t-\nlocomotion:run:01\trun\t-\nwalk02\twalk\t-')" ]
+    # two files of one stem, named apart
+    mkdir -p a b
+    cp walk01.vec a/x.vec
+    cp walk02.vec b/x.vec
+    printf 'a/x.vec\tw\ta:x\nb/x.vec\tw\tb:x\n' | idxbuild -o two.idx -f -
+    [ "$(list two.idx | cut -f1 | tr '\n' ' ')" = "a:x b:x " ]
+    printf 'a/x.vec\tw\nb/x.vec\tw\n' > same.tsv
+    run idxbuild -o same.idx -f same.tsv
+    expect_error 1 "The name x from b/x.vec is already taken by the entry from a/x.vec"
+    # a name is checked as any name is
+    printf 'walk01.vec\twalk\t\n' > l1
+    run idxbuild -o x.idx -f l1
+    expect_error 1 "idxbuild: l1:1: The name '' is empty or holds a tab; expected FILE<TAB>LABEL or FILE<TAB>LABEL<TAB>NAME."
 }

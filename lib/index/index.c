@@ -31,6 +31,20 @@ int index_check_string(const char *s, size_t len, const char *what, const char *
     return 0;
 }
 
+/* Check the name of a pipeline (index.h). */
+int index_check_pipeline(const char *s, size_t len, struct diag *d)
+{
+    char q[DIAG_QUOTE_MAX];
+    if (len == 0 || len > INDEX_MAX_PIPELINE)
+        return diag_set(d, 0, "The pipeline name %s is %zu bytes long; it is 1 to %u.",
+                        diag_quote(q, s, len), len, INDEX_MAX_PIPELINE);
+    for (size_t i = 0; i < len; i++)
+        if ((unsigned char)s[i] < 0x20 || (unsigned char)s[i] > 0x7e)
+            return diag_set(d, 0, "The pipeline name %s holds a byte that is not printable "
+                            "ASCII.", diag_quote(q, s, len));
+    return 0;
+}
+
 /* A similarity's name to the enum (-s of idxbuild, idxquery, idxeval);
  * -1 for an unknown name or the reserved value. */
 int index_sim_parse(const char *s)

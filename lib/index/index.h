@@ -23,6 +23,7 @@
 #define INDEX_MAX_ENTRIES ((uint64_t)1 << 32)
 #define INDEX_MAX_STRING 4096u      /* bytes in one name or label */
 #define INDEX_MAX_BLOCKS 16u        /* arrays in one entry (a layout) */
+#define INDEX_MAX_PIPELINE 256u     /* bytes in the name of the pipeline recorded */
 
 /* Similarity an index was built for (recorded in its header; idxquery and
  * idxeval use it unless told otherwise). */
@@ -126,6 +127,9 @@ struct index {
     struct index_rows rows;
     int learned;                /* the index records a learned similarity */
     struct index_learned learn;
+    /* The pipeline that made the entries (idxbuild --pipeline, format
+     * 2.1's pipeline record), NUL-terminated; "" when none is recorded. */
+    char pipeline[INDEX_MAX_PIPELINE + 1];
     /* private */
     const unsigned char *entries;
     const char *strings;
@@ -182,6 +186,17 @@ int index_builder_set_layout(struct index_builder *b, const struct index_layout 
  * it stale, so index_builder_write refuses that. */
 int index_builder_set_learned(struct index_builder *b, const struct index_learned *l,
                               struct diag *d);
+
+/* Record the pipeline that made the entries (index_check_pipeline's
+ * rules; copied; NULL or "": none), written as the pipeline record, and
+ * the one recorded so far ("" for none). */
+int index_builder_set_pipeline(struct index_builder *b, const char *name, struct diag *d);
+const char *index_builder_pipeline(const struct index_builder *b);
+
+/* Check the name of a pipeline: 1 to INDEX_MAX_PIPELINE bytes of printable
+ * ASCII (space to tilde), so that --info and scripts can print it on one
+ * line; -1 with d set, quoting it, otherwise. */
+int index_check_pipeline(const char *s, size_t len, struct diag *d);
 
 /* The entries added so far as an index in memory (count, sizes, layout,
  * vectors; no names, labels or shares) for computing over them, and entry

@@ -44,6 +44,10 @@
  * f64 projected[count x out]. */
 #define EXT_LEARNED 2u
 #define LEARNED_HEAD 40u
+/* Pipeline: the name of the pipeline that made the entries, 1 to
+ * INDEX_MAX_PIPELINE bytes of printable ASCII, no NUL (the payload size is
+ * its length). */
+#define EXT_PIPELINE 3u
 #define NORM_TOLERANCE 1e-6
 
 /* Similarity names by enum value (index_sim_parse, index_sim_name, the

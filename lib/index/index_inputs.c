@@ -25,6 +25,7 @@ int index_inputs_add(struct index_inputs *s, const char *path, const char *label
     }
     if (!(s->v[s->n].path = strdup(path)))
         return diag_set(d, 0, "Out of memory.");
+    s->v[s->n].name = NULL;
     s->v[s->n++].label = label;
     return 0;
 }
@@ -119,7 +120,25 @@ int index_inputs_add_operand(struct index_inputs *s, const char *path, const cha
     return index_inputs_add(s, path, label, d);
 }
 
-/* Read FILE<TAB>LABEL lines; the labels are copied into s->labels. */
+/* Copy str into s->labels (the strings read from lists); NULL when out of
+ * memory. */
+static const char *keep_string(struct index_inputs *s, const char *str)
+{
+    /* Room doubles when the count reaches 0 or a power of 2: a list of
+     * n lines costs O(n) copying, not O(n^2). */
+    if ((s->nlabels & (s->nlabels - 1)) == 0) {
+        char **nl = realloc(s->labels, (s->nlabels ? 2 * s->nlabels : 1) * sizeof *nl);
+        if (!nl)
+            return NULL;
+        s->labels = nl;
+    }
+    if (!(s->labels[s->nlabels] = strdup(str)))
+        return NULL;
+    return s->labels[s->nlabels++];
+}
+
+/* Read FILE<TAB>LABEL[<TAB>NAME] lines; labels and names are copied into
+ * s->labels. */
 int index_inputs_read_list(struct index_inputs *s, struct input *in, struct diag *d)
 {
     char *line, q[DIAG_QUOTE_MAX];
@@ -133,24 +152,25 @@ int index_inputs_read_list(struct index_inputs *s, struct input *in, struct diag
             return diag_set(d, in->line, "The line %s has no tab; expected FILE<TAB>LABEL.",
                             diag_quote(q, line, len));
         *tab = '\0';
-        const char *label = tab + 1;
+        const char *label = tab + 1, *name = NULL;
         if (tab == line)
             return diag_set(d, in->line, "The line has an empty FILE before its tab.");
-        if (!*label || strchr(label, '\t'))
-            return diag_set(d, in->line, "The label %s is empty or holds a tab; expected one "
-                            "LABEL after the tab.", diag_quote(q, label, strlen(label)));
-        /* Room doubles when the count reaches 0 or a power of 2: a list of
-         * n lines costs O(n) copying, not O(n^2). */
-        if ((s->nlabels & (s->nlabels - 1)) == 0) {
-            char **nl = realloc(s->labels, (s->nlabels ? 2 * s->nlabels : 1) * sizeof *nl);
-            if (!nl)
-                return diag_set(d, in->line, "Out of memory.");
-            s->labels = nl;
+        char *tab2 = strchr(label, '\t');
+        if (tab2) {
+            *tab2 = '\0';
+            name = tab2 + 1;
+            if (!*name || strchr(name, '\t'))
+                return diag_set(d, in->line, "The name %s is empty or holds a tab; expected "
+                                "FILE<TAB>LABEL or FILE<TAB>LABEL<TAB>NAME.",
+                                diag_quote(q, name, strlen(name)));
         }
-        if (!(s->labels[s->nlabels] = strdup(label)))
+        if (!*label)
+            return diag_set(d, in->line, "The label %s is empty or holds a tab; expected one "
+                            "LABEL after the tab.", diag_quote(q, label, 0));
+        if (!(label = keep_string(s, label)) || (name && !(name = keep_string(s, name))) ||
+            index_inputs_add(s, line, label, d) < 0)
             return diag_set(d, in->line, "Out of memory.");
-        if (index_inputs_add(s, line, s->labels[s->nlabels++], d) < 0)
-            return diag_set(d, in->line, "Out of memory.");
+        s->v[s->n - 1].name = name;
     }
     return rc < 0 ? -1 : 0;
 }
@@ -196,6 +216,15 @@ int index_build_init(struct index_build *bd, int sim, int kind, const char *sim_
         return diag_set(d, 0, "Out of memory.");
     if (sim >= 0)
         index_builder_set_sim(bd->b, (enum index_sim)sim);
+    return 0;
+}
+
+/* --pipeline (index_inputs.h). */
+int index_build_set_pipeline(struct index_build *bd, const char *name, struct diag *d)
+{
+    if (index_builder_set_pipeline(bd->b, name, d) < 0)
+        return -1;
+    bd->pipeline_from = "--pipeline";
     return 0;
 }
 
@@ -347,7 +376,8 @@ static int add_file_entry(struct index_build *bd, const struct index_input *src,
 {
     input_close(&bd->in);
     bd->in_open = 0;
-    if (!(bd->name = index_stem(src->path)) || index_builder_set_source(bd->b, src->path) < 0)
+    bd->name = src->name ? strdup(src->name) : index_stem(src->path);
+    if (!bd->name || index_builder_set_source(bd->b, src->path) < 0)
         return diag_set(d, 0, "Out of memory.");
     if (index_builder_add(bd->b, bd->name, src->label, values, shares, (uint32_t)k,
                           (uint32_t)n, bd->replace, d) < 0)
@@ -431,7 +461,7 @@ static int add_window_file(struct index_build *bd, const struct index_input *src
     if (v[0].rows > INDEX_MAX_AXES || v[0].cols > INDEX_MAX_DIM)
         return diag_set(d, 0, "The window vectors are %zu x %zu; an index allows at most %u "
                         "axes of %u values.", v[0].rows, v[0].cols, INDEX_MAX_AXES, INDEX_MAX_DIM);
-    char *base = index_stem(src->path);
+    char *base = src->name ? strdup(src->name) : index_stem(src->path);
     if (!base || index_builder_set_source(bd->b, src->path) < 0) {
         free(base);
         return diag_set(d, 0, "Out of memory.");
@@ -473,6 +503,16 @@ static int add_index(struct index_build *bd, const char *path, const char *where
                             "one with -s.", index_sim_name(ix->sim), bd->sim_from,
                             index_sim_name(index_builder_sim(bd->b)));
         }
+    }
+    const char *pipeline = index_builder_pipeline(bd->b);
+    if (ix->pipeline[0] && !pipeline[0]) {
+        if (index_builder_set_pipeline(bd->b, ix->pipeline, d) < 0)
+            return -1;
+        bd->pipeline_from = where;
+    } else if (ix->pipeline[0] && strcmp(ix->pipeline, pipeline) != 0) {
+        return diag_set(d, 0, "The index records pipeline '%s', but this build's is '%s' (from "
+                        "%s); an index holds the vectors of one pipeline.", ix->pipeline,
+                        pipeline, bd->pipeline_from);
     }
     decide_kind(bd, ix->kind, "the kind of ", where);
     if (ix->kind != (enum index_kind)bd->kind)
@@ -597,6 +637,8 @@ int index_write_info(FILE *fp, const struct index *ix, struct diag *d)
             (unsigned long long)ix->count, ix->axes, ix->dim, index_sim_name(ix->sim),
             ix->has_shares ? "yes" : "no", ix->compressed ? "yes" : "no",
             index_kind_name(ix->kind), ix->kind_recorded ? "" : " (not recorded: format 1)");
+    if (ix->pipeline[0])
+        fprintf(fp, "pipeline\t%s\n", ix->pipeline);
     if (ix->learned)
         fprintf(fp, "learned\t%u axes from %u labels (outlier limit %.6g)\n", ix->learn.out_dim,
                 ix->learn.classes, ix->learn.outlier_limit);

@@ -18,13 +18,16 @@
 
 #define INDEX_LIST_MAX_LINE 8192   /* bytes in one line of a -f list */
 
-/* One input: its path (copied) and the label of its vector entries. */
+/* One input: its path (copied), the label of its vector entries, and the
+ * name of its entry when a list gives one (else NULL: the file's stem). */
 struct index_input {
     char *path;
     const char *label;          /* borrowed, or one of index_inputs.labels */
+    const char *name;           /* NULL, or one of index_inputs.labels */
 };
 
-/* The inputs in command-line order, and the labels copied from lists. */
+/* The inputs in command-line order, and the labels (and names) copied
+ * from lists. */
 struct index_inputs {
     struct index_input *v;
     size_t n, cap;
@@ -47,8 +50,9 @@ int index_inputs_add_dir(struct index_inputs *s, const char *dir, const char *la
 int index_inputs_add_operand(struct index_inputs *s, const char *path, const char *label,
                              struct diag *d);
 
-/* Append the FILE<TAB>LABEL lines of in (blank lines and # comments
- * skipped); a bad line is an error at its line (d->line). */
+/* Append the FILE<TAB>LABEL lines of in, or FILE<TAB>LABEL<TAB>NAME to
+ * name the entry (blank lines and # comments skipped); a bad line is an
+ * error at its line (d->line). */
 int index_inputs_read_list(struct index_inputs *s, struct input *in, struct diag *d);
 
 /* Release the paths and the copied labels. */
@@ -61,6 +65,7 @@ struct index_build {
     int windows;                /* -W: vector files are window files */
     int sim_given;              /* -s fixed the similarity */
     const char *sim_from;       /* else the first index read, which decided it */
+    const char *pipeline_from;  /* what set the pipeline recorded: "--pipeline" or an index */
     int kind;                   /* -1 until decided */
     struct index_layout layout; /* --blocks: nblocks arrays per vector file;
                                    rows and cols 0 until the first file */
@@ -96,6 +101,11 @@ int index_parse_weights(const char *s, double *w, uint32_t *n, struct diag *d);
  * compared by zcos only).  Right after index_build_init. */
 int index_build_set_blocks(struct index_build *bd, const double *w, uint32_t n,
                            struct diag *d);
+
+/* --pipeline: record name (index_check_pipeline) as the pipeline that
+ * made the entries; an index read whose record differs is then an error.
+ * Without it, the first index read that records one decides. */
+int index_build_set_pipeline(struct index_build *bd, const char *name, struct diag *d);
 
 /* Add one input: every entry of an index (path "-": an index on standard
  * input), or the one entry of a vector file, named after it (with -W, the

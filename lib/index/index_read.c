@@ -296,6 +296,23 @@ static int read_learned(struct index *ix, const struct header *h, const unsigned
     return 0;
 }
 
+/* The pipeline record (index_format.h) into ix->pipeline. */
+static int read_pipeline(struct index *ix, const unsigned char *p, uint64_t size,
+                         struct diag *d)
+{
+    char msg[sizeof d->msg];
+    if (size < 1 || size > INDEX_MAX_PIPELINE)
+        return diag_set(d, 0, "The pipeline record is invalid: %llu bytes (1 to %u).",
+                        (unsigned long long)size, INDEX_MAX_PIPELINE);
+    if (index_check_pipeline((const char *)p, (size_t)size, d) < 0) {
+        snprintf(msg, sizeof msg, "%s", d->msg);
+        return diag_set(d, 0, "The pipeline record is invalid: %s", msg);
+    }
+    memcpy(ix->pipeline, p, (size_t)size);
+    ix->pipeline[size] = '\0';
+    return 0;
+}
+
 /* The extension records after the strings section (index_format.h): their
  * CRC, then each record in turn; a tag this version does not know is an
  * error, since skipping it could misread the entries. */
@@ -311,7 +328,7 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
         return diag_set(d, 0, "The extension area holds %u records; 1 to %u are allowed.", count,
                         EXT_MAX_RECORDS);
     uint64_t at = EXT_HEAD;
-    int seen_layout = 0, seen_learned = 0;
+    int seen_layout = 0, seen_learned = 0, seen_pipeline = 0;
     for (uint32_t r = 0; r < count; r++) {
         if (h->ext_size - at < EXT_RECORD_HEAD)
             return diag_set(d, 0, "The extension area ends inside record %u.", r + 1);
@@ -332,9 +349,13 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
             if (read_learned(ix, h, q + EXT_RECORD_HEAD, size, d) < 0)
                 return -1;
             seen_learned = 1;
+        } else if (tag == EXT_PIPELINE && !seen_pipeline) {
+            if (read_pipeline(ix, q + EXT_RECORD_HEAD, size, d) < 0)
+                return -1;
+            seen_pipeline = 1;
         } else {
             return diag_set(d, 0, "Extension record %u has tag %u, %s.", r + 1, tag,
-                            tag == EXT_LAYOUT || tag == EXT_LEARNED
+                            tag == EXT_LAYOUT || tag == EXT_LEARNED || tag == EXT_PIPELINE
                                 ? "out of order or given twice"
                                 : "unknown to this version (a later mocapidx may have written "
                                   "the index)");

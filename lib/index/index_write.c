@@ -59,6 +59,7 @@ struct index_builder {
     struct index_learned learned;
     double *learned_buf;
     uint64_t learned_count;     /* entries when it was set */
+    char pipeline[INDEX_MAX_PIPELINE + 1];  /* "" for none: the pipeline record */
 };
 
 /* A new, empty builder (similarity "first"); NULL when out of memory. */
@@ -155,6 +156,25 @@ int index_builder_set_learned(struct index_builder *b, const struct index_learne
     b->learned_count = b->count;
     b->has_learned = 1;
     return 0;
+}
+
+/* Record the pipeline that made the entries (index.h). */
+int index_builder_set_pipeline(struct index_builder *b, const char *name, struct diag *d)
+{
+    if (!name || !*name) {
+        b->pipeline[0] = '\0';
+        return 0;
+    }
+    if (index_check_pipeline(name, strlen(name), d) < 0)
+        return -1;
+    memcpy(b->pipeline, name, strlen(name) + 1);
+    return 0;
+}
+
+/* The pipeline recorded so far ("" for none). */
+const char *index_builder_pipeline(const struct index_builder *b)
+{
+    return b->pipeline;
 }
 
 /* The entries so far as an in-memory index (index.h). */
@@ -463,10 +483,12 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
         learn = LEARNED_HEAD + 8 * ((uint64_t)m->in_dim * (3 + m->out_dim) +
                                     (uint64_t)m->classes * (m->out_dim + 1) +
                                     b->count * m->out_dim);
-    uint64_t total = EXT_HEAD + (lay ? EXT_RECORD_HEAD + lay : 0) + (learn ? EXT_RECORD_HEAD + learn : 0);
+    uint64_t pipe = strlen(b->pipeline);
+    uint64_t total = EXT_HEAD + (lay ? EXT_RECORD_HEAD + lay : 0) + (learn ? EXT_RECORD_HEAD + learn : 0) +
+                     (pipe ? EXT_RECORD_HEAD + (pipe + 7) / 8 * 8 : 0);
     *out = NULL;
     *size = 0;
-    if (!lay && !learn)
+    if (!lay && !learn && !pipe)
         return 0;
     if (total > EXT_MAX_SIZE)
         return diag_set(d, 0, "The learned similarity needs %llu bytes, more than an index "
@@ -474,7 +496,7 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
     unsigned char *p = calloc(1, (size_t)total), *q;
     if (!p)
         return diag_set(d, 0, "Out of memory for the index's extension records.");
-    put32(p + 4, (lay != 0) + (learn != 0));
+    put32(p + 4, (lay != 0) + (learn != 0) + (pipe != 0));
     q = p + EXT_HEAD;
     if (lay) {
         put32(q, EXT_LAYOUT);
@@ -508,6 +530,11 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
         put_doubles(&q, m->class_centre, (size_t)m->classes * m->out_dim);
         put_doubles(&q, m->class_entry, m->classes);
         put_doubles(&q, m->projected, (size_t)b->count * m->out_dim);
+    }
+    if (pipe) {     /* the name, then zeros (calloc) to the next multiple of 8 */
+        put32(q, EXT_PIPELINE);
+        put64(q + 8, pipe);
+        memcpy(q + EXT_RECORD_HEAD, b->pipeline, (size_t)pipe);
     }
     put32(p, crc_of(p + 4, total - 4));
     *out = p;
@@ -589,9 +616,8 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
         h.sec[i].crc = crc_of(data[i], size[i]);
         off += size[i];
     }
-    /* Extension records (format 2.1): the layout, when there are blocks. */
     /* Extension records (format 2.1): the layout, when there are blocks,
-     * and the learned similarity. */
+     * the learned similarity and the pipeline. */
     if (ext_build(b, &ext, &ext_size, d) < 0)
         goto done;
     if (ext_size) {
