@@ -646,6 +646,13 @@ PY
     [ "$(tail -c 5 rec.idx | od -An -tx1 | tr -d ' ')" = 0000000000 ]
     plain=$(stat -c %s plain.idx)
     [ "$(stat -c %s rec.idx)" -eq $(( (plain + 7) / 8 * 8 + 40 )) ]
+    # the record changes nothing else: the same matches, scores and evaluation
+    idxbuild --pipeline recommended -s zcos -o zrec.idx -l walk walk01.vec walk02.vec -l run run01.npy
+    idxbuild -s zcos -o zplain.idx -l walk walk01.vec walk02.vec -l run run01.npy
+    diff <(idxquery -k 3 zrec.idx walk01.vec) <(idxquery -k 3 zplain.idx walk01.vec)
+    [[ "$(idxquery -k 1 zrec.idx walk01.vec)" == *$'\t1\twalk01\twalk\t1.0'* ]]
+    diff <(idxeval zrec.idx) <(idxeval zplain.idx)
+    diff <(idxquery -k 3 rec.idx walk02.vec) <(idxquery -k 3 plain.idx walk02.vec)
     # deterministic; a merge or an append keeps the record, and a vector file added does not change it
     idxbuild --pipeline recommended -o again.idx -l walk walk01.vec
     cmp rec.idx again.idx

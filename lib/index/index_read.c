@@ -365,6 +365,10 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
     if (at != h->ext_size)
         return diag_set(d, 0, "The extension area has %llu bytes after its last record.",
                         (unsigned long long)(h->ext_size - at));
+    /* Without a layout or learned record (a pipeline record alone), the
+     * rows are the header's one block. */
+    if (!seen_layout && !seen_learned && index_layout_rows(&ix->layout, &ix->rows, d) < 0)
+        return -1;
     return 0;
 }
 
