@@ -266,22 +266,60 @@ eval-studio: all
 # ---------------------------------------------------------------- scripts
 # make install also installs the scripts of scripts/, as
 # mocapidx-NAME in bindir (scripts/pipeline -> mocapidx-pipeline,
-# scripts/parallel.sh -> mocapidx-parallel, scripts/windows -> mocapidx-windows), with their "bindir=" line set
-# to the installed bindir so that they run the installed programs whatever
-# PATH holds.  Another script: one more word here (with a "bindir=" line).
+# scripts/parallel.sh -> mocapidx-parallel, scripts/windows -> mocapidx-windows,
+# scripts/index -> mocapidx-index, scripts/search -> mocapidx-search), with
+# their "bindir=" line set to the installed bindir so that they run the
+# installed programs whatever PATH holds, and their "version=" and
+# "pkgdatadir=" lines (where they have them) to the package's version and
+# the installed Makefile's folder.  Another script: one more word here
+# (with a "bindir=" line), and a man page man/mocapidx-NAME.1.in.
 SCRIPT_COMMANDS = scripts/pipeline scripts/parallel.sh scripts/pipeline-any scripts/windows
+SCRIPT_COMMANDS += scripts/index scripts/search
 install-exec-local:
 	$(MKDIR_P) '$(DESTDIR)$(bindir)'
 	@for f in $(SCRIPT_COMMANDS); do \
 	  n=mocapidx-$$(basename "$$f" .sh); t='$(DESTDIR)$(bindir)/'".$$n.tmp"; \
 	  grep -q '^bindir=$$' '$(srcdir)/'"$$f" || { echo "$$f: no 'bindir=' line to set" >&2; exit 1; }; \
 	  echo " $$f -> $(DESTDIR)$(bindir)/$$n (bindir=$(bindir))"; \
-	  sed "s|^bindir=\$$|bindir='$(bindir)'|" '$(srcdir)/'"$$f" > "$$t" && \
+	  sed -e "s|^bindir=\$$|bindir='$(bindir)'|" -e "s|^version=\$$|version='$(PACKAGE_VERSION)'|" \
+	    -e "s|^pkgdatadir=\$$|pkgdatadir='$(pkgdatadir)'|" '$(srcdir)/'"$$f" > "$$t" && \
 	  $(INSTALL_SCRIPT) "$$t" '$(DESTDIR)$(bindir)/'"$$n" && rm -f "$$t" || { rm -f "$$t"; exit 1; }; \
 	done
-uninstall-local:
+uninstall-local: uninstall-makefile-route
 	@for f in $(SCRIPT_COMMANDS); do \
 	  rm -f '$(DESTDIR)$(bindir)/'"mocapidx-$$(basename "$$f" .sh)"; done
+
+# The Makefile route, installed: examples/Makefile as $(pkgdatadir)/Makefile
+# (what mocapidx-index runs; make -f it directly as well), its BIN, SCRIPTS
+# and SCRIPT_PREFIX set to the installed programs and scripts, with the
+# bundled motions and queries (and their labels) beside it, so that
+# `make -f $(pkgdatadir)/Makefile demo OUT=...` works from the prefix alone.
+MAKEFILE_ROUTE_FILES = examples/pr.gnuplot
+install-data-local:
+	$(MKDIR_P) '$(DESTDIR)$(pkgdatadir)/motions' '$(DESTDIR)$(pkgdatadir)/queries'
+	@t='$(DESTDIR)$(pkgdatadir)/.Makefile.tmp'; \
+	echo " examples/Makefile -> $(DESTDIR)$(pkgdatadir)/Makefile"; \
+	sed -e 's|^BIN ?=$$|BIN ?= $(bindir)/|' -e 's|^SCRIPTS ?= .*|SCRIPTS ?= $(bindir)|' \
+	  -e 's|^SCRIPT_PREFIX ?=$$|SCRIPT_PREFIX ?= mocapidx-|' \
+	  -e 's|^PICTURES ?= .*|PICTURES ?= $$(OUT)/pictures|' '$(srcdir)/examples/Makefile' > "$$t" && \
+	for v in '^BIN ?= /' '^SCRIPTS ?= /' '^SCRIPT_PREFIX ?= mocapidx-$$' '^PICTURES ?= [$$](OUT)'; do \
+	  grep -q "$$v" "$$t" || { echo "examples/Makefile: no line $$v after setting it" >&2; rm -f "$$t"; exit 1; }; \
+	done && \
+	$(INSTALL_DATA) "$$t" '$(DESTDIR)$(pkgdatadir)/Makefile' && rm -f "$$t" || { rm -f "$$t"; exit 1; }
+	$(INSTALL_DATA) $(MAKEFILE_ROUTE_FILES:%=$(srcdir)/%) '$(DESTDIR)$(pkgdatadir)'
+	$(INSTALL_DATA) '$(srcdir)'/examples/motions/* '$(DESTDIR)$(pkgdatadir)/motions'
+	$(INSTALL_DATA) '$(srcdir)'/examples/queries/* '$(DESTDIR)$(pkgdatadir)/queries'
+uninstall-makefile-route:
+	rm -f '$(DESTDIR)$(pkgdatadir)/Makefile' $(MAKEFILE_ROUTE_FILES:examples/%='$(DESTDIR)$(pkgdatadir)'/%)
+	rm -rf '$(DESTDIR)$(pkgdatadir)/motions' '$(DESTDIR)$(pkgdatadir)/queries'
+	-rmdir '$(DESTDIR)$(pkgdatadir)'
+.PHONY: uninstall-makefile-route
+
+# The installed commands' man pages, and the tests of the installed product
+# (make install into a temporary prefix, only its bin on PATH).
+GEN_MANS += man/mocapidx-pipeline.1 man/mocapidx-pipeline-any.1 man/mocapidx-windows.1 \
+	man/mocapidx-parallel.1 man/mocapidx-index.1 man/mocapidx-search.1
+TESTS += tests/installed.bats
 
 # ---------------------------------------------------------------- fuzzing, valgrind
 # make fuzz and make check-valgrind: their rules are in tests/local.mk.

@@ -12,6 +12,10 @@
 #   make -f examples/Makefile PIPELINE=paper     # the same with the paper's method
 #   make -f examples/Makefile MOTIONS=~/mocap OUT=/tmp/idx   # your own BVH files
 #
+# mocapidx-index(1) runs this Makefile (installed as
+# share/mocapidx/Makefile, set to run the installed scripts and programs);
+# `make -f share/mocapidx/Makefile MOTIONS=... OUT=...` runs it directly.
+#
 # PIPELINE chooses how a motion becomes a vector:
 #   recommended (the default)  scripts/pipeline (6d rotations, no root, the
 #                              frames' column means and deviations); the index
@@ -25,20 +29,53 @@
 #                              explores configurations this way); MAP=no
 #                              leaves somtrain out (bvh2ang | pcavec: pcavec
 #                              summarises the frames, as scripts/pipeline does)
-# Changing PIPELINE or those flags remakes the vectors of OUT.
+#   any                        scripts/pipeline-any (mixed skeletons)
+#   studio, studio-any         scripts/pipeline -b, scripts/pipeline-any -b
+#                              (the root's and the arms' blocks added)
+# Changing PIPELINE or those flags remakes the vectors of OUT.  The index
+# records the pipeline (idxbuild --pipeline: its name, or for the paper's
+# method with stage flags its stages), which mocapidx-search runs on its
+# queries.
 # IDXBUILD_FLAGS, IDXQUERY_FLAGS and IDXEVAL_FLAGS pass options to the index
 # stages with either pipeline.
 #
-# MOTIONS holds NAME.bvh.gz (or NAME.bvh) files and a labels.tsv of
-# "FILE<TAB>LABEL" lines ('#' starts a comment); QUERIES likewise.  BIN is a
-# prefix for the programs (empty: found on PATH; the top-level `make demo`
-# points it at the build directory).
+# MOTIONS holds NAME.bvh.gz (or NAME.bvh) files, in folders at any depth
+# (files and folders whose names start with '.' are skipped).  A motion's
+# NAME is its path relative to MOTIONS without the extension, and its
+# entry in the index is named so with each '/' made ':'
+# (gestures/wave-left/x.bvh: gestures:wave-left:x), so that files of one
+# name in different folders stay apart and idxsheet can look the entry up.
+# A path that holds a space (or another character make splits at) cannot
+# be a motion.  LABELS says where the labels come from:
+#   auto (the default)  file when MOTIONS/labels.tsv exists, else folder
+#   file                MOTIONS/labels.tsv: "FILE<TAB>LABEL" lines, FILE
+#                       the path relative to MOTIONS ('#' starts a comment);
+#                       a motion without a line is an error
+#   folder              each motion's folder relative to MOTIONS
+#                       (gestures/wave-left/x.bvh: gestures/wave-left; a
+#                       motion in MOTIONS itself: '-')
+#   none                every entry '-'
+# EXCLUDE names a file of motion NAMEs, one a line, left out of the index
+# (mocapidx-index --keep-going: the motions that failed).  QUERIES holds
+# NAME.bvh.gz (or NAME.bvh) files and, optionally, a labels.tsv, in the
+# folder itself.  BIN is a prefix for the programs (empty: found on PATH;
+# the top-level `make demo` points it at the build directory; the installed
+# Makefile at bindir).  PROGRESS=yes prints "vector NAME" as each vector
+# is made (mocapidx-index's progress line counts them).
 
 EXAMPLES := $(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
 MOTIONS ?= $(EXAMPLES)/motions
 QUERIES ?= $(EXAMPLES)/queries
 OUT ?= out
+INDEX ?= $(OUT)/motions.idx
+# `make install` sets BIN, SCRIPTS and SCRIPT_PREFIX in the installed copy:
+# the installed programs, and the scripts as bindir/mocapidx-NAME.
 BIN ?=
+SCRIPTS ?= $(EXAMPLES)/../scripts
+SCRIPT_PREFIX ?=
+LABELS ?= auto
+EXCLUDE ?=
+PROGRESS ?=
 
 PIPELINE ?= recommended
 
@@ -61,21 +98,30 @@ MAKEFLAGS += --no-builtin-rules
 .SUFFIXES:
 
 motion_names = $(sort $(patsubst %.bvh,%,$(patsubst %.bvh.gz,%,$(notdir $(wildcard $(1)/*.bvh.gz $(1)/*.bvh)))))
-NAMES := $(call motion_names,$(MOTIONS))
+# Every file under MOTIONS whose name ends in one of the extensions $(1),
+# as paths relative to MOTIONS (one find for the whole tree; hidden files
+# and folders pruned).
+motion_files = $(patsubst ./%,%,$(shell cd '$(MOTIONS)' 2>/dev/null && find . -name '.?*' -prune -o \( $(foreach e,$(1),-name '*.$(e)' -o) -false \) -print))
+# The formats anim2bvh reads, when it was built (configure found libassimp).
+ANIM_EXTS := fbx glb gltf dae
+HAVE_ANIM2BVH := $(if $(shell command -v '$(BIN)anim2bvh' 2>/dev/null),yes)
+MOTION_FILES := $(call motion_files,bvh.gz bvh $(if $(HAVE_ANIM2BVH),$(ANIM_EXTS)))
+NAMES := $(sort $(patsubst %.bvh,%,$(patsubst %.bvh.gz,%,$(filter %.bvh %.bvh.gz,$(MOTION_FILES)))))
 QNAMES := $(call motion_names,$(QUERIES))
 VECS := $(NAMES:%=$(OUT)/vec/%.vec)
 QVECS := $(QNAMES:%=$(OUT)/query/%.vec)
-INDEX := $(OUT)/motions.idx
 
 # One motion ($1) -> one index vector ($2), written through a temporary
 # file and renamed, so an interrupted build leaves no half-written vector.
-ifeq ($(PIPELINE),recommended)
-SCRIPTS ?= $(EXAMPLES)/../scripts
-PIPELINE_SCRIPT = $(SCRIPTS)/pipeline
-to_vector = $(PIPELINE_SCRIPT) $(if $(BIN),-B '$(BIN)') $(1) > $(2).tmp && mv $(2).tmp $(2) || { rm -f $(2).tmp; exit 1; }
-PIPELINE_IDXBUILD_FLAGS = $(shell $(PIPELINE_SCRIPT) -I)
-PIPELINE_ID = recommended
-PIPELINE_NOTE = the recommended pipeline (make demo PIPELINE=paper: the paper's method)
+# The pipelines of the scripts: recommended (scripts/pipeline), any
+# (scripts/pipeline-any), studio and studio-any (the same with -b).
+ifneq ($(filter recommended any studio studio-any,$(PIPELINE)),)
+PIPELINE_SCRIPT = $(SCRIPTS)/$(SCRIPT_PREFIX)$(if $(filter recommended studio,$(PIPELINE)),pipeline,pipeline-any)
+PIPELINE_SCRIPT_FLAGS = $(if $(filter studio%,$(PIPELINE)),-b)
+to_vector = $(PIPELINE_SCRIPT) $(PIPELINE_SCRIPT_FLAGS) $(if $(BIN),-B '$(BIN)') $(1) > $(2).tmp && mv $(2).tmp $(2) || { rm -f $(2).tmp; exit 1; }
+PIPELINE_IDXBUILD_FLAGS = $(shell $(PIPELINE_SCRIPT) $(PIPELINE_SCRIPT_FLAGS) -I)
+PIPELINE_ID = $(PIPELINE)
+PIPELINE_NOTE = the $(PIPELINE) pipeline$(if $(filter recommended,$(PIPELINE)), (make demo PIPELINE=paper: the paper's method), ($(PIPELINE_SCRIPT) $(PIPELINE_SCRIPT_FLAGS)))
 else ifeq ($(PIPELINE),paper)
 ifeq ($(MAP),yes)
 to_vector = $(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2)
@@ -89,17 +135,24 @@ endif
 PIPELINE_IDXBUILD_FLAGS =
 PIPELINE_NOTE = the paper's method (PIPELINE=paper)
 else
-$(error examples/Makefile: PIPELINE is 'recommended' (the default) or 'paper', not '$(PIPELINE)')
+$(error examples/Makefile: PIPELINE is 'recommended' (the default), 'paper', 'any', 'studio' or 'studio-any', not '$(PIPELINE)')
 endif
+# What the index records (idxbuild --pipeline): the pipeline's name, or for
+# the paper's method with stage flags (or MAP=no) its stages, which
+# mocapidx-search does not run.
+PIPELINE_RECORD = $(if $(filter paper,$(PIPELINE)),$(if $(strip $(BVH2ANG_FLAGS)$(SOMTRAIN_FLAGS)$(PCAVEC_FLAGS))$(filter no,$(MAP)),$(strip $(PIPELINE_ID)),paper),$(PIPELINE))
+
+# A stamp: the file named by variable $(1) is rewritten with the value of
+# variable $(2) when it holds another (never for make clean), so that what
+# depends on it is remade only when that value changes.  (Names, not
+# values, as arguments: a value may hold commas.)
+same = $(and $(findstring x$(1),x$(2)),$(findstring x$(2),x$(1)))
+update_stamp = $(if $(filter-out clean,$(or $(MAKECMDGOALS),all)),$(if $(call same,$(file < $($(1))),$($(2))),,$(shell mkdir -p '$(OUT)' && printf '%s\n' '$($(2))' > '$($(1))')))
 
 # $(OUT)/pipeline.id names the pipeline that made the vectors of OUT; it is
 # rewritten (and so the vectors remade) only when that changes.
 PIPELINE_STAMP := $(OUT)/pipeline.id
-ifneq ($(filter-out clean,$(or $(MAKECMDGOALS),all)),)
-ifneq ($(file < $(PIPELINE_STAMP)),$(PIPELINE_ID))
-$(shell mkdir -p '$(OUT)' && printf '%s\n' '$(PIPELINE_ID)' > '$(PIPELINE_STAMP)')
-endif
-endif
+$(call update_stamp,PIPELINE_STAMP,PIPELINE_ID)
 
 all: $(INDEX)
 
@@ -121,10 +174,17 @@ define newline
 endef
 one_a_line = $(subst $(space),$(newline),$(strip $(1)))
 
+# A motion's vector: to_vector in a subshell, its folder made first when
+# the motion is in one; a failure appends the motion's name to
+# $(FAILED_LIST) (the lines of parallel jobs are short, so whole) for
+# mocapidx-index to report.
+FAILED_LIST := $(OUT)/failed.names
+vector_recipe = $(if $(filter-out $(OUT)/vec,$(@D)),mkdir -p '$(@D)' && )( $(call $(3),$(1),$(2)) ) \
+	$(if $(PROGRESS),&& echo 'vector $*') || { echo '$*' >> '$(FAILED_LIST)'; exit 1; }
 $(OUT)/vec/%.vec: $(MOTIONS)/%.bvh.gz $(PIPELINE_STAMP) | $(OUT)/vec
-	$(call to_vector,$<,$@)
+	@$(call vector_recipe,$<,$@,to_vector)
 $(OUT)/vec/%.vec: $(MOTIONS)/%.bvh $(PIPELINE_STAMP) | $(OUT)/vec
-	$(call to_vector,$<,$@)
+	@$(call vector_recipe,$<,$@,to_vector)
 $(OUT)/query/%.vec: $(QUERIES)/%.bvh.gz $(PIPELINE_STAMP) | $(OUT)/query
 	$(call to_vector,$<,$@)
 $(OUT)/query/%.vec: $(QUERIES)/%.bvh $(PIPELINE_STAMP) | $(OUT)/query
@@ -136,10 +196,9 @@ $(OUT)/query/%.vec: $(QUERIES)/%.bvh $(PIPELINE_STAMP) | $(OUT)/query
 # to anim2bvh), which goes on as a BVH motion; labels.tsv names them with
 # their extension, as it names BVH files.  A BVH file of the same NAME wins.
 ANIM2BVH_FLAGS ?=
-ANIM_EXTS := fbx glb gltf dae
-ifneq ($(shell command -v '$(BIN)anim2bvh' 2>/dev/null),)
+ifeq ($(HAVE_ANIM2BVH),yes)
 anim_names = $(sort $(basename $(notdir $(foreach e,$(ANIM_EXTS),$(wildcard $(1)/*.$(e))))))
-NAMES := $(sort $(NAMES) $(call anim_names,$(MOTIONS)))
+NAMES := $(sort $(NAMES) $(basename $(filter $(ANIM_EXTS:%=%.%),$(MOTION_FILES))))
 QNAMES := $(sort $(QNAMES) $(call anim_names,$(QUERIES)))
 VECS := $(NAMES:%=$(OUT)/vec/%.vec)
 QVECS := $(QNAMES:%=$(OUT)/query/%.vec)
@@ -147,13 +206,14 @@ QVECS := $(QNAMES:%=$(OUT)/query/%.vec)
 anim_vector = $(if $(value to_vector),$(call to_vector,$(1),$(2)),$(BIN)bvh2ang $(BVH2ANG_FLAGS) $(1) | $(BIN)somtrain $(SOMTRAIN_FLAGS) | $(BIN)pcavec $(PCAVEC_FLAGS) -o $(2))
 define anim_rules
 $$(OUT)/bvh/%.bvh: $$(MOTIONS)/%.$(1) | $$(OUT)/bvh
-	$$(BIN)anim2bvh $$(ANIM2BVH_FLAGS) -o $$@ $$<
+	$$(if $$(filter-out $$(OUT)/bvh,$$(@D)),mkdir -p '$$(@D)' && )$$(BIN)anim2bvh $$(ANIM2BVH_FLAGS) -o $$@ $$< \
+	  || { echo '$$*' >> '$$(FAILED_LIST)'; exit 1; }
 $$(OUT)/bvh/query/%.bvh: $$(QUERIES)/%.$(1) | $$(OUT)/bvh/query
 	$$(BIN)anim2bvh $$(ANIM2BVH_FLAGS) -o $$@ $$<
 endef
 $(foreach e,$(ANIM_EXTS),$(eval $(call anim_rules,$(e))))
 $(OUT)/vec/%.vec: $(OUT)/bvh/%.bvh $(PIPELINE_STAMP) | $(OUT)/vec
-	$(call anim_vector,$<,$@)
+	@$(call vector_recipe,$<,$@,anim_vector)
 $(OUT)/query/%.vec: $(OUT)/bvh/query/%.bvh $(PIPELINE_STAMP) | $(OUT)/query
 	$(call anim_vector,$<,$@)
 $(OUT)/bvh $(OUT)/bvh/query:
@@ -161,6 +221,12 @@ $(OUT)/bvh $(OUT)/bvh/query:
 .PRECIOUS: $(OUT)/bvh/%.bvh $(OUT)/bvh/query/%.bvh
 endif
 # ---- end of the other formats
+
+# The motions of EXCLUDE left out (after the other formats added theirs).
+ifneq ($(EXCLUDE),)
+NAMES := $(filter-out $(file < $(EXCLUDE)),$(NAMES))
+VECS := $(NAMES:%=$(OUT)/vec/%.vec)
+endif
 
 # The name lists (see MOTION_LIST above), written when missing or when
 # their names differ; not for `make clean`.
@@ -179,24 +245,39 @@ endif
 
 # awk: label[NAME] from the labels.tsv that is the first file operand
 # (NAME its first field without the extension; '#' starts a comment).
-AWK_LABELS = FILENAME == ARGV[1] { if (!/^\#/ && NF > 0) { f = $$1; sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f); label[f] = $$2 }; next }
+AWK_LABELS = FILENAME == ARGV[1] { if (!/^\#/ && NF > 0) { f = $$1; sub(/^\.\//, "", f); sub(/\.(bvh(\.gz)?|fbx|glb|gltf|dae)$$/, "", f); label[f] = $$2 }; next }
 # The file a recipe writes ($@), through $@.tmp and a rename.
 commit = > $@.tmp && mv -f $@.tmp $@ || { rm -f $@.tmp; exit 1; }
 
-# The labelled list idxbuild reads: "VECFILE<TAB>LABEL" for every motion of
-# $(MOTION_LIST), labelled from labels.tsv (a motion without a label line
-# is an error, not a guess).
-$(OUT)/list.tsv: $(MOTIONS)/labels.tsv $(MOTION_LIST) | $(OUT)
-	@echo "labels: $< -> $@"
-	@awk -F'\t' -v out='$(OUT)/vec' -v dir='$(MOTIONS)' ' \
+# Where the labels come from (LABELS, above); $(OUT)/labels.id names it,
+# rewritten (and so the list remade) only when that changes.
+LABEL_SOURCE := $(if $(filter auto,$(LABELS)),$(if $(wildcard $(MOTIONS)/labels.tsv),file,folder),$(LABELS))
+ifeq ($(filter file folder none,$(LABEL_SOURCE)),)
+$(error examples/Makefile: LABELS is 'auto' (the default), 'file', 'folder' or 'none', not '$(LABELS)')
+endif
+LABEL_FILE := $(if $(filter file,$(LABEL_SOURCE)),$(MOTIONS)/labels.tsv)
+LABEL_STAMP := $(OUT)/labels.id
+$(call update_stamp,LABEL_STAMP,LABEL_SOURCE)
+
+# The labelled list idxbuild reads: "VECFILE<TAB>LABEL<TAB>ENTRY" for every
+# motion of $(MOTION_LIST), ENTRY its name with each '/' made ':', labelled
+# from labels.tsv (a motion without a label line is an error, not a
+# guess), by its folder or '-'.
+$(OUT)/list.tsv: $(LABEL_FILE) $(LABEL_STAMP) $(MOTION_LIST) | $(OUT)
+	@echo "labels: $(or $(LABEL_FILE),$(if $(filter folder,$(LABEL_SOURCE)),the folders of $(MOTIONS),'-' for the motions of $(MOTIONS))) -> $@"
+	@awk -F'\t' -v out='$(OUT)/vec' -v dir='$(MOTIONS)' -v source='$(LABEL_SOURCE)' ' \
 	  $(AWK_LABELS) \
 	  NF == 0 { next } \
-	  !($$0 in label) { print "examples: " dir "/labels.tsv: no label for " $$0 > "/dev/stderr"; bad = 1; next } \
-	  { print out "/" $$0 ".vec\t" label[$$0] } \
-	  END { exit bad }' $< $(MOTION_LIST) $(commit)
+	  source == "file" && !($$0 in label) { print "examples: " dir "/labels.tsv: no label for " $$0 > "/dev/stderr"; bad = 1; next } \
+	  { entry = $$0; gsub("/", ":", entry); \
+	    if (source == "file") l = label[$$0]; \
+	    else if (source == "folder" && match($$0, /.*\//)) l = substr($$0, 1, RLENGTH - 1); \
+	    else l = "-"; \
+	    print out "/" $$0 ".vec\t" l "\t" entry } \
+	  END { exit bad }' $(or $(LABEL_FILE),/dev/null) $(MOTION_LIST) $(commit)
 
 $(INDEX): $(VECS) $(OUT)/list.tsv
-	$(BIN)idxbuild $(PIPELINE_IDXBUILD_FLAGS) $(IDXBUILD_FLAGS) -o $@ -f $(OUT)/list.tsv
+	$(BIN)idxbuild $(PIPELINE_IDXBUILD_FLAGS) --pipeline '$(PIPELINE_RECORD)' $(IDXBUILD_FLAGS) -o $@ -f $(OUT)/list.tsv
 
 # The queries with their labels, "NAME<TAB>LABEL" (LABEL empty for a query
 # that QUERIES/labels.tsv, if there is one, does not name).

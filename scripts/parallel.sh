@@ -21,8 +21,10 @@
 # installs this script as mocapidx-parallel, beside mocapidx-pipeline.
 set -euo pipefail
 # Where the programs are: empty here (found on PATH); `make install` writes
-# the installed bindir on this line.  -B overrides it.
+# the installed bindir on this line, and the package's version on the next.
+# -B overrides it.
 bindir=
+version=
 bin=${bindir:+${bindir%/}/}
 if [ -n "$bindir" ]; then
     pipeline=${bindir%/}/mocapidx-pipeline
@@ -30,30 +32,58 @@ else
     pipeline=$(cd "$(dirname "$0")" && pwd)/pipeline
 fi
 
+# The conventions of the programs (mocapidx(7)): -h and --help print the
+# comment above (scripts/parallel.sh made the name it runs as) on stdout,
+# --version the version, and a usage error the usage and a hint, exit 2.
+prog=${0##*/}
 usage() {
-    echo "Usage: $0 [-S HOSTS] [-j SHARDS] [-B BINDIR] -o INDEX LIST" >&2
+    if [ "${1:-2}" -eq 0 ]; then
+        sed -n '2,/^set -euo pipefail$/{/^set -euo pipefail$/d; s/^# \{0,1\}//
+            s/^parallel\.sh - /'"$prog"' - /; s/^Usage: parallel\.sh /Usage: '"$prog"' /; p;}' "$0"
+        exit 0
+    fi
+    echo "Usage: $prog [-S HOSTS] [-j SHARDS] [-B BINDIR] -o INDEX LIST" >&2
+    echo "Try '$prog --help' for more information." >&2
     exit 2
 }
+for arg in "$@"; do
+    case $arg in
+    --) break ;;
+    --help) usage 0 ;;
+    --version) [ -n "$version" ] || version=$("${bin}idxbuild" --version 2>/dev/null | sed -n '1s/.* //p') || true
+               echo "$prog (mocapidx) ${version:-unknown}"; exit 0 ;;
+    --*) echo "$prog: unknown option '$arg'." >&2; usage 2 ;;
+    esac
+done
 
 hosts=: shards=4 out=
-while getopts 'S:j:o:B:h' opt; do
+while getopts ':S:j:o:B:h' opt; do
     case $opt in
     S) hosts=$OPTARG ;;
     j) shards=$OPTARG ;;
     o) out=$OPTARG ;;
     B) bin=${OPTARG%/}/ ;;
-    *) usage ;;
+    h) usage 0 ;;
+    :) echo "$prog: option '-$OPTARG' needs an argument." >&2; usage 2 ;;
+    *) echo "$prog: unknown option '-$OPTARG'." >&2; usage 2 ;;
     esac
 done
 shift $((OPTIND - 1))
-[ $# -eq 1 ] && [ -n "$out" ] || usage
+[ $# -eq 1 ] && [ -n "$out" ] || usage 2
 list=$1
 [[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "$0: -j takes a positive whole number, not '$shards'." >&2; exit 2; }
 case ${PIPELINE:=recommended} in
 recommended) vector="$(printf '%q ' "$pipeline" ${bin:+-B "$bin"})\"\$file\" > \"\$dir/\$name.vec\""
-             shard_opts=$("$pipeline" -I) ;;
+             shard_opts="$("$pipeline" -I) --pipeline recommended" ;;
 paper) vector="${bin}bvh2ang ${BVH2ANG_FLAGS:-} \"\$file\" | ${bin}somtrain ${SOMTRAIN_FLAGS:-} | ${bin}pcavec ${PCAVEC_FLAGS:-} -o \"\$dir/\$name.vec\""
-       shard_opts= ;;
+       # The pipeline's record, as examples/Makefile writes it: "paper", or
+       # with stage flags the stages, their blanks collapsed (make's strip).
+       record=paper
+       if [ -n "${BVH2ANG_FLAGS:-}${SOMTRAIN_FLAGS:-}${PCAVEC_FLAGS:-}" ]; then
+           # shellcheck disable=SC2086
+           record=$(echo paper bvh2ang ${BVH2ANG_FLAGS:-} '|' somtrain ${SOMTRAIN_FLAGS:-} '|' pcavec ${PCAVEC_FLAGS:-})
+       fi
+       shard_opts="--pipeline '$record'" ;;
 *) echo "$0: PIPELINE is 'recommended' (the default) or 'paper', not '$PIPELINE'." >&2; exit 2 ;;
 esac
 [ -r "$list" ] || { echo "$0: $list: cannot read the list." >&2; exit 1; }

@@ -149,7 +149,7 @@ EOF
 @test "examples: an unknown PIPELINE is an error naming the choices" {
     run make -s -f "$EX/Makefile" BIN="$BIN" OUT="$T/out" PIPELINE=fast all
     [ "$status" -ne 0 ]
-    [[ "$output" == *"PIPELINE is 'recommended' (the default) or 'paper', not 'fast'"* ]]
+    [[ "$output" == *"PIPELINE is 'recommended' (the default), 'paper', 'any', 'studio' or 'studio-any', not 'fast'"* ]]
     [ ! -e "$T/out" ]
 }
 
