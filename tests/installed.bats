@@ -33,13 +33,12 @@ inst() {
     env PATH="$P/bin:/usr/bin:/bin" "$@"
 }
 
-# The tree $T/lib: six bundled motions in label folders, and two files of
-# one name (take) in two folders of extra/.
+# The tree $T/lib: four bundled motions in label folders, and two files
+# of one name (take) in two folders of extra/.
 tree() {
-    mkdir -p lib/walk lib/run lib/dance lib/extra/a lib/extra/b
+    mkdir -p lib/walk lib/run lib/extra/a lib/extra/b
     cp "$M"/07_0[12].bvh.gz lib/walk/
     cp "$M"/09_0[12].bvh.gz lib/run/
-    cp "$M"/05_03.bvh.gz "$M"/05_08.bvh.gz lib/dance/
     cp "$M"/09_03.bvh.gz lib/extra/a/take.bvh.gz
     cp "$M"/07_01.bvh.gz lib/extra/b/take.bvh.gz
 }
@@ -99,17 +98,17 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
     run inst idxbuild --list lib.idx
     expect_status 0
     [ "$(printf '%s\n' "$output" | cut -f1,2 | tr '\t\n' ' |')" = \
-      "dance:05_03 dance|dance:05_08 dance|extra:a:take extra/a|extra:b:take extra/b|run:09_01 run|run:09_02 run|walk:07_01 walk|walk:07_02 walk|" ]
+      "extra:a:take extra/a|extra:b:take extra/b|run:09_01 run|run:09_02 run|walk:07_01 walk|walk:07_02 walk|" ]
     run inst idxbuild --info lib.idx
     [[ "$output" == *$'pipeline\trecommended'* ]] && [[ "$output" == *$'sim\tzcos'* ]]
     # the vectors are mocapidx-pipeline's, kept in the cache beside the index
     inst mocapidx-pipeline lib/extra/a/take.bvh.gz | cmp - .lib.idx.d/vec/extra/a/take.vec
     # a motion of the library finds itself first, and the sheet draws it
-    run --separate-stderr inst mocapidx-search -k 2 -H --sheet sheet.html lib.idx lib/run/09_02.bvh.gz "$M/05_08.bvh.gz"
+    run --separate-stderr inst mocapidx-search -k 2 -H --sheet sheet.html lib.idx lib/run/09_02.bvh.gz "$M/07_01.bvh.gz"
     expect_status 0
     [ "${lines[0]}" = $'query\trank\tname\tlabel\tcos\tangle_deg' ]
     [[ "${lines[1]}" == $'09_02\t1\trun:09_02\trun\t1.000000\t'* ]]
-    [[ "${lines[3]}" == $'05_08\t1\tdance:05_08\tdance\t1.000000\t'* ]]
+    [[ "${lines[3]}" == $'07_01\t1\t'*$':07_01\twalk\t1.000000\t'* || "${lines[3]}" == $'07_01\t1\textra:b:take\textra/b\t1.000000\t'* ]]
     [ "${#lines[@]}" -eq 5 ]
     grep -q 'run:09_02' sheet.html
     ! grep -qi 'not found\|not looked up' sheet.html
@@ -118,8 +117,7 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
 
 @test "installed: DIR/labels.tsv labels the tree by relative path; -L labels '-' without one" {
     tree
-    rm -r lib/extra
-    printf '# FILE\tLABEL\nwalk/07_01.bvh.gz\tgait\n./walk/07_02.bvh.gz\tgait\nrun/09_01.bvh.gz\tfast\nrun/09_02.bvh.gz\tfast\ndance/05_03.bvh.gz\tart\ndance/05_08.bvh.gz\tart\n' > lib/labels.tsv
+    printf '# FILE\tLABEL\nwalk/07_01.bvh.gz\tgait\n./walk/07_02.bvh.gz\tgait\nrun/09_01.bvh.gz\tfast\nrun/09_02.bvh.gz\tfast\nextra/a/take.bvh.gz\tart\nextra/b/take.bvh.gz\tart\n' > lib/labels.tsv
     inst mocapidx-index -j 2 -o lib.idx lib
     [ "$(inst idxbuild --list lib.idx | cut -f2 | sort | uniq -c | awk '{ print $1 $2 }' | tr '\n' ' ')" = "2art 2fast 2gait " ]
     # a motion without a line is an error naming labels.tsv and the motion
@@ -133,7 +131,7 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
     # and back to the folders, the vectors kept
     touch mark
     inst mocapidx-index -j 2 -o lib.idx lib
-    [ "$(inst idxbuild --list lib.idx | cut -f2 | sort -u | tr '\n' ' ')" = "dance run walk " ]
+    [ "$(inst idxbuild --list lib.idx | cut -f2 | sort -u | tr '\n' ' ')" = "extra/a extra/b run walk " ]
     [ -z "$(find .lib.idx.d/vec -newer mark -name '*.vec')" ]
 }
 
@@ -143,21 +141,28 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
     # nothing changed: no vector and no index rewritten
     touch mark
     run inst mocapidx-index -v -j 2 -o lib.idx lib
-    expect_status 0 "mocapidx-index: 0 of 8 motions redone; $T/lib.idx: 8 entries, pipeline recommended."
+    expect_status 0 "mocapidx-index: 0 of 6 motions redone; $T/lib.idx: 6 entries, pipeline recommended."
     [ -z "$(find . -newer mark ! -type d ! -name redone ! -name make.status ! -name failed.names ! -name motions.dir)" ]
     # one motion touched: exactly its vector is remade (observed as the one
     # vector newer than the mark), then the index
     sleep 0.01
     touch lib/run/09_01.bvh.gz mark
     run inst mocapidx-index -v -j 2 -o lib.idx lib
-    expect_status 0 "mocapidx-index: 1 of 8 motions redone"
+    expect_status 0 "mocapidx-index: 1 of 6 motions redone"
     [ "$(find .lib.idx.d/vec -newer mark -name '*.vec')" = .lib.idx.d/vec/run/09_01.vec ]
     [ lib.idx -nt mark ]
+    # the same cache for another folder (copies of the motions, older than
+    # their vectors): every motion redone
+    cp -rp lib lib2
+    touch -d '2000-01-01' lib2/*/*.bvh.gz lib2/extra/*/*.bvh.gz
+    run inst mocapidx-index -v -j 2 -c .lib.idx.d -o lib.idx lib2
+    expect_status 0 "mocapidx-index: 6 of 6 motions redone"
+    inst mocapidx-index -j 2 -o lib.idx lib
     # a motion added: only it
     touch mark
     cp "$M/08_01.bvh.gz" lib/walk/
     run inst mocapidx-index -v -j 2 -o lib.idx lib
-    expect_status 0 "mocapidx-index: 1 of 9 motions redone; $T/lib.idx: 9 entries"
+    expect_status 0 "mocapidx-index: 1 of 7 motions redone; $T/lib.idx: 7 entries"
     [ "$(find .lib.idx.d/vec -newer mark -name '*.vec')" = .lib.idx.d/vec/walk/08_01.vec ]
 }
 
@@ -175,7 +180,7 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
     [ "$status" -eq 1 ]
     [[ "$stderr" == *"mocapidx-index: left out of $T/lib.idx, as their pipelines failed (1):"* ]]
     [[ "$stderr" == *"mocapidx-index:   $T/lib/run/broken.bvh.gz"* ]]
-    [ "$(inst idxbuild --info lib.idx | sed -n 's/^entries\t//p')" -eq 8 ]
+    [ "$(inst idxbuild --info lib.idx | sed -n 's/^entries\t//p')" -eq 6 ]
     # without --keep-going again: the old index stays as it was
     cp lib.idx before.idx
     run inst mocapidx-index -j 2 -o lib.idx lib
@@ -268,8 +273,8 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
     command -v script >/dev/null || skip "script (util-linux) not installed"
     tree
     run script -qec "env PATH='$P/bin:/usr/bin:/bin' mocapidx-index -j 2 -o lib.idx lib" /dev/null
-    expect_status 0 "mocapidx-index: 1 of 8 motions redone: "
-    [[ "$output" == *"8 of 8 motions redone: "* ]]
+    expect_status 0 "mocapidx-index: 1 of 6 motions redone: "
+    [[ "$output" == *"6 of 6 motions redone: "* ]]
     rm -r .lib.idx.d
     run --separate-stderr inst mocapidx-index -j 2 -o lib.idx lib
     [ -z "$stderr" ] && [ -z "$output" ]
@@ -286,4 +291,29 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
     [ -f "$s/share/man/man1/mocapidx-search.1" ] && [ -f "$s/share/mocapidx/motions/labels.tsv" ]
     build_make uninstall DESTDIR="$T/stage" prefix=/opt/mocapidx > uninstall.log
     [ -z "$(find "$T/stage" ! -type d)" ]
+}
+
+@test "source tree: scripts/index and scripts/search run uninstalled with -B, long options, -c and -d" {
+    tree
+    rm -r lib/extra
+    run "$SCRIPTS/index" --jobs=2 --bindir="$MOCAPIDX_BUILDDIR" --cache=c --output=lib.idx lib
+    expect_status 0
+    [ -d c/vec/walk ] && [ ! -e .lib.idx.d ]
+    "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" lib/walk/07_02.bvh.gz | cmp - c/vec/walk/07_02.vec
+    # the cache named by -c: the sheet finds the matches' files through it
+    run "$SCRIPTS/search" --bindir="$MOCAPIDX_BUILDDIR" --top=1 --cache=c --sheet=s.html lib.idx lib/run/09_02.bvh.gz
+    expect_status 0 $'09_02\t1\trun:09_02\trun\t1.000000'
+    grep -q 'run:09_02' s.html
+    ! grep -qi 'not found' s.html
+    # an index without a cache: -d names the folder of its motions' files
+    mkdir flat
+    cp lib/run/*.bvh.gz flat/
+    idxbuild --pipeline recommended -s zcos -o flat.idx c/vec/run/*.vec
+    cp flat/09_01.bvh.gz q.bvh.gz
+    "$SCRIPTS/search" -B "$MOCAPIDX_BUILDDIR" -k 1 --sheet nodir.html flat.idx q.bvh.gz
+    grep -qi 'not found' nodir.html
+    run "$SCRIPTS/search" -B "$MOCAPIDX_BUILDDIR" -k 1 -d flat --sheet dir.html flat.idx q.bvh.gz
+    expect_status 0 $'q\t1\t09_01\t-\t1.000000'
+    ! grep -qi 'not found' dir.html
+    [ "$("$SCRIPTS/index" --version)" = "index (mocapidx) $(idxbuild --version | sed -n '1s/.* //p')" ]
 }
