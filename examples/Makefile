@@ -198,7 +198,7 @@ $(OUT)/query/%.vec: $(QUERIES)/%.bvh $(PIPELINE_STAMP) | $(OUT)/query
 ANIM2BVH_FLAGS ?=
 ifeq ($(HAVE_ANIM2BVH),yes)
 anim_names = $(sort $(basename $(notdir $(foreach e,$(ANIM_EXTS),$(wildcard $(1)/*.$(e))))))
-NAMES := $(sort $(NAMES) $(basename $(filter $(ANIM_EXTS:%=%.%),$(MOTION_FILES))))
+NAMES := $(sort $(NAMES) $(basename $(filter $(foreach e,$(ANIM_EXTS),%.$(e)),$(MOTION_FILES))))
 QNAMES := $(sort $(QNAMES) $(call anim_names,$(QUERIES)))
 VECS := $(NAMES:%=$(OUT)/vec/%.vec)
 QVECS := $(QNAMES:%=$(OUT)/query/%.vec)

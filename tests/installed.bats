@@ -317,3 +317,18 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
     ! grep -qi 'not found' dir.html
     [ "$("$SCRIPTS/index" --version)" = "index (mocapidx) $(idxbuild --version | sed -n '1s/.* //p')" ]
 }
+
+@test "installed: a .glb motion in the tree goes through anim2bvh, and a .glb clip searches" {
+    [ -x "$P/bin/anim2bvh" ] || skip "anim2bvh not built (no libassimp)"
+    command -v assimp >/dev/null || skip "assimp (assimp-utils) not installed"
+    mkdir -p lib/run/glb lib/walk
+    cp "$M/07_01.bvh.gz" lib/walk/
+    gzip -dc "$M/09_03.bvh.gz" > x.bvh
+    assimp export x.bvh lib/run/glb/x.glb > /dev/null 2>&1
+    cp lib/run/glb/x.glb clip.glb
+    inst mocapidx-index -j 2 -o lib.idx lib
+    [ "$(inst idxbuild --list lib.idx | cut -f1,2 | tr '\t\n' ' |')" = "run:glb:x run/glb|walk:07_01 walk|" ]
+    run inst mocapidx-search -k 1 --sheet s.html lib.idx clip.glb
+    expect_status 0 $'clip\t1\trun:glb:x\trun/glb\t1.000000'
+    ! grep -qi 'not found' s.html
+}
