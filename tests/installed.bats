@@ -86,6 +86,18 @@ COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any
             [[ "$stderr" == *"Try '$c --help' for more information." ]] || { echo "$c: $stderr"; return 1; }
         done
     done
+    # the man page of each: the standard sections, every long option of
+    # --help's option lines
+    for c in $COMMANDS; do
+        local page
+        page=$(sed -e 's/\\-/-/g' -e 's/\\f[BIRP]//g' "$P/share/man/man1/$c.1")
+        for sec in NAME SYNOPSIS DESCRIPTION OPTIONS "EXIT STATUS" EXAMPLES "SEE ALSO"; do
+            grep -q "^\.SH \"\{0,1\}$sec\"\{0,1\}$" <<<"$page" || { echo "$c.1 lacks $sec"; return 1; }
+        done
+        for o in --help --version $(inst "$c" --help | grep -E '^ +(-[A-Za-z], )?--[a-z]' | grep -oE -- '--[a-z][a-z0-9-]+' | sort -u); do
+            grep -qF -- "$o" <<<"$page" || { echo "$c: $o is in --help but not in its man page"; return 1; }
+        done
+    done
     # the version is the one make install wrote, not looked up
     grep -qx "version='$(inst idxbuild --version | sed -n '1s/.* //p')'" "$P/bin/mocapidx-index"
 }
