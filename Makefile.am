@@ -43,6 +43,8 @@ lib_libmocapidx_a_SOURCES += lib/index/eval.c lib/index/eval.h \
 	lib/index/learn.c lib/index/learn.h lib/index/learn_lda.c \
 	lib/index/learn_lda.h lib/index/query.c lib/index/query.h \
 	lib/index/strmap.c lib/index/strmap.h
+# idxexport's rows (an inner-product space of the index's similarity).
+lib_libmocapidx_a_SOURCES += lib/index/export.c lib/index/export.h
 # lib/draw/: pictures: stick figures, SVG, the HTML contact sheet.
 lib_libmocapidx_a_SOURCES += lib/draw/sheet.c lib/draw/sheet.h \
 	lib/draw/stickfig.c lib/draw/stickfig.h lib/draw/svg.c lib/draw/svg.h
@@ -161,6 +163,12 @@ tests_unit_test_learn_SOURCES = tests/unit/test_learn.c
 TESTS += tests/learn.bats
 # idxbuild --learn in the programs (the learned record, idxquery, idxeval).
 TESTS += tests/learned.bats
+
+# idxexport: entries and queries as float32 rows for vector engines.
+bin_PROGRAMS += idxexport
+idxexport_SOURCES = cmd/idxexport.c
+GEN_MANS += man/idxexport.1
+TESTS += tests/idxexport.bats
 
 # ---------------------------------------------------------------- anim2bvh
 # anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when

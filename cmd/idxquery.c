@@ -67,12 +67,6 @@ static void usage(int status)
         cli_program, DEFAULT_EPS, DEFAULT_EPS_ZCOS);
 }
 
-/* 1 when an operand names standard input (absent or "-"). */
-static int is_stdin(const char *operand)
-{
-    return !operand || strcmp(operand, "-") == 0;
-}
-
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
@@ -126,12 +120,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = argv[optind];
     o->queries = argv + optind + 1;
     o->nqueries = argc - optind - 1;
-    int nstdin = o->nqueries == 0;
-    for (int i = 0; i < o->nqueries; i++)
-        nstdin += is_stdin(o->queries[i]);
-    if (nstdin > 1 || (nstdin && is_stdin(o->in_path)))
-        cli_usage_error(is_stdin(o->in_path) ? "INDEX and QUERY cannot both be standard input."
-                                             : "Standard input can be only one of the QUERY files.");
+    cli_check_query_operands(o->in_path, o->queries, o->nqueries);
 }
 
 /* The similarity of the scan: --sim or the index's; zcos's default
@@ -159,19 +148,8 @@ struct qfile {
 static void read_queries(struct qfile *f, const struct index *ix, const struct query_sim *qs,
                          const char *qpath)
 {
-    struct diag d = {0, ""};
-    struct input in;
-    const char *qname = cli_input_name(qpath);
-    if (input_open(&in, qpath, &d) < 0)
-        cli_fail(qname, &d);
-    if ((ix->layout.nblocks > 1 ? query_list_read_blocks(&f->ql, &in, &ix->layout, &d)
-                                : query_list_read(&f->ql, &in, ix->dim, ix->axes, qs->k, ix->kind,
-                                                  &d)) < 0)
-        cli_fail(qname, &d);
-    input_close(&in);
-    f->stem = NULL;
-    if (!is_stdin(qpath) && !(f->stem = index_stem(qpath)))
-        cli_die(NULL, 0, "Out of memory.");
+    cli_queries_read(&f->ql, ix, qs->k, qpath);
+    f->stem = cli_query_stem(qpath);
 }
 
 /* The name of entry i of the index ctx, for window_table_init. */
@@ -205,9 +183,8 @@ static void print_matches(const struct index *ix, const struct query_sim *qs,
     struct diag d = {0, ""};
     struct query_result r = {NULL, 0, 0};
     for (size_t i = 0; i < f->ql.count; i++) {
-        char num[32] = "";
-        if (!f->stem || f->ql.count > 1)
-            snprintf(num, sizeof num, "%s%zu", f->stem ? ":" : "", i + 1);
+        char num[CLI_QUERY_SUFFIX_MAX];
+        cli_query_suffix(num, f->stem, f->ql.count, i);
         if (query_scan(qs, ix, &f->ql.q[i], qo, &r, &d) < 0)
             cli_fail(NULL, &d);
         warn_outlier(ix, qs, &f->ql.q[i], f->stem, num);

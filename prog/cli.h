@@ -12,6 +12,7 @@
 #define MOCAPIDX_CLI_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include <stdnoreturn.h>
 #include "diag.h"
 #include "io.h"
@@ -208,6 +209,7 @@ noreturn void cli_die_array(const char *name, long index, const char *fmt, ...)
 /* ---------------------------------------------------------- cli_index.c */
 
 struct index;
+struct query_list;
 
 /* The --sim (-s) argument of idxbuild, idxquery and idxeval: an enum
  * index_sim, or a usage error quoting it (exit 2). */
@@ -216,5 +218,28 @@ int cli_parse_sim(const char *arg);
 /* Open an index file, or standard input for NULL or "-", or fail naming
  * it (exit 1); close it with index_close. */
 void cli_index_open(struct index *ix, const char *path);
+
+/* Read the queries of the file at path (NULL or "-": standard input) for
+ * ix as idxquery reads them (query_list_read, or query_list_read_blocks
+ * for an index of blocks), need_axes axes each; fail naming the file
+ * (exit 1).  Free ql with query_list_free. */
+void cli_queries_read(struct query_list *ql, const struct index *ix, uint32_t need_axes,
+                      const char *path);
+
+/* For idxquery and idxexport --query: standard input ("-", or no QUERY
+ * at all, n 0) may be one operand only, INDEX or one QUERY; a usage error
+ * (exit 2) otherwise. */
+void cli_check_query_operands(const char *index_path, char *const *queries, int n);
+
+/* The stem a QUERY operand's queries are named by (index_stem: walk02.vec
+ * is walk02), malloc'ed; NULL for standard input (NULL or "-"). */
+char *cli_query_stem(const char *path);
+
+/* What follows a query's stem in its name (stem NULL: standard input),
+ * as idxquery prints it: "" when the file holds one query (count 1),
+ * ":N" when it holds several, "N" (from 1) on standard input; into buf,
+ * which holds CLI_QUERY_SUFFIX_MAX bytes. */
+#define CLI_QUERY_SUFFIX_MAX 32
+const char *cli_query_suffix(char *buf, const char *stem, size_t count, size_t i);
 
 #endif

@@ -48,6 +48,11 @@ int npy_write(FILE *fp, const struct matrix *m);
  * rows * cols little-endian doubles after it.  0, or -1 with errno. */
 int npy_write_header(FILE *fp, unsigned long long rows, size_t cols);
 
+/* The same for a '<f4' array (idxexport), and count floats written
+ * little-endian after it.  0, or -1 with errno. */
+int npy_write_header_f4(FILE *fp, unsigned long long rows, size_t cols);
+int npy_write_floats(FILE *fp, const float *data, size_t count);
+
 /* Write a rows x cols block of doubles given as a pointer. */
 int npy_write_data(FILE *fp, size_t rows, size_t cols, const double *data);
 

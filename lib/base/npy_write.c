@@ -6,14 +6,15 @@
 #include <string.h>
 #include "npy.h"
 
-/* Write the preamble and header of a rows x cols '<f8' C-order array,
- * padded with spaces so the data starts at a multiple of 64 bytes; for
- * writers that stream the rows after it. */
-int npy_write_header(FILE *fp, unsigned long long rows, size_t cols)
+/* Write the preamble and header of a rows x cols C-order array of type
+ * descr ("<f8", "<f4"), padded with spaces so the data starts at a
+ * multiple of 64 bytes. */
+static int write_header(FILE *fp, const char *descr, unsigned long long rows, size_t cols)
 {
     char hdr[192];
     int n = snprintf(hdr + 10, sizeof hdr - 10,
-                     "{'descr': '<f8', 'fortran_order': False, 'shape': (%llu, %zu), }", rows, cols);
+                     "{'descr': '%s', 'fortran_order': False, 'shape': (%llu, %zu), }", descr,
+                     rows, cols);
     size_t total = 10 + (size_t)n + 1;
     total = (total + 63) / 64 * 64;
     memset(hdr + 10 + n, ' ', total - 10 - (size_t)n - 1);
@@ -24,6 +25,33 @@ int npy_write_header(FILE *fp, unsigned long long rows, size_t cols)
     hdr[8] = (char)((total - 10) & 0xff);
     hdr[9] = (char)((total - 10) >> 8);
     return fwrite(hdr, 1, total, fp) == total ? 0 : -1;
+}
+
+/* The header of a '<f8' array, for writers that stream the rows after it. */
+int npy_write_header(FILE *fp, unsigned long long rows, size_t cols)
+{
+    return write_header(fp, "<f8", rows, cols);
+}
+
+/* The header of a '<f4' array (npy.h). */
+int npy_write_header_f4(FILE *fp, unsigned long long rows, size_t cols)
+{
+    return write_header(fp, "<f4", rows, cols);
+}
+
+/* Write count floats as little-endian '<f4' (npy.h). */
+int npy_write_floats(FILE *fp, const float *data, size_t count)
+{
+    if (!NPY_HOST_BIG_ENDIAN)
+        return count && fwrite(data, sizeof *data, count, fp) != count ? -1 : 0;
+    for (size_t i = 0; i < count; i++) {
+        uint32_t u;
+        memcpy(&u, data + i, 4);
+        u = __builtin_bswap32(u);
+        if (fwrite(&u, 4, 1, fp) != 1)
+            return -1;
+    }
+    return 0;
 }
 
 /* Write count doubles as little-endian '<f8': straight on a little-endian

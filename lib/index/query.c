@@ -213,8 +213,9 @@ static struct learn_model learned_view(const struct index_learned *l)
     return m;
 }
 
-/* Embed and project query q into the scratch; returns its projection. */
-static double *learned_prepare(const struct query_sim *s, const double *q)
+/* Embed and project query q into the scratch; returns its projection
+ * (query.h). */
+const double *query_learned_project(const struct query_sim *s, const double *q)
 {
     size_t kn = s->rows.values;
     double *e = s->scratch + kn + s->rows.n + 2 * (size_t)s->learn->out_dim;
@@ -231,7 +232,7 @@ int query_learned_outlier(const struct query_sim *s, const struct query *q, doub
 {
     struct learn_model m = learned_view(s->learn);
     uint32_t nearest = 0;
-    double *y = learned_prepare(s, q->axes);
+    const double *y = query_learned_project(s, q->axes);
     *dist = learn_class_distance(&m, y, &nearest);
     *entry = s->learn->class_entry[nearest];
     return learn_is_outlier(&m, y);
@@ -451,7 +452,7 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
     const double *y = NULL, *proj = s->learn ? s->learn->projected : NULL;
     size_t out = s->learn ? s->learn->out_dim : 0;
     if (s->learn)
-        y = learned_prepare(s, q->axes);
+        y = query_learned_project(s, q->axes);
     else if (s->sim == INDEX_SIM_ZCOS)
         zcos_prepare(s, q->axes, n);
     for (uint64_t i = 0; i < ix->count; i++, v += stride) {

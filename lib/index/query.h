@@ -99,6 +99,11 @@ void query_sim_free(struct query_sim *s);
  * learned. */
 void query_embed(const struct query_sim *s, const double *x, double *e);
 
+/* With the learned similarity: query q's values (packed as an entry's)
+ * embedded and projected, out_dim doubles in s's scratch (valid until the
+ * next call); the scan ranks entries by their cosine with it. */
+const double *query_learned_project(const struct query_sim *s, const double *q);
+
 /* With the learned similarity: the distance 1 - cos from query q's
  * projection to the nearest class centre into *dist and an entry of that
  * class into *entry; 1 when it exceeds the model's outlier limit (a query
