@@ -45,6 +45,8 @@ lib_libmocapidx_a_SOURCES += lib/index/eval.c lib/index/eval.h \
 	lib/index/strmap.c lib/index/strmap.h
 # idxexport's rows (an inner-product space of the index's similarity).
 lib_libmocapidx_a_SOURCES += lib/index/export.c lib/index/export.h
+# idxsplit's shards.
+lib_libmocapidx_a_SOURCES += lib/index/split.c lib/index/split.h
 # lib/draw/: pictures: stick figures, SVG, the HTML contact sheet.
 lib_libmocapidx_a_SOURCES += lib/draw/sheet.c lib/draw/sheet.h \
 	lib/draw/stickfig.c lib/draw/stickfig.h lib/draw/svg.c lib/draw/svg.h
@@ -170,6 +172,12 @@ idxexport_SOURCES = cmd/idxexport.c
 GEN_MANS += man/idxexport.1
 TESTS += tests/idxexport.bats
 
+# Sharded search: idxsplit, and mocapidx-shards (scripts/shards) merging.
+bin_PROGRAMS += idxsplit
+idxsplit_SOURCES = cmd/idxsplit.c
+GEN_MANS += man/idxsplit.1 man/mocapidx-shards.1
+TESTS += tests/shards.bats
+
 # ---------------------------------------------------------------- anim2bvh
 # anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when
 # configure found assimp (pkg-config); its library code is compiled into
@@ -207,6 +215,12 @@ bench: all tests/bench/zlib_inflate$(EXEEXT)
 	  $(SHELL) '$(srcdir)/tests/bench/run'
 
 .PHONY: bench
+
+# The scale benchmark's synthetic entries (tests/bench/scale.sh).
+EXTRA_PROGRAMS += tests/bench/genwindows
+tests_bench_genwindows_SOURCES = tests/bench/genwindows.c
+CLEANFILES += tests/bench/genwindows$(EXEEXT)
+bench: tests/bench/genwindows$(EXEEXT)
 
 # ---------------------------------------------------------------- examples
 # make demo: build the index of the bundled CMU motions, rank it against
@@ -278,6 +292,8 @@ eval-studio: all
 # to the installed bindir so that they run the installed programs whatever
 # PATH holds.  Another script: one more word here (with a "bindir=" line).
 SCRIPT_COMMANDS = scripts/pipeline scripts/parallel.sh scripts/pipeline-any scripts/windows
+# Sharded search's merge (mocapidx-shards).
+SCRIPT_COMMANDS += scripts/shards
 install-exec-local:
 	$(MKDIR_P) '$(DESTDIR)$(bindir)'
 	@for f in $(SCRIPT_COMMANDS); do \

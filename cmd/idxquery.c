@@ -19,7 +19,7 @@
  * recommended pipeline on the CMU development set (idxquery(1), NOTES). */
 #define DEFAULT_EPS_ZCOS 0.7
 
-enum { OPT_SIM = 256, OPT_SUPPRESS };
+enum { OPT_SIM = 256, OPT_SUPPRESS, OPT_MERGE_KEY };
 
 /* Everything the command line says. */
 struct options {
@@ -29,6 +29,7 @@ struct options {
     struct query_opts qo;
     size_t keep;                        /* --suppress: -k, counted after suppression */
     int header, suppress, have_eps, sim;  /* sim -1: the one the index records */
+    int merge_key;                      /* --merge-key */
 };
 
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
@@ -51,6 +52,10 @@ static void usage(int status)
         "  -H, --header        print a header line first\n"
         "      --sim=NAME      similarity: first, kwas, eros or zcos (default: the\n"
         "                      one the index records)\n"
+        "      --merge-key     start each line with three columns for merging the\n"
+        "                      answers of shards (mocapidx-shards): the query's\n"
+        "                      number, the similarity to 17 digits and the entry's\n"
+        "                      number in the whole index (idxsplit)\n"
         "  -o, --output=FILE   write to FILE instead of standard output\n"
         CLI_COMMON_HELP("       ")
         "\n"
@@ -77,6 +82,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"header", no_argument, NULL, 'H'},
         {"suppress", no_argument, NULL, OPT_SUPPRESS},
         {"sim", required_argument, NULL, OPT_SIM},
+        {"merge-key", no_argument, NULL, OPT_MERGE_KEY},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -103,6 +109,9 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             break;
         case OPT_SIM:
             o->sim = cli_parse_sim(optarg);
+            break;
+        case OPT_MERGE_KEY:
+            o->merge_key = 1;
             break;
         CLI_FILTER_CASES(usage, o->out_path);
         }
@@ -175,10 +184,12 @@ static void warn_outlier(const struct index *ix, const struct query_sim *qs,
 /* Scan the index for each query of f and print its matches; a query is
  * named by the file's stem, with ":N" when the file holds several, or by
  * its number on standard input.  With wt (--suppress), overlapping windows
- * of a take are suppressed and at most keep (0: all) are printed. */
+ * of a take are suppressed and at most keep (0: all) are printed.  With
+ * qnum (--merge-key), the lines start with the merge's keys, the query
+ * numbered by *qnum over every file. */
 static void print_matches(const struct index *ix, const struct query_sim *qs,
                           const struct query_opts *qo, const struct qfile *f, FILE *fp,
-                          const struct window_table *wt, size_t keep)
+                          const struct window_table *wt, size_t keep, size_t *qnum)
 {
     struct diag d = {0, ""};
     struct query_result r = {NULL, 0, 0};
@@ -188,12 +199,18 @@ static void print_matches(const struct index *ix, const struct query_sim *qs,
         if (query_scan(qs, ix, &f->ql.q[i], qo, &r, &d) < 0)
             cli_fail(NULL, &d);
         warn_outlier(ix, qs, &f->ql.q[i], f->stem, num);
+        if (qnum)
+            ++*qnum;
         if (wt && window_suppress(wt, r.m, &r.count, keep, &d) < 0)
             cli_fail(NULL, &d);
-        for (size_t j = 0; j < r.count; j++)
+        for (size_t j = 0; j < r.count; j++) {
+            if (qnum)
+                fprintf(fp, "%zu\t%.17g\t%llu\t", *qnum, r.m[j].sim,
+                        (unsigned long long)(r.m[j].entry + (ix->is_shard ? ix->shard.first : 0)));
             fprintf(fp, "%s%s\t%zu\t%s\t%s\t%.6f\t%.3f\n", f->stem ? f->stem : "", num, j + 1,
                     index_name(ix, r.m[j].entry), index_label(ix, r.m[j].entry), r.m[j].sim,
                     query_angle_deg(r.m[j].sim));
+        }
     }
     query_result_free(&r);
 }
@@ -221,8 +238,10 @@ int main(int argc, char **argv)
     struct window_table wt = {0, NULL, NULL, NULL, 0};
     if (o.suppress && window_table_init(&wt, ix.count, ix_name, &ix, &d) < 0)
         cli_fail(NULL, &d);
+    size_t qnum = 0;
     for (int i = 0; i < nfiles; i++)
-        print_matches(&ix, &qs, &o.qo, &files[i], out.fp, o.suppress ? &wt : NULL, o.keep);
+        print_matches(&ix, &qs, &o.qo, &files[i], out.fp, o.suppress ? &wt : NULL, o.keep,
+                      o.merge_key ? &qnum : NULL);
     window_table_free(&wt);
     cli_output_commit(&out, cli_output_name(o.out_path));
     for (int i = 0; i < nfiles; i++) {

@@ -5,7 +5,7 @@
 # and man pages that lint clean and document every option --help lists.
 load common
 
-PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat pos2svg idxsheet matwin bvh2root pos2limb idxexport"
+PROGRAMS="bvh2ang bvh2pos pos2dir somtrain pcavec idxbuild idxquery idxeval mat2txt txt2mat pos2svg idxsheet matwin bvh2root pos2limb idxexport idxsplit"
 
 @test "cli: --help prints usage to stdout, nothing to stderr, exit 0" {
     for p in $PROGRAMS; do

@@ -105,6 +105,22 @@ struct index_learned {
     const double *projected;            /* count x out_dim */
 };
 
+/* A shard of a larger index (idxsplit; the shard record of format 2.1):
+ * shard number shard (from 1) of shards, its entries the whole index's
+ * first .. first + count - 1 (0-based) of total, and the whole index's
+ * statistics that a similarity computes over all entries: zcos's column
+ * means and 1/deviations (values each) and eros's weights (axes; 0 when
+ * the entries are blocks, which eros does not compare).  Queries use them
+ * instead of the shard's own, so a shard ranks its entries as the whole
+ * index does. */
+struct index_shard {
+    uint32_t shard, shards;
+    uint64_t first, total;
+    uint32_t values, axes;
+    const double *zcenter, *zinv;       /* values each */
+    const double *weights;              /* axes */
+};
+
 /* An index opened for reading.  All pointers point into the mapping (or
  * the inflated copy) and stay valid until index_close. */
 struct index {
@@ -126,6 +142,8 @@ struct index {
     struct index_rows rows;
     int learned;                /* the index records a learned similarity */
     struct index_learned learn;
+    int is_shard;               /* the index is a shard of a larger one */
+    struct index_shard shard;
     /* private */
     const unsigned char *entries;
     const char *strings;
@@ -182,6 +200,15 @@ int index_builder_set_layout(struct index_builder *b, const struct index_layout 
  * it stale, so index_builder_write refuses that. */
 int index_builder_set_learned(struct index_builder *b, const struct index_learned *l,
                               struct diag *d);
+
+/* Record that the entries are a shard of a larger index (copied; see
+ * struct index_shard), written as the shard record. */
+int index_builder_set_shard(struct index_builder *b, const struct index_shard *sh,
+                            struct diag *d);
+
+/* Add entries first .. first + n - 1 of an opened index (a shard of it). */
+int index_builder_add_range(struct index_builder *b, const struct index *ix, uint64_t first,
+                            uint64_t n, struct diag *d);
 
 /* The entries added so far as an index in memory (count, sizes, layout,
  * vectors; no names, labels or shares) for computing over them, and entry

@@ -44,6 +44,10 @@
  * f64 projected[count x out]. */
 #define EXT_LEARNED 2u
 #define LEARNED_HEAD 40u
+/* Shard: u32 shard, shards; u64 first, total; u32 values, axes; then
+ * f64 zcenter[values], zinv[values], weights[axes] (struct index_shard). */
+#define EXT_SHARD 4u
+#define SHARD_HEAD 32u
 #define NORM_TOLERANCE 1e-6
 
 /* Similarity names by enum value (index_sim_parse, index_sim_name, the

@@ -600,6 +600,11 @@ int index_write_info(FILE *fp, const struct index *ix, struct diag *d)
     if (ix->learned)
         fprintf(fp, "learned\t%u axes from %u labels (outlier limit %.6g)\n", ix->learn.out_dim,
                 ix->learn.classes, ix->learn.outlier_limit);
+    if (ix->is_shard)
+        fprintf(fp, "shard\t%u of %u: entries %llu to %llu of %llu\n", ix->shard.shard,
+                ix->shard.shards, (unsigned long long)ix->shard.first + 1,
+                (unsigned long long)(ix->shard.first + ix->count),
+                (unsigned long long)ix->shard.total);
     if (ix->layout.nblocks > 1) {
         char lay[512];
         fprintf(fp, "blocks\t%s\n", index_layout_format(&ix->layout, 1, lay, sizeof lay));

@@ -296,6 +296,42 @@ static int read_learned(struct index *ix, const struct header *h, const unsigned
     return 0;
 }
 
+/* The shard record (index_format.h) into ix->shard, checked against the
+ * index: its entries within the whole's, statistics of the entries' size,
+ * finite, deviations and weights not negative. */
+static int read_shard(struct index *ix, const struct header *h, const unsigned char *p,
+                      uint64_t size, struct diag *d)
+{
+    struct index_shard *sh = &ix->shard;
+    if (size < SHARD_HEAD)
+        return diag_set(d, 0, "The shard record is invalid: %llu bytes.", (unsigned long long)size);
+    sh->shard = get32(p);
+    sh->shards = get32(p + 4);
+    sh->first = get64(p + 8);
+    sh->total = get64(p + 16);
+    sh->values = get32(p + 24);
+    sh->axes = get32(p + 28);
+    if (sh->shard < 1 || sh->shard > sh->shards || sh->total > INDEX_MAX_ENTRIES ||
+        sh->first > sh->total || h->count > sh->total - sh->first)
+        return diag_set(d, 0, "The shard record is invalid: shard %u of %u, entries %llu to %llu "
+                        "of %llu.", sh->shard, sh->shards, (unsigned long long)sh->first + 1,
+                        (unsigned long long)(sh->first + h->count), (unsigned long long)sh->total);
+    if (sh->values != ix->rows.values || (sh->axes != 0 && sh->axes != h->axes) ||
+        size != SHARD_HEAD + 8 * (2 * (uint64_t)sh->values + sh->axes))
+        return diag_set(d, 0, "The shard record holds statistics of %u values and %u weights in "
+                        "%llu bytes; the entries have %u values and %u axes.", sh->values,
+                        sh->axes, (unsigned long long)size, ix->rows.values, h->axes);
+    const double *v = (const double *)(const void *)(p + SHARD_HEAD);
+    sh->zcenter = v;
+    sh->zinv = v + sh->values;
+    sh->weights = v + 2 * (size_t)sh->values;
+    for (uint64_t i = 0; i < 2 * (uint64_t)sh->values + sh->axes; i++)
+        if (!isfinite(v[i]) || (i >= sh->values && v[i] < 0))
+            return diag_set(d, 0, "The shard record holds %g.", v[i]);
+    ix->is_shard = 1;
+    return 0;
+}
+
 /* The extension records after the strings section (index_format.h): their
  * CRC, then each record in turn; a tag this version does not know is an
  * error, since skipping it could misread the entries. */
@@ -311,7 +347,7 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
         return diag_set(d, 0, "The extension area holds %u records; 1 to %u are allowed.", count,
                         EXT_MAX_RECORDS);
     uint64_t at = EXT_HEAD;
-    int seen_layout = 0, seen_learned = 0;
+    int seen_layout = 0, seen_learned = 0, seen_shard = 0;
     for (uint32_t r = 0; r < count; r++) {
         if (h->ext_size - at < EXT_RECORD_HEAD)
             return diag_set(d, 0, "The extension area ends inside record %u.", r + 1);
@@ -332,9 +368,15 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
             if (read_learned(ix, h, q + EXT_RECORD_HEAD, size, d) < 0)
                 return -1;
             seen_learned = 1;
+        } else if (tag == EXT_SHARD && !seen_shard) {
+            if (!seen_layout && !seen_learned && index_layout_rows(&ix->layout, &ix->rows, d) < 0)
+                return -1;
+            if (read_shard(ix, h, q + EXT_RECORD_HEAD, size, d) < 0)
+                return -1;
+            seen_layout = seen_learned = seen_shard = 1;     /* the last record */
         } else {
             return diag_set(d, 0, "Extension record %u has tag %u, %s.", r + 1, tag,
-                            tag == EXT_LAYOUT || tag == EXT_LEARNED
+                            tag == EXT_LAYOUT || tag == EXT_LEARNED || tag == EXT_SHARD
                                 ? "out of order or given twice"
                                 : "unknown to this version (a later mocapidx may have written "
                                   "the index)");

@@ -59,6 +59,9 @@ struct index_builder {
     struct index_learned learned;
     double *learned_buf;
     uint64_t learned_count;     /* entries when it was set */
+    int has_shard;              /* a shard: the shard record, its arrays in shard_buf */
+    struct index_shard shard;
+    double *shard_buf;
 };
 
 /* A new, empty builder (similarity "first"); NULL when out of memory. */
@@ -88,6 +91,7 @@ void index_builder_free(struct index_builder *b)
     free(b->shares);
     free(b->source_list);
     free(b->learned_buf);
+    free(b->shard_buf);
     strmap_free(&b->by_name);
     free(b);
 }
@@ -154,6 +158,27 @@ int index_builder_set_learned(struct index_builder *b, const struct index_learne
     b->learned_buf = buf;
     b->learned_count = b->count;
     b->has_learned = 1;
+    return 0;
+}
+
+/* Record the shard (index.h): copy its statistics into one buffer. */
+int index_builder_set_shard(struct index_builder *b, const struct index_shard *sh,
+                            struct diag *d)
+{
+    size_t n = 2 * (size_t)sh->values + sh->axes;
+    double *buf = malloc((n ? n : 1) * sizeof *buf);
+    if (!buf)
+        return diag_set(d, 0, "Out of memory for the shard's statistics.");
+    memcpy(buf, sh->zcenter, sh->values * sizeof *buf);
+    memcpy(buf + sh->values, sh->zinv, sh->values * sizeof *buf);
+    memcpy(buf + 2 * (size_t)sh->values, sh->weights, sh->axes * sizeof *buf);
+    free(b->shard_buf);
+    b->shard_buf = buf;
+    b->shard = *sh;
+    b->shard.zcenter = buf;
+    b->shard.zinv = buf + sh->values;
+    b->shard.weights = buf + 2 * (size_t)sh->values;
+    b->has_shard = 1;
     return 0;
 }
 
@@ -392,6 +417,19 @@ int index_builder_add_index(struct index_builder *b, const struct index *ix, int
     return 0;
 }
 
+/* Add a range of an index's entries (index.h): an index in memory of
+ * those entries alone, added whole. */
+int index_builder_add_range(struct index_builder *b, const struct index *ix, uint64_t first,
+                            uint64_t n, struct diag *d)
+{
+    struct index part = *ix;
+    part.count = n;
+    part.vectors = index_vector(ix, first);
+    part.shares = ix->has_shares ? ix->shares + first * ix->axes : NULL;
+    part.entries = ix->entries + first * ENTRY_SIZE;
+    return index_builder_add_index(b, &part, 0, d);
+}
+
 /* ------------------------------------------------------------ writer */
 
 /* Where the writer's bytes go: the file itself, or a deflate stream. */
@@ -451,6 +489,26 @@ static void put_doubles(unsigned char **p, const void *v, size_t n)
     }
 }
 
+/* The shard record, tag to statistics, at *q (size bytes of payload). */
+static void put_shard(unsigned char **q, const struct index_shard *sh, uint64_t size)
+{
+    unsigned char *p = *q;
+    put32(p, EXT_SHARD);
+    put64(p + 8, size);
+    p += EXT_RECORD_HEAD;
+    put32(p, sh->shard);
+    put32(p + 4, sh->shards);
+    put64(p + 8, sh->first);
+    put64(p + 16, sh->total);
+    put32(p + 24, sh->values);
+    put32(p + 28, sh->axes);
+    p += SHARD_HEAD;
+    put_doubles(&p, sh->zcenter, sh->values);
+    put_doubles(&p, sh->zinv, sh->values);
+    put_doubles(&p, sh->weights, sh->axes);
+    *q = p;
+}
+
 /* The extension area (index_format.h) of b into *out (malloc'ed; *size 0
  * and *out NULL when there is nothing to record). */
 static int ext_build(const struct index_builder *b, unsigned char **out, uint32_t *size,
@@ -463,10 +521,13 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
         learn = LEARNED_HEAD + 8 * ((uint64_t)m->in_dim * (3 + m->out_dim) +
                                     (uint64_t)m->classes * (m->out_dim + 1) +
                                     b->count * m->out_dim);
+    uint64_t shard = b->has_shard ? SHARD_HEAD + 8 * (2 * (uint64_t)b->shard.values +
+                                                      b->shard.axes) : 0;
     uint64_t total = EXT_HEAD + (lay ? EXT_RECORD_HEAD + lay : 0) + (learn ? EXT_RECORD_HEAD + learn : 0);
+    total += shard ? EXT_RECORD_HEAD + shard : 0;
     *out = NULL;
     *size = 0;
-    if (!lay && !learn)
+    if (!lay && !learn && !shard)
         return 0;
     if (total > EXT_MAX_SIZE)
         return diag_set(d, 0, "The learned similarity needs %llu bytes, more than an index "
@@ -474,7 +535,7 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
     unsigned char *p = calloc(1, (size_t)total), *q;
     if (!p)
         return diag_set(d, 0, "Out of memory for the index's extension records.");
-    put32(p + 4, (lay != 0) + (learn != 0));
+    put32(p + 4, (lay != 0) + (learn != 0) + (shard != 0));
     q = p + EXT_HEAD;
     if (lay) {
         put32(q, EXT_LAYOUT);
@@ -509,6 +570,8 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
         put_doubles(&q, m->class_entry, m->classes);
         put_doubles(&q, m->projected, (size_t)b->count * m->out_dim);
     }
+    if (shard)
+        put_shard(&q, &b->shard, shard);
     put32(p, crc_of(p + 4, total - 4));
     *out = p;
     *size = (uint32_t)total;

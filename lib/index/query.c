@@ -77,6 +77,16 @@ double zcos_median_scale(const double *sd, size_t n, double *tmp)
     return m % 2 ? tmp[m / 2] : 0.5 * (tmp[m / 2 - 1] + tmp[m / 2]);
 }
 
+/* Every entry's standardised row norms, once the statistics are set. */
+static int zcos_norms(struct query_sim *s, const struct index *ix)
+{
+    size_t kn = s->rows.values, k = s->rows.n;
+    for (uint64_t e = 0; e < ix->count; e++)
+        for (uint32_t j = 0; j < k; j++)
+            s->znorm[e * k + j] = znorm_row(s, j, ix->vectors + e * kn + s->rows.off[j]);
+    return 0;
+}
+
 /* zcos statistics of ix into s: per value of an entry (row j, column c)
  * the mean and 1/std over all entries (stats_columns: two passes, in entry
  * order, so reproducible and without the cancellation of a one-pass
@@ -95,6 +105,12 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
     if (!s->center || !s->inv_scale || !s->scratch || !s->znorm)
         return diag_set(d, 0, "Out of memory for the column statistics of %llu entries.",
                         (unsigned long long)ix->count);
+    if (ix->is_shard) {
+        /* A shard ranks as the whole index it came from: its statistics. */
+        memcpy(s->center, ix->shard.zcenter, kn * sizeof *s->center);
+        memcpy(s->inv_scale, ix->shard.zinv, kn * sizeof *s->inv_scale);
+        return zcos_norms(s, ix);
+    }
     /* The entries as a count x values matrix: its column means and
      * deviations. */
     struct matrix all = {(size_t)ix->count, kn, (double *)(uintptr_t)ix->vectors};
@@ -110,10 +126,7 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
             sd[c] = sh < ZCOS_MIN_SCALE ? 0.0 : 1.0 / sh;
         }
     }
-    for (uint64_t e = 0; e < ix->count; e++)
-        for (uint32_t j = 0; j < k; j++)
-            s->znorm[e * k + j] = znorm_row(s, j, ix->vectors + e * kn + s->rows.off[j]);
-    return 0;
+    return zcos_norms(s, ix);
 }
 
 /* Prepare a similarity against ix: how many axes it compares and, for
@@ -149,7 +162,9 @@ int query_sim_init(struct query_sim *s, const struct index *ix, enum index_sim s
                         "compares, not %s.", index_sim_name(sim));
     if (sim == INDEX_SIM_ZCOS)
         return zcos_init(s, ix, d);
-    if (sim == INDEX_SIM_EROS && s->entry_shares && ix->count > 0) {
+    if (sim == INDEX_SIM_EROS && ix->is_shard && ix->shard.axes == s->k) {
+        memcpy(s->weights, ix->shard.weights, s->k * sizeof *s->weights);
+    } else if (sim == INDEX_SIM_EROS && s->entry_shares && ix->count > 0) {
         double acc[INDEX_MAX_AXES] = {0}, w[INDEX_MAX_AXES];
         for (uint64_t i = 0; i < ix->count; i++) {
             normalise_shares(s->entry_shares + i * s->share_stride, s->k, w);

@@ -1,0 +1,68 @@
+/* split.c - shards of an index (split.h). */
+#include <string.h>
+#include "split.h"
+
+/* Prepare the split (split.h). */
+int index_split_init(struct index_split *sp, const struct index *ix, uint32_t shards,
+                     struct diag *d)
+{
+    memset(sp, 0, sizeof *sp);
+    sp->ix = ix;
+    sp->shards = shards;
+    if (ix->learned)
+        return diag_set(d, 0, "The index records a learned similarity, which a shard cannot "
+                        "hold yet; split an index built without --learn.");
+    if (ix->is_shard)
+        return diag_set(d, 0, "The index is shard %u of %u already; split the whole index.",
+                        ix->shard.shard, ix->shard.shards);
+    if (shards < 2 || shards > ix->count)
+        return diag_set(d, 0, "The index has %llu entries, so it splits into 2 to %llu shards, "
+                        "not %u.", (unsigned long long)ix->count,
+                        (unsigned long long)ix->count, shards);
+    /* Every similarity a query may ask for (idxquery --sim) that depends
+     * on the whole index: zcos's statistics, eros's weights. */
+    if (query_sim_init(&sp->zcos, ix, INDEX_SIM_ZCOS, d) < 0)
+        return -1;
+    sp->have_eros = ix->layout.nblocks <= 1;
+    if (sp->have_eros && query_sim_init(&sp->eros, ix, INDEX_SIM_EROS, d) < 0)
+        return -1;
+    return 0;
+}
+
+/* Shard k's entries (split.h). */
+void index_split_range(const struct index_split *sp, uint32_t k, uint64_t *first, uint64_t *n)
+{
+    uint64_t c = sp->ix->count;
+    *first = (k - 1) * c / sp->shards;
+    *n = k * c / sp->shards - *first;
+}
+
+/* Shard k as a builder (split.h). */
+struct index_builder *index_split_shard(const struct index_split *sp, uint32_t k, struct diag *d)
+{
+    const struct index *ix = sp->ix;
+    struct index_shard sh = {k, sp->shards, 0, ix->count, sp->zcos.rows.values,
+                             sp->have_eros ? sp->eros.k : 0, sp->zcos.center,
+                             sp->zcos.inv_scale, sp->eros.weights};
+    uint64_t n;
+    index_split_range(sp, k, &sh.first, &n);
+    struct index_builder *b = index_builder_new();
+    if (!b) {
+        diag_set(d, 0, "Out of memory.");
+        return NULL;
+    }
+    index_builder_set_sim(b, ix->sim);
+    index_builder_set_kind(b, ix->kind);
+    if (index_builder_add_range(b, ix, sh.first, n, d) < 0 ||
+        index_builder_set_shard(b, &sh, d) < 0) {
+        index_builder_free(b);
+        return NULL;
+    }
+    return b;
+}
+
+void index_split_free(struct index_split *sp)
+{
+    query_sim_free(&sp->zcos);
+    query_sim_free(&sp->eros);
+}
