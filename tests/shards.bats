@@ -148,6 +148,18 @@ EOF
     expect_error 1 "idxbuild: bad.idx: The shard record holds nan."
 }
 
+@test "idxsplit: the shards' idxexport rows, in shard order, are the whole index's" {
+    need_numpy
+    idxsplit -n 3 -o s "$F/z.idx"
+    for k in 1 2 3; do idxexport -o "r$k.npy" "s.$k.idx"; done
+    idxexport -o whole.npy "$F/z.idx"
+    run "$PYTHON" -c '
+import numpy as np
+parts = np.concatenate([np.load("r%d.npy" % k) for k in (1, 2, 3)])
+print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
+    expect_status 0 "(18, 540) True"
+}
+
 @test "idxquery --merge-key: query number, exact similarity and the entry's number in the whole index" {
     idxsplit -n 2 -o s "$F/z.idx"
     idxquery -k 2 --merge-key s.2.idx "$F/q/05_10.vec" "$F/q/09_06.vec" > keyed.tsv
