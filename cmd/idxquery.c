@@ -55,7 +55,8 @@ static void usage(int status)
         "      --merge-key     start each line with three columns for merging the\n"
         "                      answers of shards (mocapidx-shards): the query's\n"
         "                      number, the similarity to 17 digits and the entry's\n"
-        "                      number in the whole index (idxsplit)\n"
+        "                      number in the whole index (idxsplit), after a line\n"
+        "                      '#shard K N TOTAL' (0 0 for an index that is no shard)\n"
         "  -o, --output=FILE   write to FILE instead of standard output\n"
         CLI_COMMON_HELP("       ")
         "\n"
@@ -233,6 +234,10 @@ int main(int argc, char **argv)
     for (int i = 0; i < nfiles; i++)
         read_queries(&files[i], &ix, &qs, o.nqueries ? o.queries[i] : NULL);
     cli_output_open(&out, o.out_path);
+    if (o.merge_key)
+        fprintf(out.fp, "#shard\t%u\t%u\t%llu\n", ix.is_shard ? ix.shard.shard : 0,
+                ix.is_shard ? ix.shard.shards : 0,
+                (unsigned long long)(ix.is_shard ? ix.shard.total : ix.count));
     if (o.header)
         fputs("query\trank\tname\tlabel\tcos\tangle_deg\n", out.fp);
     struct window_table wt = {0, NULL, NULL, NULL, 0};

@@ -164,8 +164,11 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     idxsplit -n 2 -o s "$F/z.idx"
     idxquery -k 2 --merge-key s.2.idx "$F/q/05_10.vec" "$F/q/09_06.vec" > keyed.tsv
     idxquery -k 2 s.2.idx "$F/q/05_10.vec" "$F/q/09_06.vec" > plain.tsv
-    cut -f4- keyed.tsv | diff - plain.tsv
+    sed 1d keyed.tsv | cut -f4- | diff - plain.tsv
+    [ "$(head -1 keyed.tsv)" = $'#shard\t2\t2\t18' ]
+    sed -i 1d keyed.tsv
     [ "$(cut -f1 keyed.tsv | tr '\n' ' ')" = "1 1 2 2 " ]
+    [ "$(idxquery -k 1 --merge-key "$F/z.idx" "$F/q/05_10.vec" | head -1)" = $'#shard\t0\t0\t18' ]
     # entry numbers from 0 in the whole index: shard 2 starts at entry 9
     while IFS=$'\t' read -r qn sim entry q rank name rest; do
         [ "$(idxbuild --list "$F/z.idx" | sed -n "$((entry + 1))p" | cut -f1)" = "$name" ]
@@ -233,10 +236,17 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     expect_error 1 "mocapidx-shards: s.3.idx: No such shard; s.1.idx is shard 1 of 4."
     cp t.2.idx s.3.idx
     run "$SHARDS" -k 3 s "$F/q/05_10.vec"
-    expect_error 1 "mocapidx-shards: s.3.idx: The index is shard 2 of 2: entries 10 to 18 of 18, not shard 3 of 4 of 18 entries, as s.1.idx says."
+    expect_error 1 "mocapidx-shards: s.3.idx: The index is shard 2 of 2 of 18 entries, not shard 3 of 4 of 18 entries, as s.1.idx says."
     cp "$F/z.idx" s.3.idx
     run "$SHARDS" -k 3 s "$F/q/05_10.vec"
-    expect_error 1 "mocapidx-shards: s.3.idx: The index is not a shard, not shard 3 of 4 of 18 entries, as s.1.idx says."
+    expect_error 1 "mocapidx-shards: s.3.idx: The index is not a shard (idxsplit writes shards)."
+    # a shard left over from a split in more shards
+    idxsplit -n 4 -o s "$F/z.idx"
+    idxsplit -n 5 -o u "$F/z.idx"
+    mv u.5.idx s.5.idx
+    run "$SHARDS" -k 3 s "$F/q/05_10.vec"
+    expect_error 1 "mocapidx-shards: s.5.idx: The index is shard 5 of 5 of 18 entries, not shard 5 of 4 of 18 entries, as s.1.idx says."
+    rm s.5.idx
     cp "$F/z.idx" w.1.idx
     run "$SHARDS" -k 3 w "$F/q/05_10.vec"
     expect_error 1 "mocapidx-shards: w.1.idx: The index is not a shard (idxsplit writes shards)."

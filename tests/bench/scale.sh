@@ -104,7 +104,7 @@ for size in $SIZES; do
         done
         shards=$(best_of bash "$SRC/scripts/shards" -k 10 "$tmp/sh" "$tmp/q.npy")
         # The merge alone: what mocapidx-shards does after the jobs.
-        merge=$(best_of bash -c "LC_ALL=C sort -t \"\$(printf '\\t')\" -k1,1n -k2,2gr -k3,3n '$tmp/answers' |
+        merge=$(best_of bash -c "grep -v '^#shard' '$tmp/answers' | LC_ALL=C sort -t \"\$(printf '\\t')\" -k1,1n -k2,2gr -k3,3n |
             awk -F'\\t' 'BEGIN { OFS = \"\\t\" } \$1 != q { q = \$1; r = 0 } { r++ } r > 10 { next } { print \$4, r, \$6, \$7, \$8, \$9 }'")
         if bash "$SRC/scripts/shards" -k 10 "$tmp/sh" "$tmp/q.npy" | cmp -s - "$tmp/one.tsv"; then
             same=yes
