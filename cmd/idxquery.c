@@ -19,7 +19,7 @@
  * recommended pipeline on the CMU development set (idxquery(1), NOTES). */
 #define DEFAULT_EPS_ZCOS 0.7
 
-enum { OPT_SIM = 256, OPT_SUPPRESS };
+enum { OPT_SIM = 256, OPT_SUPPRESS, OPT_MERGE_KEY };
 
 /* Everything the command line says. */
 struct options {
@@ -29,6 +29,7 @@ struct options {
     struct query_opts qo;
     size_t keep;                        /* --suppress: -k, counted after suppression */
     int header, suppress, have_eps, sim;  /* sim -1: the one the index records */
+    int merge_key;                      /* --merge-key */
 };
 
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
@@ -51,6 +52,11 @@ static void usage(int status)
         "  -H, --header        print a header line first\n"
         "      --sim=NAME      similarity: first, kwas, eros or zcos (default: the\n"
         "                      one the index records)\n"
+        "      --merge-key     start each line with three columns for merging the\n"
+        "                      answers of shards (mocapidx-shards): the query's\n"
+        "                      number, the similarity to 17 digits and the entry's\n"
+        "                      number in the whole index (idxsplit), after a line\n"
+        "                      '#shard K N TOTAL' (0 0 for an index that is no shard)\n"
         "  -o, --output=FILE   write to FILE instead of standard output\n"
         CLI_COMMON_HELP("       ")
         "\n"
@@ -67,12 +73,6 @@ static void usage(int status)
         cli_program, DEFAULT_EPS, DEFAULT_EPS_ZCOS);
 }
 
-/* 1 when an operand names standard input (absent or "-"). */
-static int is_stdin(const char *operand)
-{
-    return !operand || strcmp(operand, "-") == 0;
-}
-
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
@@ -83,6 +83,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"header", no_argument, NULL, 'H'},
         {"suppress", no_argument, NULL, OPT_SUPPRESS},
         {"sim", required_argument, NULL, OPT_SIM},
+        {"merge-key", no_argument, NULL, OPT_MERGE_KEY},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -110,6 +111,9 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case OPT_SIM:
             o->sim = cli_parse_sim(optarg);
             break;
+        case OPT_MERGE_KEY:
+            o->merge_key = 1;
+            break;
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }
@@ -126,12 +130,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = argv[optind];
     o->queries = argv + optind + 1;
     o->nqueries = argc - optind - 1;
-    int nstdin = o->nqueries == 0;
-    for (int i = 0; i < o->nqueries; i++)
-        nstdin += is_stdin(o->queries[i]);
-    if (nstdin > 1 || (nstdin && is_stdin(o->in_path)))
-        cli_usage_error(is_stdin(o->in_path) ? "INDEX and QUERY cannot both be standard input."
-                                             : "Standard input can be only one of the QUERY files.");
+    cli_check_query_operands(o->in_path, o->queries, o->nqueries);
 }
 
 /* The similarity of the scan: --sim or the index's; zcos's default
@@ -159,19 +158,8 @@ struct qfile {
 static void read_queries(struct qfile *f, const struct index *ix, const struct query_sim *qs,
                          const char *qpath)
 {
-    struct diag d = {0, ""};
-    struct input in;
-    const char *qname = cli_input_name(qpath);
-    if (input_open(&in, qpath, &d) < 0)
-        cli_fail(qname, &d);
-    if ((ix->layout.nblocks > 1 ? query_list_read_blocks(&f->ql, &in, &ix->layout, &d)
-                                : query_list_read(&f->ql, &in, ix->dim, ix->axes, qs->k, ix->kind,
-                                                  &d)) < 0)
-        cli_fail(qname, &d);
-    input_close(&in);
-    f->stem = NULL;
-    if (!is_stdin(qpath) && !(f->stem = index_stem(qpath)))
-        cli_die(NULL, 0, "Out of memory.");
+    cli_queries_read(&f->ql, ix, qs->k, qpath);
+    f->stem = cli_query_stem(qpath);
 }
 
 /* With the learned similarity, a warning for a query unlike every label
@@ -191,26 +179,33 @@ static void warn_outlier(const struct index *ix, const struct query_sim *qs,
 /* Scan the index for each query of f and print its matches; a query is
  * named by the file's stem, with ":N" when the file holds several, or by
  * its number on standard input.  With wt (--suppress), overlapping windows
- * of a take are suppressed and at most keep (0: all) are printed. */
+ * of a take are suppressed and at most keep (0: all) are printed.  With
+ * qnum (--merge-key), the lines start with the merge's keys, the query
+ * numbered by *qnum over every file. */
 static void print_matches(const struct index *ix, const struct query_sim *qs,
                           const struct query_opts *qo, const struct qfile *f, FILE *fp,
-                          const struct window_table *wt, size_t keep)
+                          const struct window_table *wt, size_t keep, size_t *qnum)
 {
     struct diag d = {0, ""};
     struct query_result r = {NULL, 0, 0};
     for (size_t i = 0; i < f->ql.count; i++) {
-        char num[32] = "";
-        if (!f->stem || f->ql.count > 1)
-            snprintf(num, sizeof num, "%s%zu", f->stem ? ":" : "", i + 1);
+        char num[CLI_QUERY_SUFFIX_MAX];
+        cli_query_suffix(num, f->stem, f->ql.count, i);
         if (query_scan(qs, ix, &f->ql.q[i], qo, &r, &d) < 0)
             cli_fail(NULL, &d);
         warn_outlier(ix, qs, &f->ql.q[i], f->stem, num);
+        if (qnum)
+            ++*qnum;
         if (wt && window_suppress(wt, r.m, &r.count, keep, &d) < 0)
             cli_fail(NULL, &d);
-        for (size_t j = 0; j < r.count; j++)
+        for (size_t j = 0; j < r.count; j++) {
+            if (qnum)
+                fprintf(fp, "%zu\t%.17g\t%llu\t", *qnum, r.m[j].sim,
+                        (unsigned long long)(r.m[j].entry + (ix->is_shard ? ix->shard.first : 0)));
             fprintf(fp, "%s%s\t%zu\t%s\t%s\t%.6f\t%.3f\n", f->stem ? f->stem : "", num, j + 1,
                     index_name(ix, r.m[j].entry), index_label(ix, r.m[j].entry), r.m[j].sim,
                     query_angle_deg(r.m[j].sim));
+        }
     }
     query_result_free(&r);
 }
@@ -232,13 +227,19 @@ int main(int argc, char **argv)
     for (int i = 0; i < nfiles; i++)
         read_queries(&files[i], &ix, &qs, o.nqueries ? o.queries[i] : NULL);
     cli_output_open(&out, o.out_path);
+    if (o.merge_key)
+        fprintf(out.fp, "#shard\t%u\t%u\t%llu\n", ix.is_shard ? ix.shard.shard : 0,
+                ix.is_shard ? ix.shard.shards : 0,
+                (unsigned long long)(ix.is_shard ? ix.shard.total : ix.count));
     if (o.header)
         fputs("query\trank\tname\tlabel\tcos\tangle_deg\n", out.fp);
     struct window_table wt = {0, NULL, NULL, NULL, 0};
     if (o.suppress)
         cli_index_windows(&wt, &ix, NULL);
+    size_t qnum = 0;
     for (int i = 0; i < nfiles; i++)
-        print_matches(&ix, &qs, &o.qo, &files[i], out.fp, o.suppress ? &wt : NULL, o.keep);
+        print_matches(&ix, &qs, &o.qo, &files[i], out.fp, o.suppress ? &wt : NULL, o.keep,
+                      o.merge_key ? &qnum : NULL);
     window_table_free(&wt);
     cli_output_commit(&out, cli_output_name(o.out_path));
     for (int i = 0; i < nfiles; i++) {

@@ -12,6 +12,7 @@
 #define MOCAPIDX_CLI_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include <stdnoreturn.h>
 #include "diag.h"
 #include "io.h"
@@ -219,6 +220,7 @@ noreturn void cli_fail_array(const char *name, long index, const struct diag *d)
 /* ---------------------------------------------------------- cli_index.c */
 
 struct index;
+struct query_list;
 
 /* The --sim (-s) argument of idxbuild, idxquery and idxeval: an enum
  * index_sim, or a usage error quoting it (exit 2). */
@@ -233,5 +235,27 @@ struct window_table;
  * NAME@START-END of which take), or fail (exit 1) naming where (NULL:
  * no file); release it with window_table_free. */
 void cli_index_windows(struct window_table *t, const struct index *ix, const char *where);
+/* Read the queries of the file at path (NULL or "-": standard input) for
+ * ix as idxquery reads them (query_list_read, or query_list_read_blocks
+ * for an index of blocks), need_axes axes each; fail naming the file
+ * (exit 1).  Free ql with query_list_free. */
+void cli_queries_read(struct query_list *ql, const struct index *ix, uint32_t need_axes,
+                      const char *path);
+
+/* For idxquery and idxexport --query: standard input ("-", or no QUERY
+ * at all, n 0) may be one operand only, INDEX or one QUERY; a usage error
+ * (exit 2) otherwise. */
+void cli_check_query_operands(const char *index_path, char *const *queries, int n);
+
+/* The stem a QUERY operand's queries are named by (index_stem: walk02.vec
+ * is walk02), malloc'ed; NULL for standard input (NULL or "-"). */
+char *cli_query_stem(const char *path);
+
+/* What follows a query's stem in its name (stem NULL: standard input),
+ * as idxquery prints it: "" when the file holds one query (count 1),
+ * ":N" when it holds several, "N" (from 1) on standard input; into buf,
+ * which holds CLI_QUERY_SUFFIX_MAX bytes. */
+#define CLI_QUERY_SUFFIX_MAX 32
+const char *cli_query_suffix(char *buf, const char *stem, size_t count, size_t i);
 
 #endif

@@ -93,7 +93,7 @@ setup() {
     expect_status 0
     [ "$output" = "-s zcos --windows" ]
     run "$MOCAPIDX_SRCDIR/scripts/windows" -h
-    expect_status 0 "Usage: scripts/windows [-B BINDIR]"
+    expect_status 0 "Usage: windows [-B BINDIR]"
     run "$MOCAPIDX_SRCDIR/scripts/windows"
     expect_status 2 "Usage:"
     run "$MOCAPIDX_SRCDIR/scripts/windows" -x a.bvh

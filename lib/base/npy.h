@@ -44,6 +44,12 @@ int npy_parse_header(const char *hdr, size_t len, size_t *rows, size_t *cols,
 /* Write m as one .npy v1.0 array.  Returns 0, or -1 with errno set. */
 int npy_write(FILE *fp, const struct matrix *m);
 
+
+/* The same for a '<f4' array (idxexport), and count floats written
+ * little-endian after it.  0, or -1 with errno. */
+int npy_write_header_f4(FILE *fp, unsigned long long rows, size_t cols);
+int npy_write_floats(FILE *fp, const float *data, size_t count);
+
 /* Write a rows x cols block of doubles given as a pointer. */
 int npy_write_data(FILE *fp, size_t rows, size_t cols, const double *data);
 

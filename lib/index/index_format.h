@@ -48,6 +48,10 @@
  * INDEX_MAX_PIPELINE bytes of printable ASCII, no NUL (the payload size is
  * its length). */
 #define EXT_PIPELINE 3u
+/* Shard: u32 shard, shards; u64 first, total; u32 values, axes; then
+ * f64 zcenter[values], zinv[values], weights[axes] (struct index_shard). */
+#define EXT_SHARD 4u
+#define SHARD_HEAD 32u
 #define NORM_TOLERANCE 1e-6
 
 /* Similarity names by enum value (index_sim_parse, index_sim_name, the

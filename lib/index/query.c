@@ -77,6 +77,16 @@ double zcos_median_scale(const double *sd, size_t n, double *tmp)
     return m % 2 ? tmp[m / 2] : 0.5 * (tmp[m / 2 - 1] + tmp[m / 2]);
 }
 
+/* Every entry's standardised row norms, once the statistics are set. */
+static int zcos_norms(struct query_sim *s, const struct index *ix)
+{
+    size_t kn = s->rows.values, k = s->rows.n;
+    for (uint64_t e = 0; e < ix->count; e++)
+        for (uint32_t j = 0; j < k; j++)
+            s->znorm[e * k + j] = znorm_row(s, j, ix->vectors + e * kn + s->rows.off[j]);
+    return 0;
+}
+
 /* zcos statistics of ix into s: per value of an entry (row j, column c)
  * the mean and 1/std over all entries (stats_columns: two passes, in entry
  * order, so reproducible and without the cancellation of a one-pass
@@ -95,6 +105,12 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
     if (!s->center || !s->inv_scale || !s->scratch || !s->znorm)
         return diag_set(d, 0, "Out of memory for the column statistics of %llu entries.",
                         (unsigned long long)ix->count);
+    if (ix->is_shard) {
+        /* A shard ranks as the whole index it came from: its statistics. */
+        memcpy(s->center, ix->shard.zcenter, kn * sizeof *s->center);
+        memcpy(s->inv_scale, ix->shard.zinv, kn * sizeof *s->inv_scale);
+        return zcos_norms(s, ix);
+    }
     /* The entries as a count x values matrix: its column means and
      * deviations. */
     struct matrix all = {(size_t)ix->count, kn, (double *)(uintptr_t)ix->vectors};
@@ -110,10 +126,7 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
             sd[c] = sh < ZCOS_MIN_SCALE ? 0.0 : 1.0 / sh;
         }
     }
-    for (uint64_t e = 0; e < ix->count; e++)
-        for (uint32_t j = 0; j < k; j++)
-            s->znorm[e * k + j] = znorm_row(s, j, ix->vectors + e * kn + s->rows.off[j]);
-    return 0;
+    return zcos_norms(s, ix);
 }
 
 /* Prepare a similarity against ix: how many axes it compares and, for
@@ -149,7 +162,9 @@ int query_sim_init(struct query_sim *s, const struct index *ix, enum index_sim s
                         "compares, not %s.", index_sim_name(sim));
     if (sim == INDEX_SIM_ZCOS)
         return zcos_init(s, ix, d);
-    if (sim == INDEX_SIM_EROS && s->entry_shares && ix->count > 0) {
+    if (sim == INDEX_SIM_EROS && ix->is_shard && ix->shard.axes == s->k) {
+        memcpy(s->weights, ix->shard.weights, s->k * sizeof *s->weights);
+    } else if (sim == INDEX_SIM_EROS && s->entry_shares && ix->count > 0) {
         double acc[INDEX_MAX_AXES] = {0}, w[INDEX_MAX_AXES];
         for (uint64_t i = 0; i < ix->count; i++) {
             normalise_shares(s->entry_shares + i * s->share_stride, s->k, w);
@@ -213,8 +228,9 @@ static struct learn_model learned_view(const struct index_learned *l)
     return m;
 }
 
-/* Embed and project query q into the scratch; returns its projection. */
-static double *learned_prepare(const struct query_sim *s, const double *q)
+/* Embed and project query q into the scratch; returns its projection
+ * (query.h). */
+const double *query_learned_project(const struct query_sim *s, const double *q)
 {
     size_t kn = s->rows.values;
     double *e = s->scratch + kn + s->rows.n + 2 * (size_t)s->learn->out_dim;
@@ -231,7 +247,7 @@ int query_learned_outlier(const struct query_sim *s, const struct query *q, doub
 {
     struct learn_model m = learned_view(s->learn);
     uint32_t nearest = 0;
-    double *y = learned_prepare(s, q->axes);
+    const double *y = query_learned_project(s, q->axes);
     *dist = learn_class_distance(&m, y, &nearest);
     *entry = s->learn->class_entry[nearest];
     return learn_is_outlier(&m, y);
@@ -451,7 +467,7 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
     const double *y = NULL, *proj = s->learn ? s->learn->projected : NULL;
     size_t out = s->learn ? s->learn->out_dim : 0;
     if (s->learn)
-        y = learned_prepare(s, q->axes);
+        y = query_learned_project(s, q->axes);
     else if (s->sim == INDEX_SIM_ZCOS)
         zcos_prepare(s, q->axes, n);
     for (uint64_t i = 0; i < ix->count; i++, v += stride) {
