@@ -184,7 +184,7 @@ TESTS += tests/idxexport.bats
 bin_PROGRAMS += idxsplit
 idxsplit_SOURCES = cmd/idxsplit.c
 GEN_MANS += man/idxsplit.1 man/mocapidx-shards.1
-TESTS += tests/shards.bats
+TESTS += tests/idxsplit.bats
 
 # ---------------------------------------------------------------- anim2bvh
 # anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when

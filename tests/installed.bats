@@ -43,7 +43,7 @@ tree() {
     cp "$M"/07_01.bvh.gz lib/extra/b/take.bvh.gz
 }
 
-COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any mocapidx-windows mocapidx-parallel"
+COMMANDS="mocapidx-index mocapidx-search mocapidx-pipeline mocapidx-pipeline-any mocapidx-windows mocapidx-parallel mocapidx-shards"
 
 @test "installed: every command, the Makefile route and every man page are under the prefix" {
     for c in $COMMANDS bvh2ang idxbuild idxquery idxsheet; do

@@ -1,5 +1,5 @@
 #!/usr/bin/env bats
-# Sharded search: idxsplit's shards (contiguous, each recording the whole
+# idxsplit.bats - sharded search: idxsplit's shards (contiguous, each recording the whole
 # index's statistics), idxquery --merge-key, and scripts/shards merging
 # the shards' answers, through GNU parallel, into the whole index's own,
 # byte for byte, ties included.
@@ -262,5 +262,5 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     run "$SHARDS" -k x t "$F/q/05_10.vec"
     expect_status 2 "-k takes a whole number, not 'x'."
     run "$SHARDS" -x t "$F/q/05_10.vec"
-    expect_status 2 "Try 'mocapidx-shards -h' for more information."
+    expect_status 2 "Try 'mocapidx-shards --help' for more information."
 }
