@@ -73,7 +73,7 @@ static void usage(int status)
         "                      block b weighing W_b in all (implies -s zcos)\n"
         "      --learn         learn a similarity from the entries' labels (a linear\n"
         "                      discriminant of their zcos embeddings), which idxquery\n"
-        "                      and idxeval then use by default (needs zcos)\n"
+        "                      and idxeval then use by default (implies -s zcos)\n"
         "      --learn-dims=P  principal axes kept before the discriminant (default 60)\n"
         "      --learn-shrink=S  within-class scatter shrunk by S in (0, 1] (default 0.2)\n"
         "      --pipeline=NAME  record NAME (1 to 256 bytes of printable ASCII) as the\n"
@@ -147,6 +147,10 @@ static void check_options(const struct options *o, int list_stdin)
         cli_usage_error("--blocks takes summary rows compared by zcos, of whole motions: not %s.",
                         o->windows ? "--windows" : o->sim >= 0 && o->sim != INDEX_SIM_ZCOS
                                                        ? "another similarity" : "--kind axes");
+    if (o->learn && ((o->sim >= 0 && o->sim != INDEX_SIM_ZCOS) || o->kind == INDEX_KIND_AXES))
+        cli_usage_error("--learn learns from zcos's embedding of summary rows: not %s%s.",
+                        o->kind == INDEX_KIND_AXES ? "--kind axes" : "-s ",
+                        o->kind == INDEX_KIND_AXES ? "" : index_sim_name(o->sim));
     if ((o->lo.pca_dims || o->lo.shrink > 0) && !o->learn)
         cli_usage_error("--learn-dims and --learn-shrink set how --learn learns; give --learn.");
     if (o->sim == INDEX_SIM_ZCOS && o->kind == INDEX_KIND_AXES)
@@ -250,6 +254,10 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         CLI_COMMON_CASES(usage);
         }
     }
+    /* --learn learns from zcos's embedding of summary rows: like --blocks,
+     * it implies -s zcos. */
+    if (o->learn && !o->show && o->sim < 0 && o->kind != INDEX_KIND_AXES)
+        o->sim = INDEX_SIM_ZCOS;
     check_options(o, list_stdin);
 }
 

@@ -133,7 +133,7 @@ list() {
     [ "$(idxbuild --info s1.idx | grep -E '^(kind|sim)' | tr '\t\n' ': ')" = "sim:first kind:summary " ]
     # summary rows are not orthogonal, principal axes are
     run idxbuild -o x.idx sum.vec
-    expect_error 1 "idxbuild: sum.vec: The 2 rows are not orthogonal, so they are summary rows (pcavec --summary), not principal axes; build with --kind summary (or -s zcos)."
+    expect_error 1 "idxbuild: sum.vec: The 2 rows are not orthogonal, so they are summary rows (matstat), not principal axes; build with --kind summary (or -s zcos)."
     run idxbuild -s zcos -o x.idx ax.vec
     expect_error 1 "idxbuild: ax.vec: The 2 rows are orthogonal: they are principal axes (pcavec), not summary rows; build with --kind axes and -s first, kwas or eros."
     # zcos on principal axes is refused

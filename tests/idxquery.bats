@@ -166,7 +166,7 @@ mk_kwas() {
     expect_error 1 "idxquery: $T/frames.npy: Query array 1 is 3 x 2, but the index holds 2 x 2 summary vectors (one motion each, not frames or map weights); make the query with the same pipeline and skeleton as the index."
     "$UNIT/test_query" npy "$T/axes.npy" 2 2 1 0 0 1
     run idxquery "$T/z.idx" "$T/axes.npy"
-    expect_error 1 "Query array 1 has orthogonal rows, principal axes (pcavec), but the index holds summary rows (pcavec --summary)"
+    expect_error 1 "Query array 1 has orthogonal rows, principal axes (pcavec), but the index holds summary rows (matstat)"
     # an index of format 1.0 records no kind: zcos means summary rows
     run idxbuild --info "$BATS_TEST_DIRNAME/data/index/three.idx"
     [ "${lines[6]}" = "$(printf 'kind\taxes (not recorded: format 1)')" ]

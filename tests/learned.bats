@@ -94,7 +94,13 @@ setup() {
 
 @test "learned: what --learn refuses" {
     run idxbuild -s first --kind summary --learn -o x.idx -f list.tsv
-    expect_error 1 "idxbuild: x.idx: --learn learns from zcos's embedding of summary rows, but the index records first; build it with -s zcos (or --blocks)."
+    expect_status 2 "idxbuild: --learn learns from zcos's embedding of summary rows: not -s first."
+    run idxbuild --kind axes --learn -o x.idx -f list.tsv
+    expect_status 2 "idxbuild: --learn learns from zcos's embedding of summary rows: not --kind axes."
+    # without -s, --learn implies zcos, as --blocks does
+    idxbuild --learn -o l0.idx -f list.tsv
+    idxbuild -s zcos --learn -o l1.idx -f list.tsv
+    cmp l0.idx l1.idx
     run idxbuild -s zcos --learn -o x.idx a1.vec a2.vec b5.vec
     expect_error 1 "idxbuild: x.idx: --learn learns from the entries' labels, but all 3 entries are unlabelled ('-'), as the windows of long takes are; label them (-l, -f) or leave --learn out."
     run idxbuild -s zcos --learn -o x.idx -l a a1.vec a2.vec -l b b5.vec

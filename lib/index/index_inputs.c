@@ -263,8 +263,8 @@ static int check_kind(struct index_build *bd, const double *v, size_t k, size_t 
     if (k >= 2 && index_rows_orthogonal(v, (uint32_t)k, (uint32_t)n) !=
                       (bd->kind == INDEX_KIND_AXES))
         return diag_set(d, 0, bd->kind == INDEX_KIND_AXES
-                        ? "The %zu rows are not orthogonal, so they are summary rows (pcavec "
-                          "--summary), not principal axes; build with --kind summary (or -s zcos)."
+                        ? "The %zu rows are not orthogonal, so they are summary rows "
+                          "(matstat), not principal axes; build with --kind summary (or -s zcos)."
                         : "The %zu rows are orthogonal: they are principal axes (pcavec), not "
                           "summary rows; build with --kind axes and -s first, kwas or eros.", k);
     return 0;
@@ -301,7 +301,7 @@ int index_build_set_blocks(struct index_build *bd, const double *w, uint32_t n,
         return diag_set(d, 0, "Entries of several blocks are compared by zcos only, not %s; "
                         "leave -s out or give -s zcos.", index_sim_name(index_builder_sim(bd->b)));
     if (bd->kind == INDEX_KIND_AXES)
-        return diag_set(d, 0, "Blocks are summary rows (pcavec --summary), not principal axes "
+        return diag_set(d, 0, "Blocks are summary rows (matstat), not principal axes "
                         "(--kind axes).");
     memset(&bd->layout, 0, sizeof bd->layout);
     if (n > 1) {

@@ -562,7 +562,7 @@ static int check_kind(const struct matrix *m, size_t arr, uint32_t axes, enum in
     int ortho = index_rows_orthogonal(m->data, (uint32_t)m->rows, (uint32_t)m->cols);
     if (kind == INDEX_KIND_SUMMARY && ortho)
         return diag_set(d, 0, "Query array %zu has orthogonal rows, principal axes (pcavec), but the "
-                        "index holds summary rows (pcavec --summary); %s.", arr, same);
+                        "index holds summary rows (matstat); %s.", arr, same);
     if (kind != INDEX_KIND_SUMMARY && !ortho)
         return diag_set(d, 0, "Query array %zu is %zu x %zu and its rows are not orthogonal, so they "
                         "are not the principal axes the index holds (frames, map weights or "
