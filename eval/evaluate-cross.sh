@@ -25,10 +25,13 @@
 #            query's own copies there (the same take transformed): a walk
 #            of one source must find the other takes' walks in the others;
 #   +copies  the same with the copies kept (they should come first).
+# Then the same learned (idxbuild --learn), honestly: each take's copies
+# query a model fitted on the other takes of every source (the take's
+# own copies left out of the fit and of the index; no +copies column).
 # Then the first source alone (its own index, leave-one-out with idxeval:
 # macro-F1 at the best epsilon and mAP, as eval/evaluate.sh reports;
 # then held out on eval/evaluate.sh's two splits, split.awk: P@5, mAP
-# and hubness of the queries),
+# and hubness of the queries; then all of it learned),
 # and the mixed library: the files of EDGE (default
 # ../shared/data/bvh-edge; other exporters' skeletons) that bvh2pos maps
 # join the index (label "edge"), which is rebuilt and answers each of them
@@ -122,9 +125,14 @@ cut -f1 "$work/list.tsv" | xargs cat > "$work/queries.vec"
 
 echo "cross-source retrieval: $n entries ($(wc -l < "$work/labels.tsv") takes x $(wc -l <<< "$sources") sources), pipeline $(basename "$pipeline") ($ib), mAP over labels with >= $minclass takes"
 echo
-echo "| source | variant | within mAP | cross mAP | cross mAP, copies kept |"
-echo "|---|---|---|---|---|"
-awk -F'\t' -v minclass="$minclass" -v sources="$sources" '
+# score RANKS [learned]: the table rows (within, cross, cross with copies
+# kept) of idxquery's rankings RANKS, queries named "queries:N" (N the row
+# of list.tsv); with "learned", the copies-kept column is "-" (the take's
+# copies are not in the index that ranks it).
+score() {
+    echo "| source | variant | within mAP | cross mAP | cross mAP, copies kept |"
+    echo "|---|---|---|---|---|"
+    awk -F'\t' -v minclass="$minclass" -v sources="$sources" -v learned="${2:-}" '
     # Entry name SOURCE-NAME: its source and its take.
     function src(e) { return substr(e, 1, index(e, "-") - 1) }
     function take(e) { return substr(e, index(e, "-") + 1) }
@@ -165,41 +173,73 @@ awk -F'\t' -v minclass="$minclass" -v sources="$sources" '
             desc = f[2] == "-" ? "the files as they are" : f[2]
             line = "| " s " | " desc
             for (k = 1; k <= 3; k++) {
+                if (k == 3 && learned) { line = line " | -"; continue }
                 m = 0; c = 0
                 for (l in labs) if (num[s, l, k]) { m += sum[s, l, k] / num[s, l, k]; c++ }
                 line = line sprintf(" | %.3f", c ? m / c : 0)
             }
             print line " |"
         }
-    }' "$work/labels.tsv" "$work/list.tsv" "$work/ranks.tsv"
+    }' "$work/labels.tsv" "$work/list.tsv" "$1"
+}
+
+score "$work/ranks.tsv"
+
+# Learned (idxbuild --learn), honestly: for each take, a fit over the
+# other takes of every source (its own copies left out, so that no copy of
+# the query shapes the space that ranks it), queried by its copies.
+: > "$work/ranks-learn.tsv"
+while IFS=$'\t' read -r name _; do
+    awk -F'\t' -v t="$name" '{ e = $1; sub(/.*\//, "", e); sub(/\.vec$/, "", e) }
+        substr(e, index(e, "-") + 1) != t' "$work/list.tsv" > "$work/lo.tsv"
+    # shellcheck disable=SC2086
+    "${bin}idxbuild" $ib --learn -o "$work/lo.idx" -f "$work/lo.tsv"
+    awk -F'\t' -v t="$name" '{ e = $1; sub(/.*\//, "", e); sub(/\.vec$/, "", e) }
+        substr(e, index(e, "-") + 1) == t { print NR "\t" $1 }' "$work/list.tsv" > "$work/lo-rows.tsv"
+    cut -f2 "$work/lo-rows.tsv" | xargs cat > "$work/lo-queries.vec"
+    "${bin}idxquery" -k "$n" "$work/lo.idx" "$work/lo-queries.vec" 2> /dev/null |
+        awk -F'\t' -v OFS='\t' 'FNR == NR { row[FNR] = $1; next }
+            { q = $1; sub(/.*:/, "", q); $1 = "queries:" row[q]; print }' "$work/lo-rows.tsv" - \
+        >> "$work/ranks-learn.tsv"
+done < "$work/labels.tsv"
+echo
+echo "learned (idxbuild --learn), each take left out of the fit with its copies:"
+echo
+score "$work/ranks-learn.tsv" learned
 
 # The first source alone, leave-one-out (idxeval), as eval/evaluate.sh
-# scores a single-source index.
+# scores a single-source index; then learned (idxbuild --learn; idxeval
+# refits without each query).
 first=$(head -n 1 <<< "$sources" | cut -f1)
 grep "/$first-[^/]*\.vec	" "$work/list.tsv" > "$work/single.tsv"
-# shellcheck disable=SC2086
-"${bin}idxbuild" $ib -o "$work/single.idx" -f "$work/single.tsv"
-"${bin}idxeval" --sweep --min-class "$minclass" -e 0:1:0.005 "$work/single.idx" > "$work/single-eval.tsv"
-awk -F'\t' -v s="$first" -v n="$(wc -l < "$work/single.tsv")" '
-    $1 == "best" && $3 == "macro" { f1 = $6 } $1 == "map" && $2 == "macro" { map = $4 }
-    END { printf "\nsource %s alone (%d entries), leave-one-out: macro-F1 %.3f, mAP %.3f\n", s, n, f1, map }' \
-    "$work/single-eval.tsv"
-# ... and held out, on eval/evaluate.sh's two splits (split.awk): the
-# queries' precision at 5, mAP and hubness.
-for split in 1 2; do
-    swapped=; [ "$split" = 1 ] || swapped=1
-    for want in index queries; do
-        awk -F'\t' -v want="$want" -v swapped="$swapped" -f "$here/split.awk" "$work/single.tsv" \
-            > "$work/held$split-$want.tsv"
+for learn in '' --learn; do
+    tag=${learn:+, learned}
+    # shellcheck disable=SC2086
+    "${bin}idxbuild" $ib $learn -o "$work/single.idx" -f "$work/single.tsv"
+    "${bin}idxeval" --sweep --min-class "$minclass" -e 0:1:0.005 "$work/single.idx" > "$work/single-eval.tsv"
+    awk -F'\t' -v s="$first" -v n="$(wc -l < "$work/single.tsv")" -v tag="$tag" '
+        $1 == "best" && $3 == "macro" { f1 = $6 } $1 == "map" && $2 == "macro" { map = $4 }
+        END { printf "\nsource %s alone (%d entries%s), leave-one-out: macro-F1 %.3f, mAP %.3f\n", s, n, tag, f1, map }' \
+        "$work/single-eval.tsv"
+    # ... and held out, on eval/evaluate.sh's two splits (split.awk): the
+    # queries' precision at 5, mAP and hubness.
+    for split in 1 2; do
+        swapped=; [ "$split" = 1 ] || swapped=1
+        for want in index queries; do
+            awk -F'\t' -v want="$want" -v swapped="$swapped" -f "$here/split.awk" "$work/single.tsv" \
+                > "$work/held$split-$want.tsv"
+        done
         # shellcheck disable=SC2086
-        "${bin}idxbuild" $ib -o "$work/held$split-$want.idx" -f "$work/held$split-$want.tsv"
+        "${bin}idxbuild" $ib $learn -o "$work/held$split-index.idx" -f "$work/held$split-index.tsv"
+        # shellcheck disable=SC2086
+        "${bin}idxbuild" $ib -o "$work/held$split-queries.idx" -f "$work/held$split-queries.tsv"
+        "${bin}idxeval" --min-class 2 --queries "$work/held$split-queries.idx" "$work/held$split-index.idx" \
+            > "$work/held$split-out.tsv" 2> /dev/null || : > "$work/held$split-out.tsv"
+        awk -F'\t' -v s="$first" -v part="$split" -v nq="$(wc -l < "$work/held$split-queries.tsv")" -v tag="$tag" '
+            $1 == "all" { p5 = $8; m = $9 } $1 == "hubness" { hub = sprintf("%.3f (%s)", $6, $2) }
+            END { printf "source %s held out%s, split %d (%d queries): P@5 %.3f, mAP %.3f, hubness %s\n",
+                         s, tag, part, nq, p5, m, hub }' "$work/held$split-out.tsv"
     done
-    "${bin}idxeval" --min-class 2 --queries "$work/held$split-queries.idx" "$work/held$split-index.idx" \
-        > "$work/held$split-out.tsv" || : > "$work/held$split-out.tsv"
-    awk -F'\t' -v s="$first" -v part="$split" -v nq="$(wc -l < "$work/held$split-queries.tsv")" '
-        $1 == "all" { p5 = $8; m = $9 } $1 == "hubness" { hub = sprintf("%.3f (%s)", $6, $2) }
-        END { printf "source %s held out, split %d (%d queries): P@5 %.3f, mAP %.3f, hubness %s\n",
-                     s, part, nq, p5, m, hub }' "$work/held$split-out.tsv"
 done
 
 # The mixed library: other exporters' files join the index.
