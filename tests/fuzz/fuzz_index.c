@@ -26,6 +26,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             for (uint32_t k = 0; k < ix.axes; k++)
                 sum += ix.shares[i * ix.axes + k];
     }
+    (void)len; /* volatile: the reads happen; clang counts them as unused */
+    (void)sum;
     index_close(&ix);
     return 0;
 }

@@ -17,6 +17,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         volatile double sum = 0;
         for (size_t k = 0; k < m.rows * m.cols; k++)
             sum += m.data[k];
+        (void)sum; /* volatile: the reads happen; clang counts them as unused */
         matrix_free(&m);
     }
     input_close(&in);
