@@ -240,7 +240,8 @@ struct query_sums {
     double *p, *r;              /* nclasses x neps */
     double *pk, *ap;            /* nclasses */
     double ap_total;            /* average precision over every query */
-    uint64_t *top, *wtop;       /* queries topped, and those of another label */
+    double *top, *wtop;         /* queries topped, and those of another label (counts,
+                                 * exact as doubles, so that argmax finds the hubs) */
     size_t *relpre;             /* scratch: relevant entries in a ranking's first t */
 };
 
@@ -313,27 +314,18 @@ static void add_query(struct eval_result *r, const struct ranked *row, size_t le
     r->queries++;
 }
 
-/* The entry that is the top hit of the most queries (first on ties), from
- * top[] (per candidate entry, the number of queries it tops). */
-static uint64_t most_top(const uint64_t *top, uint64_t n)
-{
-    uint64_t e = 0;
-    for (uint64_t i = 1; i < n; i++)
-        if (top[i] > top[e])
-            e = i;
-    return e;
-}
-
-/* The hub and the wrong hub (eval.h) over queries queries. */
-static void set_hub(struct eval_result *r, const uint64_t *top, const uint64_t *wtop, uint64_t n,
+/* The hub and the wrong hub (eval.h) over queries queries: the entries
+ * that top the most queries (first on ties), from top[] and wtop[] (per
+ * candidate entry, the queries it tops). */
+static void set_hub(struct eval_result *r, const double *top, const double *wtop, uint64_t n,
                     uint64_t queries)
 {
     r->hub_queries = queries;
-    r->hub_entry = most_top(top, n);
-    r->hub_hits = top[r->hub_entry];
+    r->hub_entry = argmax(top, (size_t)n);
+    r->hub_hits = (uint64_t)top[r->hub_entry];
     r->hub_share = queries ? (double)r->hub_hits / (double)queries : 0.0;
-    r->whub_entry = most_top(wtop, n);
-    r->whub_hits = wtop[r->whub_entry];
+    r->whub_entry = argmax(wtop, (size_t)n);
+    r->whub_hits = (uint64_t)wtop[r->whub_entry];
     r->whub_share = queries ? (double)r->whub_hits / (double)queries : 0.0;
 }
 
