@@ -13,6 +13,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 #include "crc32.h"
 #include "diag.h"
 #include "index.h"
@@ -93,6 +94,60 @@ static inline void put64(unsigned char *p, uint64_t v)
 {
     put32(p, (uint32_t)v);
     put32(p + 4, (uint32_t)(v >> 32));
+}
+
+/* The fixed head of a record as a table, one description for the reader
+ * and the writer: the field at byte at of the head, 4 or 8 bytes little-
+ * endian, is the struct member of that size at byte member (a double as
+ * its bits).  Bytes no field names are zero.  HEAD_FIELDS(table) is a
+ * table and its length, for head_get and head_put. */
+struct head_field {
+    unsigned short at, size, member;
+};
+#define HEAD_FIELD(type, name, at) {(at), sizeof ((type *)0)->name, offsetof(type, name)}
+#define HEAD_FIELDS(table) (table), sizeof (table) / sizeof *(table)
+
+static const struct head_field learned_head[] = {
+    HEAD_FIELD(struct index_learned, in_dim, 0),
+    HEAD_FIELD(struct index_learned, out_dim, 4),
+    HEAD_FIELD(struct index_learned, classes, 8),
+    HEAD_FIELD(struct index_learned, pca_dims, 12),
+    HEAD_FIELD(struct index_learned, axes, 16),
+    HEAD_FIELD(struct index_learned, shrink, 24),
+    HEAD_FIELD(struct index_learned, outlier_limit, 32),
+};
+static const struct head_field shard_head[] = {
+    HEAD_FIELD(struct index_shard, shard, 0),
+    HEAD_FIELD(struct index_shard, shards, 4),
+    HEAD_FIELD(struct index_shard, first, 8),
+    HEAD_FIELD(struct index_shard, total, 16),
+    HEAD_FIELD(struct index_shard, values, 24),
+    HEAD_FIELD(struct index_shard, axes, 28),
+};
+
+/* Decode the n fields f of head p into the struct at s (the reader). */
+static inline void head_get(void *s, const unsigned char *p, const struct head_field *f, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        uint64_t v64 = f[i].size == 8 ? get64(p + f[i].at) : 0;
+        uint32_t v32 = f[i].size == 8 ? 0 : get32(p + f[i].at);
+        memcpy((unsigned char *)s + f[i].member, f[i].size == 8 ? (void *)&v64 : &v32, f[i].size);
+    }
+}
+
+/* Encode the n fields f of the struct at s into head p (the writer). */
+static inline void head_put(unsigned char *p, const void *s, const struct head_field *f, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        uint64_t v64 = 0;
+        uint32_t v32 = 0;
+        memcpy(f[i].size == 8 ? (void *)&v64 : &v32, (const unsigned char *)s + f[i].member,
+               f[i].size);
+        if (f[i].size == 8)
+            put64(p + f[i].at, v64);
+        else
+            put32(p + f[i].at, v32);
+    }
 }
 
 /* zlib's CRC-32 of a buffer of any size (lib/base/crc32.c: the same value,

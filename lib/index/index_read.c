@@ -248,13 +248,7 @@ static int read_learned(struct index *ix, const struct header *h, const unsigned
     struct index_learned *l = &ix->learn;
     if (size < LEARNED_HEAD || get32(p + 20) != 0)
         return diag_set(d, 0, "The learned record is invalid: %llu bytes.", (unsigned long long)size);
-    l->in_dim = get32(p);
-    l->out_dim = get32(p + 4);
-    l->classes = get32(p + 8);
-    l->pca_dims = get32(p + 12);
-    l->axes = get32(p + 16);
-    memcpy(&l->shrink, p + 24, 8);
-    memcpy(&l->outlier_limit, p + 32, 8);
+    head_get(l, p, HEAD_FIELDS(learned_head));
     uint64_t in = l->in_dim, out = l->out_dim, c = l->classes;
     if (in != ix->rows.values || out < 1 || out > INDEX_MAX_DIM || c < 2 || c > h->count)
         return diag_set(d, 0, "The learned record is invalid: it maps %llu values to %llu for %llu "
@@ -322,12 +316,7 @@ static int read_shard(struct index *ix, const struct header *h, const unsigned c
     struct index_shard *sh = &ix->shard;
     if (size < SHARD_HEAD)
         return diag_set(d, 0, "The shard record is invalid: %llu bytes.", (unsigned long long)size);
-    sh->shard = get32(p);
-    sh->shards = get32(p + 4);
-    sh->first = get64(p + 8);
-    sh->total = get64(p + 16);
-    sh->values = get32(p + 24);
-    sh->axes = get32(p + 28);
+    head_get(sh, p, HEAD_FIELDS(shard_head));
     if (sh->shard < 1 || sh->shard > sh->shards || sh->total > INDEX_MAX_ENTRIES ||
         sh->first > sh->total || h->count > sh->total - sh->first)
         return diag_set(d, 0, "The shard record is invalid: shard %u of %u, entries %llu to %llu "
