@@ -57,7 +57,7 @@ static void usage(int status)
         cli_program);
 }
 
-enum { OPT_STRIDE = 256, OPT_REPR, OPT_FPS };
+enum { OPT_STRIDE = 256, OPT_REPR };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -68,7 +68,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"no-root-rotation", no_argument, &o->no_root, 1},
         {"exclude", required_argument, NULL, 'x'},
         {"stride", required_argument, NULL, OPT_STRIDE},
-        {"fps", required_argument, NULL, OPT_FPS},
+        CLI_FPS_LONGOPT,
         {"strict", no_argument, &o->strict, 1},
         {"repr", required_argument, NULL, OPT_REPR},
         CLI_FILTER_LONGOPTS,
@@ -86,9 +86,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             o->stride = (size_t)cli_parse_long("--stride", optarg, 1, 1000000000L);
             strided = 1;
             break;
-        case OPT_FPS:
-            o->fps = cli_parse_double("--fps", optarg, 1e-3, 1e6);
-            break;
+        CLI_FPS_CASE(o->fps);
         case OPT_REPR:
             if ((o->repr = bvh_repr_parse(optarg)) < 0)
                 cli_usage_error("--repr takes euler, unwrap, expmap, quat or 6d, not '%s'.", optarg);

@@ -57,8 +57,7 @@ struct options {
     int channels;
 };
 
-enum { OPT_JOINTS = 256, OPT_FRAME, OPT_UP, OPT_SCALE, OPT_FPS, OPT_BONES, OPT_LOCAL,
-       OPT_CHANNELS };
+enum { OPT_JOINTS = 256, OPT_FRAME, OPT_UP, OPT_SCALE, OPT_BONES, OPT_LOCAL };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -69,10 +68,10 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"frame", required_argument, NULL, OPT_FRAME},
         {"up", required_argument, NULL, OPT_UP},
         {"scale", required_argument, NULL, OPT_SCALE},
-        {"fps", required_argument, NULL, OPT_FPS},
+        CLI_FPS_LONGOPT,
         {"bones", no_argument, NULL, OPT_BONES},
         {"local", no_argument, NULL, OPT_LOCAL},
-        {"channels", no_argument, NULL, OPT_CHANNELS},
+        CLI_CHANNELS_LONGOPT,
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -104,18 +103,14 @@ static void parse_command_line(int argc, char **argv, struct options *o)
                 cli_usage_error("--scale takes body or none, not '%s'.", optarg);
             o->pos.scale_body = strcmp(optarg, "body") == 0;
             break;
-        case OPT_FPS:
-            o->pos.fps = cli_parse_double("--fps", optarg, 1e-3, 1e6);
-            break;
+        CLI_FPS_CASE(o->pos.fps);
         case OPT_BONES:
             o->pos.bones = 1;
             break;
         case OPT_LOCAL:
             o->pos.local = 1;
             break;
-        case OPT_CHANNELS:
-            o->channels = 1;
-            break;
+        CLI_CHANNELS_CASE(o->channels);
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }

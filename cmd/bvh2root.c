@@ -45,7 +45,7 @@ struct options {
     int channels;
 };
 
-enum { OPT_UP = 256, OPT_FPS, OPT_CHANNELS };
+enum { OPT_UP = 256 };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -53,8 +53,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     static const struct option longopts[] = {
         {"map", required_argument, NULL, 'm'},
         {"up", required_argument, NULL, OPT_UP},
-        {"fps", required_argument, NULL, OPT_FPS},
-        {"channels", no_argument, NULL, OPT_CHANNELS},
+        CLI_FPS_LONGOPT,
+        CLI_CHANNELS_LONGOPT,
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -71,12 +71,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
                 cli_usage_error("--up takes y or z, not '%s'.", optarg);
             o->root.up = optarg[0] == 'z' ? BODY_UP_Z : BODY_UP_Y;
             break;
-        case OPT_FPS:
-            o->root.fps = cli_parse_double("--fps", optarg, 1e-3, 1e6);
-            break;
-        case OPT_CHANNELS:
-            o->channels = 1;
-            break;
+        CLI_FPS_CASE(o->root.fps);
+        CLI_CHANNELS_CASE(o->channels);
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }

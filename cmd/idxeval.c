@@ -20,7 +20,7 @@
 
 #define DEFAULT_AT_K 5
 
-enum { OPT_SIM = 256, OPT_MIN_CLASS };
+enum { OPT_MIN_CLASS = 256 };
 
 /* Everything the command line says. */
 struct options {
@@ -76,7 +76,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"queries", required_argument, NULL, 'q'},
         {"at", required_argument, NULL, 'k'},
         {"sweep", no_argument, &o->sweep, 1},
-        {"sim", required_argument, NULL, OPT_SIM},
+        CLI_SIM_LONGOPT,
         {"min-class", required_argument, NULL, OPT_MIN_CLASS},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -90,9 +90,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 'e':
             sweep = optarg;
             break;
-        case OPT_SIM:
-            o->sim = cli_parse_sim(optarg);
-            break;
+        CLI_SIM_CASE(o->sim);
         case 'q':
             o->queries_path = optarg;
             break;

@@ -15,7 +15,7 @@
 #include "npy.h"
 #include "query.h"
 
-enum { OPT_NAMES = 256, OPT_JSONL, OPT_QUERY, OPT_SIM };
+enum { OPT_NAMES = 256, OPT_JSONL, OPT_QUERY };
 
 /* Everything the command line says. */
 struct options {
@@ -63,7 +63,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"names", required_argument, NULL, OPT_NAMES},
         {"jsonl", no_argument, NULL, OPT_JSONL},
         {"query", no_argument, NULL, OPT_QUERY},
-        {"sim", required_argument, NULL, OPT_SIM},
+        CLI_SIM_LONGOPT,
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -80,9 +80,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case OPT_QUERY:
             o->query = 1;
             break;
-        case OPT_SIM:
-            o->sim = cli_parse_sim(optarg);
-            break;
+        CLI_SIM_CASE(o->sim);
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }

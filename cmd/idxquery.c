@@ -19,7 +19,7 @@
  * recommended pipeline on the CMU development set (idxquery(1), NOTES). */
 #define DEFAULT_EPS_ZCOS 0.7
 
-enum { OPT_SIM = 256, OPT_SUPPRESS, OPT_MERGE_KEY };
+enum { OPT_SUPPRESS = 256, OPT_MERGE_KEY };
 
 /* Everything the command line says. */
 struct options {
@@ -82,7 +82,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"top", required_argument, NULL, 'k'},
         {"header", no_argument, NULL, 'H'},
         {"suppress", no_argument, NULL, OPT_SUPPRESS},
-        {"sim", required_argument, NULL, OPT_SIM},
+        CLI_SIM_LONGOPT,
         {"merge-key", no_argument, NULL, OPT_MERGE_KEY},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -108,9 +108,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case OPT_SUPPRESS:
             o->suppress = 1;
             break;
-        case OPT_SIM:
-            o->sim = cli_parse_sim(optarg);
-            break;
+        CLI_SIM_CASE(o->sim);
         case OPT_MERGE_KEY:
             o->merge_key = 1;
             break;

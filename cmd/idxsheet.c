@@ -57,9 +57,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     static const struct option longopts[] = {
         {"dir", required_argument, NULL, 'd'},
         {"list", required_argument, NULL, 'l'},
-        {"poses", required_argument, NULL, 'n'},
-        {"view", required_argument, NULL, 'v'},
-        {"size", required_argument, NULL, 's'},
+        CLI_PICTURE_LONGOPTS,
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -76,15 +74,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 'l':
             o->list_path = optarg;
             break;
-        case 'n':
-            o->svg.n = (size_t)cli_parse_long("-n", optarg, 1, 1000);
-            break;
-        case 'v':
-            o->svg.view = (enum stickfig_view)cli_parse_view(optarg);
-            break;
-        case 's':
-            cli_parse_size(optarg, "90x150", &o->svg.cell_w, &o->svg.cell_h);
-            break;
+        CLI_PICTURE_CASES(o->svg, 1000, "90x150");
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }

@@ -45,7 +45,7 @@ static void usage(int status)
         cli_program);
 }
 
-enum { OPT_FPS = 256, OPT_BINS, OPT_KAPPA };
+enum { OPT_FPS = 256 };
 
 /* Set the time between rows from option (-t's seconds or --fps's rate). */
 static void set_time(struct options *o, const char *option, double frame_time)
@@ -62,10 +62,9 @@ static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
         {"rows", required_argument, NULL, 'r'},
-        {"frame-time", required_argument, NULL, 't'},
+        CLI_FRAME_TIME_LONGOPT,
         {"fps", required_argument, NULL, OPT_FPS},
-        {"bins", required_argument, NULL, OPT_BINS},
-        {"kappa", required_argument, NULL, OPT_KAPPA},
+        CLI_SUMMARY_LONGOPTS,
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -84,12 +83,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case OPT_FPS:
             set_time(o, "--fps", 1.0 / cli_parse_double("--fps", optarg, 1.0 / 3600, 1e9));
             break;
-        case OPT_BINS:
-            o->spec.bins = (size_t)cli_parse_long("--bins", optarg, 2, SUMMARY_MAX_BINS);
-            break;
-        case OPT_KAPPA:
-            o->spec.kappa = cli_parse_double("--kappa", optarg, 1e-3, 1e4);
-            break;
+        CLI_SUMMARY_CASES(o->spec);
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }

@@ -60,7 +60,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     static const struct option longopts[] = {
         {"length", required_argument, NULL, 'l'},
         {"hop", required_argument, NULL, 'p'},
-        {"frame-time", required_argument, NULL, 't'},
+        CLI_FRAME_TIME_LONGOPT,
         {"stride", required_argument, NULL, OPT_STRIDE},
         {"last", required_argument, NULL, OPT_LAST},
         {"spans", required_argument, NULL, 's'},
@@ -81,9 +81,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 'p':
             o->hop.arg = optarg;
             break;
-        case 't':
-            o->frame_time = cli_parse_double("--frame-time", optarg, 1e-9, 3600);
-            break;
+        CLI_FRAME_TIME_CASE(o->frame_time);
         case OPT_STRIDE:
             o->stride = (size_t)cli_parse_long("--stride", optarg, 1, 1000000);
             break;

@@ -51,7 +51,7 @@ static void usage(int status)
         cli_program);
 }
 
-enum { OPT_SUMMARY = 256, OPT_BINS, OPT_KAPPA };
+enum { OPT_SUMMARY = 256 };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -60,9 +60,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"axes", required_argument, NULL, 'k'},
         {"shares", no_argument, NULL, 's'},
         {"summary", required_argument, NULL, OPT_SUMMARY},
-        {"frame-time", required_argument, NULL, 't'},
-        {"bins", required_argument, NULL, OPT_BINS},
-        {"kappa", required_argument, NULL, OPT_KAPPA},
+        CLI_FRAME_TIME_LONGOPT,
+        CLI_SUMMARY_LONGOPTS,
         {"verbose", no_argument, NULL, 'v'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -78,15 +77,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         case 's':
             o->shares = 1;
             break;
-        case 't':
-            o->rows.frame_time = cli_parse_double("--frame-time", optarg, 1e-9, 3600);
-            break;
-        case OPT_BINS:
-            o->rows.bins = (size_t)cli_parse_long("--bins", optarg, 2, SUMMARY_MAX_BINS);
-            break;
-        case OPT_KAPPA:
-            o->rows.kappa = cli_parse_double("--kappa", optarg, 1e-3, 1e4);
-            break;
+        CLI_FRAME_TIME_CASE(o->rows.frame_time);
+        CLI_SUMMARY_CASES(o->rows);
         case OPT_SUMMARY:
             if (summary_parse(optarg, "axes", &o->axes_at, &o->rows, &d) < 0)
                 cli_usage_error("--summary%s", d.msg);

@@ -41,7 +41,7 @@ static void usage(int status)
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
-        {"channels", no_argument, NULL, 'c'},
+        CLI_CHANNELS_LONGOPT,
         {"local", no_argument, NULL, 'l'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -50,9 +50,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     *o = (struct options){0};
     while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
         switch (c) {
-        case 'c':
-            o->channels = 1;
-            break;
+        CLI_CHANNELS_CASE(o->channels);
         case 'l':
             o->local = 1;
             break;

@@ -43,10 +43,9 @@ static void usage(int status)
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
-    enum { OPT_FPS = 256, OPT_CHANNELS };
     static const struct option longopts[] = {
-        {"fps", required_argument, NULL, OPT_FPS},
-        {"channels", no_argument, NULL, OPT_CHANNELS},
+        CLI_FPS_LONGOPT,
+        CLI_CHANNELS_LONGOPT,
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -54,12 +53,8 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     *o = (struct options){.fps = DEFAULT_FPS};
     while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
         switch (c) {
-        case OPT_FPS:
-            o->fps = cli_parse_double("--fps", optarg, 1e-3, 1e6);
-            break;
-        case OPT_CHANNELS:
-            o->channels = 1;
-            break;
+        CLI_FPS_CASE(o->fps);
+        CLI_CHANNELS_CASE(o->channels);
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }

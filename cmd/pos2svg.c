@@ -51,9 +51,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
 {
     enum { OPT_TITLE = 256 };
     static const struct option longopts[] = {
-        {"poses", required_argument, NULL, 'n'},
-        {"view", required_argument, NULL, 'v'},
-        {"size", required_argument, NULL, 's'},
+        CLI_PICTURE_LONGOPTS,
         {"animate", no_argument, NULL, 'a'},
         {"fps", required_argument, NULL, 'f'},
         {"frame-time", required_argument, NULL, 't'},
@@ -65,15 +63,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     int c;
     while ((c = getopt_long(argc, argv, "n:v:s:af:t:o:h", longopts, NULL)) != -1) {
         switch (c) {
-        case 'n':
-            o->svg.n = (size_t)cli_parse_long("-n", optarg, 1, 10000);
-            break;
-        case 'v':
-            o->svg.view = (enum stickfig_view)cli_parse_view(optarg);
-            break;
-        case 's':
-            cli_parse_size(optarg, "120x200", &o->svg.cell_w, &o->svg.cell_h);
-            break;
+        CLI_PICTURE_CASES(o->svg, 10000, "120x200");
         case 'a':
             o->svg.animate = 1;
             break;

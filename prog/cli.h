@@ -62,6 +62,66 @@ extern const char *cli_program;   /* base name of argv[0] */
         (OUT_PATH) = optarg; \
         break; \
     CLI_COMMON_CASES(usage_fn)
+/* Options several programs share, parsed the same way in each: the table
+ * entry and the switch case of each (long options only for --sim, --fps
+ * and --channels, numbered above CLI_OPT_VERSION).
+ *   --sim=NAME into SIM, an enum index_sim (idxquery, idxeval, idxexport)
+ *   --fps=N, frames a second, into FPS (bvh2ang, bvh2pos, bvh2root, pos2limb)
+ *   --channels sets CHANNELS to 1 (bvh2pos, bvh2root, pos2dir, pos2limb)
+ *   -t/--frame-time=SECONDS into FT (matwin, pcavec; matstat has its own case)
+ *   --bins=N and --kappa=K into SPEC, a struct summary_spec (matstat, pcavec)
+ *   -n/--poses=N (1 to MAX_POSES), -v/--view and -s/--size (SIZE: the
+ *   default, as "120x200") into SVG, a struct svg_opts (pos2svg, idxsheet) */
+#define CLI_OPT_SIM (CLI_OPT_VERSION + 1)
+#define CLI_OPT_FPS (CLI_OPT_VERSION + 2)
+#define CLI_OPT_CHANNELS (CLI_OPT_VERSION + 3)
+#define CLI_OPT_BINS (CLI_OPT_VERSION + 4)
+#define CLI_OPT_KAPPA (CLI_OPT_VERSION + 5)
+#define CLI_SIM_LONGOPT {"sim", required_argument, NULL, CLI_OPT_SIM}
+#define CLI_SIM_CASE(SIM) \
+    case CLI_OPT_SIM: \
+        (SIM) = cli_parse_sim(optarg); \
+        break
+#define CLI_FPS_LONGOPT {"fps", required_argument, NULL, CLI_OPT_FPS}
+#define CLI_FPS_CASE(FPS) \
+    case CLI_OPT_FPS: \
+        (FPS) = cli_parse_double("--fps", optarg, 1e-3, 1e6); \
+        break
+#define CLI_CHANNELS_LONGOPT {"channels", no_argument, NULL, CLI_OPT_CHANNELS}
+#define CLI_CHANNELS_CASE(CHANNELS) \
+    case CLI_OPT_CHANNELS: \
+        (CHANNELS) = 1; \
+        break
+#define CLI_FRAME_TIME_LONGOPT {"frame-time", required_argument, NULL, 't'}
+#define CLI_FRAME_TIME_CASE(FT) \
+    case 't': \
+        (FT) = cli_parse_double("--frame-time", optarg, 1e-9, 3600); \
+        break
+#define CLI_SUMMARY_LONGOPTS \
+    {"bins", required_argument, NULL, CLI_OPT_BINS}, \
+    {"kappa", required_argument, NULL, CLI_OPT_KAPPA}
+#define CLI_SUMMARY_CASES(SPEC) \
+    case CLI_OPT_BINS: \
+        (SPEC).bins = (size_t)cli_parse_long("--bins", optarg, 2, SUMMARY_MAX_BINS); \
+        break; \
+    case CLI_OPT_KAPPA: \
+        (SPEC).kappa = cli_parse_double("--kappa", optarg, 1e-3, 1e4); \
+        break
+#define CLI_PICTURE_LONGOPTS \
+    {"poses", required_argument, NULL, 'n'}, \
+    {"view", required_argument, NULL, 'v'}, \
+    {"size", required_argument, NULL, 's'}
+#define CLI_PICTURE_CASES(SVG, MAX_POSES, SIZE) \
+    case 'n': \
+        (SVG).n = (size_t)cli_parse_long("-n", optarg, 1, MAX_POSES); \
+        break; \
+    case 'v': \
+        (SVG).view = (enum stickfig_view)cli_parse_view(optarg); \
+        break; \
+    case 's': \
+        cli_parse_size(optarg, SIZE, &(SVG).cell_w, &(SVG).cell_h); \
+        break
+
 #define CLI_COMMON_HELP(PAD) \
     "  -h, --help   " PAD "show this help and exit\n" \
     "      --version" PAD "show the version and exit\n"
