@@ -72,11 +72,4 @@ static int print_one(void *ctx, struct matrix *m, const char *name, long index, 
 }
 
 /* mat2txt's main: every array of the stream as text, a blank line between. */
-int main(int argc, char **argv)
-{
-    struct options o;
-    cli_init(argc, argv);
-    parse_command_line(argc, argv, &o);
-    cli_each_array(o.in_path, o.out_path, print_one, &o);
-    return 0;
-}
+CLI_RUN_MAIN(cli_each_array, print_one)

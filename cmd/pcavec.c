@@ -143,11 +143,4 @@ static int summarise(void *ctx, struct matrix *x, const char *name, long index, 
 }
 
 /* pcavec's main: options, then one result per array of the input stream. */
-int main(int argc, char **argv)
-{
-    struct options o;
-    cli_init(argc, argv);
-    parse_command_line(argc, argv, &o);
-    cli_each_array(o.in_path, o.out_path, summarise, &o);
-    return 0;
-}
+CLI_RUN_MAIN(cli_each_array, summarise)

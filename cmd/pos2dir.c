@@ -63,19 +63,13 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 
-/* pos2dir's main: options (--channels prints the names and exits), then the directions. */
-int main(int argc, char **argv)
+/* cli_matrix_fn: the bone directions dir of the positions pos. */
+static int directions(const void *ctx, const struct matrix *pos, struct matrix *dir,
+                      struct diag *d)
 {
-    struct options o;
-    struct diag d = {0, ""};
-    cli_init(argc, argv);
-    parse_command_line(argc, argv, &o);
-    struct matrix pos, dir;
-    npy_read_single(o.in_path, &pos);
-    if (bonedir_features(&pos, o.local, &dir, &d) < 0)
-        cli_fail(cli_input_name(o.in_path), &d);
-    matrix_free(&pos);
-    npy_write_single(o.out_path, &dir);
-    matrix_free(&dir);
-    return 0;
+    const struct options *o = ctx;
+    return bonedir_features(pos, o->local, dir, d);
 }
+
+/* pos2dir's main: options (--channels prints the names and exits), then the directions. */
+CLI_RUN_MAIN(cli_matrix_filter, directions)

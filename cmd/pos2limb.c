@@ -63,20 +63,14 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 
-/* pos2limb's main: options (--channels prints the names and exits), then the row. */
-int main(int argc, char **argv)
+/* cli_matrix_fn: the 1 x LIMB_COLS row of the positions pos. */
+static int limb_row(const void *ctx, const struct matrix *pos, struct matrix *row,
+                    struct diag *d)
 {
-    struct options o;
-    struct diag d = {0, ""};
-    cli_init(argc, argv);
-    parse_command_line(argc, argv, &o);
-    struct matrix pos;
-    double v[LIMB_COLS];
-    npy_read_single(o.in_path, &pos);
-    if (limb_features(&pos, o.fps, v, &d) < 0)
-        cli_fail(cli_input_name(o.in_path), &d);
-    matrix_free(&pos);
-    struct matrix row = {1, LIMB_COLS, v};
-    npy_write_single(o.out_path, &row);
-    return 0;
+    const struct options *o = ctx;
+    *row = (struct matrix){1, LIMB_COLS, cli_malloc(NULL, LIMB_COLS * sizeof *row->data)};
+    return limb_features(pos, o->fps, row->data, d);
 }
+
+/* pos2limb's main: options (--channels prints the names and exits), then the row. */
+CLI_RUN_MAIN(cli_matrix_filter, limb_row)

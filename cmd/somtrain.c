@@ -162,11 +162,4 @@ static int train_one(void *ctx, struct matrix *x, const char *name, long index, 
 }
 
 /* somtrain's main: options, then one map per array of the input stream. */
-int main(int argc, char **argv)
-{
-    struct options o;
-    cli_init(argc, argv);
-    parse_command_line(argc, argv, &o);
-    cli_each_array(o.in_path, o.out_path, train_one, &o);
-    return 0;
-}
+CLI_RUN_MAIN(cli_each_array, train_one)

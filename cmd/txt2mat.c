@@ -53,11 +53,12 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 
-/* Read the text's matrix (with split, each block of rows) from in, the
- * input named name, and write each as a .npy array to fp; fail (exit 1)
- * on bad text or when there is no number at all. */
-static void convert(struct input *in, FILE *fp, int split, const char *name)
+/* cli_filter_fn: read the text's matrix (with -s, each block of rows)
+ * from in, the input named name, and write each as a .npy array to fp;
+ * fail (exit 1) on bad text or when there is no number at all. */
+static void convert(void *ctx, struct input *in, const char *name, FILE *fp)
 {
+    int split = ((const struct options *)ctx)->split;
     struct diag d = {0, ""};
     struct matrix m;
     long count = 0;
@@ -76,18 +77,4 @@ static void convert(struct input *in, FILE *fp, int split, const char *name)
 }
 
 /* txt2mat's main: the text's matrix (or, with -s, each block) as .npy. */
-int main(int argc, char **argv)
-{
-    struct options o;
-    struct input in;
-    struct output out;
-
-    cli_init(argc, argv);
-    parse_command_line(argc, argv, &o);
-    cli_input_open(&in, o.in_path);
-    cli_output_open(&out, o.out_path);
-    convert(&in, out.fp, o.split, cli_input_name(o.in_path));
-    input_close(&in);
-    cli_output_commit(&out, o.out_path);
-    return 0;
-}
+CLI_RUN_MAIN(cli_filter, convert)

@@ -122,6 +122,20 @@ extern const char *cli_program;   /* base name of argv[0] */
         cli_parse_size(optarg, SIZE, &(SVG).cell_w, &(SVG).cell_h); \
         break
 
+/* The whole main of a program that is its options and then one call,
+ * RUN(in_path, out_path, FN, &options): cli_filter (a filter's frame),
+ * cli_each_array (one result per array of a stream) or cli_matrix_filter
+ * (one matrix in, one out). */
+#define CLI_RUN_MAIN(RUN, FN) \
+    int main(int argc, char **argv) \
+    { \
+        struct options o; \
+        cli_init(argc, argv); \
+        parse_command_line(argc, argv, &o); \
+        RUN(o.in_path, o.out_path, FN, &o); \
+        return 0; \
+    }
+
 #define CLI_COMMON_HELP(PAD) \
     "  -h, --help   " PAD "show this help and exit\n" \
     "      --version" PAD "show the version and exit\n"
@@ -258,9 +272,27 @@ void *cli_malloc(const char *file, size_t n);
  * error. */
 void npy_read_single(const char *path, struct matrix *m);
 
-/* For programs that write one matrix: m to the named output (NULL or "-":
- * stdout), committed (cli_output_open, cli_output_commit), or fail. */
-void npy_write_single(const char *path, const struct matrix *m);
+/* What a one-matrix program does (pos2dir, pos2limb): out from in, or -1
+ * with d set; out is malloc'ed. */
+typedef int cli_matrix_fn(const void *ctx, const struct matrix *in, struct matrix *out,
+                          struct diag *d);
+
+/* The work of such a program: read the first array of in_path
+ * (npy_read_single), make fn's result of it, and write that to out_path
+ * (NULL or "-": stdout), committed; fn's error fails naming the input
+ * (exit 1). */
+void cli_matrix_filter(const char *in_path, const char *out_path, cli_matrix_fn *fn,
+                       const void *ctx);
+
+/* What a filter does with its input in (named name in messages), its
+ * result written to fp: it fails (exit 1) on bad input itself; a write
+ * error surfaces at the commit. */
+typedef void cli_filter_fn(void *ctx, struct input *in, const char *name, FILE *fp);
+
+/* netpbm's frame of a filter (txt2mat, and cli_each_array's): open in_path
+ * (NULL or "-": stdin) and out_path (NULL or "-": stdout), run fn, close
+ * the input and commit the output. */
+void cli_filter(const char *in_path, const char *out_path, cli_filter_fn *fn, void *ctx);
 
 /* What a stream program does with one array m (number index, from 1, of
  * the stream name): write its result to fp.  0 goes on; -1 stops reading

@@ -110,28 +110,48 @@ static int cli_npy_next(struct input *in, const char *name, long *count, struct 
     return rc;
 }
 
-/* One result per array of the input stream, in order. */
-void cli_each_array(const char *in_path, const char *out_path, cli_array_fn *fn, void *ctx)
+/* A filter's frame (txt2mat, cli_each_array): see cli.h. */
+void cli_filter(const char *in_path, const char *out_path, cli_filter_fn *fn, void *ctx)
 {
     struct input in;
     struct output out;
-    struct matrix m;
-    long count = 0;
-    const char *name = cli_input_name(in_path);
     cli_input_open(&in, in_path);
     cli_output_open(&out, out_path);
-    while (cli_npy_next(&in, name, &count, &m) == 1) {
-        int rc = fn(ctx, &m, name, count, out.fp);
-        matrix_free(&m);
-        if (rc < 0)
-            break;
-    }
+    fn(ctx, &in, cli_input_name(in_path), out.fp);
     input_close(&in);
     cli_output_commit(&out, out_path);
 }
 
-/* Programs that write one matrix: write it, commit or fail. */
-void npy_write_single(const char *path, const struct matrix *m)
+/* What cli_each_array hands cli_filter: the program's fn and its ctx. */
+struct each_array {
+    cli_array_fn *fn;
+    void *ctx;
+};
+
+/* cli_filter_fn of cli_each_array: every array of in to e->fn, in order. */
+static void each_array(void *ctx, struct input *in, const char *name, FILE *fp)
+{
+    const struct each_array *e = ctx;
+    struct matrix m;
+    long count = 0;
+    while (cli_npy_next(in, name, &count, &m) == 1) {
+        int rc = e->fn(e->ctx, &m, name, count, fp);
+        matrix_free(&m);
+        if (rc < 0)
+            break;
+    }
+}
+
+/* One result per array of the input stream, in order. */
+void cli_each_array(const char *in_path, const char *out_path, cli_array_fn *fn, void *ctx)
+{
+    struct each_array e = {fn, ctx};
+    cli_filter(in_path, out_path, each_array, &e);
+}
+
+/* cli_matrix_filter's output: m to the named output (NULL or "-": stdout),
+ * committed, or fail. */
+static void npy_write_single(const char *path, const struct matrix *m)
 {
     struct output out;
     cli_output_open(&out, path);
@@ -157,6 +177,20 @@ void npy_read_single(const char *path, struct matrix *m)
     if (!at_end)
         cli_warn(name, 0, "more data follows the first array; only the first is used.");
     input_close(&in);
+}
+
+/* One matrix in, one out (pos2dir, pos2limb): see cli.h. */
+void cli_matrix_filter(const char *in_path, const char *out_path, cli_matrix_fn *fn,
+                       const void *ctx)
+{
+    struct matrix in, out;
+    struct diag d = {0, ""};
+    npy_read_single(in_path, &in);
+    if (fn(ctx, &in, &out, &d) < 0)
+        cli_fail(cli_input_name(in_path), &d);
+    matrix_free(&in);
+    npy_write_single(out_path, &out);
+    matrix_free(&out);
 }
 
 /* Read the header of the BVH file path (NULL or "-": standard input) into
