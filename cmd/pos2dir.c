@@ -41,7 +41,7 @@ static void usage(int status)
 static void parse_command_line(int argc, char **argv, struct options *o)
 {
     static const struct option longopts[] = {
-        {"channels", no_argument, NULL, 'c'},
+        CLI_CHANNELS_LONGOPT,
         {"local", no_argument, NULL, 'l'},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -50,9 +50,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     *o = (struct options){0};
     while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
         switch (c) {
-        case 'c':
-            o->channels = 1;
-            break;
+        CLI_CHANNELS_CASE(o->channels);
         case 'l':
             o->local = 1;
             break;
@@ -65,19 +63,13 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 
-/* pos2dir's main: options (--channels prints the names and exits), then the directions. */
-int main(int argc, char **argv)
+/* cli_matrix_fn: the bone directions dir of the positions pos. */
+static int directions(const void *ctx, const struct matrix *pos, struct matrix *dir,
+                      struct diag *d)
 {
-    struct options o;
-    struct diag d = {0, ""};
-    cli_init(argc, argv);
-    parse_command_line(argc, argv, &o);
-    struct matrix pos, dir;
-    npy_read_single(o.in_path, &pos);
-    if (bonedir_features(&pos, o.local, &dir, &d) < 0)
-        cli_fail(cli_input_name(o.in_path), &d);
-    matrix_free(&pos);
-    npy_write_single(o.out_path, &dir);
-    matrix_free(&dir);
-    return 0;
+    const struct options *o = ctx;
+    return bonedir_features(pos, o->local, dir, d);
 }
+
+/* pos2dir's main: options (--channels prints the names and exits), then the directions. */
+CLI_RUN_MAIN(cli_matrix_filter, directions)
