@@ -163,17 +163,35 @@ static void read_queries(struct qfile *f, const struct index *ix, const struct q
 }
 
 /* With the learned similarity, a warning for a query unlike every label
- * the index learned from (idxquery(1), "Learned similarity"). */
+ * the index learned (idxquery(1), "Learned similarity").  A shard names
+ * the nearest label only when it holds that class's entry (its record
+ * keeps the whole index's numbers); with qnum (--merge-key) only that
+ * shard warns, on a "#warning" line of the answer, so that the merge
+ * prints each warning once, in query order, as the whole index does. */
 static void warn_outlier(const struct index *ix, const struct query_sim *qs,
-                         const struct query *q, const char *stem, const char *num)
+                         const struct query *q, const char *stem, const char *num, FILE *fp,
+                         const size_t *qnum)
 {
     double dist;
-    uint64_t near;
-    if (qs->learn && query_learned_outlier(qs, q, &dist, &near))
-        cli_warn(NULL, 0, "Query %s%s is unlike every label the index learned: 1 - cos to the "
-                 "nearest, %s, is %.3f, beyond the index's limit %.3f; its ranking may mean "
-                 "little.", stem ? stem : "", num, index_label(ix, near), dist,
-                 ix->learn.outlier_limit);
+    uint64_t near, first = ix->is_shard ? ix->shard.first : 0;
+    char label[64 + INDEX_MAX_STRING], msg[256 + 2 * INDEX_MAX_STRING];
+    if (!qs->learn || !query_learned_outlier(qs, q, &dist, &near))
+        return;
+    int here = near >= first && near - first < ix->count;
+    if (!here && qnum)
+        return;
+    if (here)
+        snprintf(label, sizeof label, "%s", index_label(ix, near - first));
+    else
+        snprintf(label, sizeof label, "the label of entry %llu of the whole index (in another "
+                 "shard)", (unsigned long long)near + 1);
+    snprintf(msg, sizeof msg, "Query %s%s is unlike every label the index learned: 1 - cos to "
+             "the nearest, %s, is %.3f, beyond the index's limit %.3f; its ranking may mean "
+             "little.", stem ? stem : "", num, label, dist, ix->learn.outlier_limit);
+    if (qnum)
+        fprintf(fp, "#warning\t%zu\t%s: warning: %s\n", *qnum, cli_program, msg);
+    else
+        cli_warn(NULL, 0, "%s", msg);
 }
 
 /* Scan the index for each query of f and print its matches; a query is
@@ -193,9 +211,9 @@ static void print_matches(const struct index *ix, const struct query_sim *qs,
         cli_query_suffix(num, f->stem, f->ql.count, i);
         if (query_scan(qs, ix, &f->ql.q[i], qo, &r, &d) < 0)
             cli_fail(NULL, &d);
-        warn_outlier(ix, qs, &f->ql.q[i], f->stem, num);
         if (qnum)
             ++*qnum;
+        warn_outlier(ix, qs, &f->ql.q[i], f->stem, num, fp, qnum);
         if (wt && window_suppress(wt, r.m, &r.count, keep, &d) < 0)
             cli_fail(NULL, &d);
         for (size_t j = 0; j < r.count; j++) {

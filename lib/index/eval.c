@@ -396,6 +396,13 @@ static int source_open(struct ranking_source *src, const struct index *ix,
         return 0;
     if (!o->learned)
         return (src->pairs = pair_matrix(ix, &src->s, o, d)) ? 0 : -1;
+    /* Leaving an entry out refits the model from every other entry's
+     * label, and a shard holds only its own. */
+    if (ix->is_shard)
+        return diag_set(d, 0, "The index is shard %u of %u of a learned index; idxeval leaves "
+                        "each entry out by refitting the learned similarity from the labels of "
+                        "all the others, which only the whole index holds: evaluate the whole "
+                        "index (or give --queries, or --sim).", ix->shard.shard, ix->shard.shards);
     if (n > EVAL_MAX_LEARNED)
         return diag_set(d, 0, "The index has %llu entries; idxeval refits the learned similarity for "
                         "each and handles at most %u.", (unsigned long long)n, EVAL_MAX_LEARNED);

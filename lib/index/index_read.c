@@ -240,8 +240,8 @@ static int read_layout(struct index *ix, const struct header *h, const unsigned 
 }
 
 /* The learned record (index_format.h) into ix->learn, checked against the
- * index: sizes that fit the payload and the entries, finite numbers, class
- * entries within the index, a zcos index of summary rows. */
+ * index: sizes that fit the payload and the entries, finite numbers, a
+ * zcos index of summary rows (class_entries checks the class entries). */
 static int read_learned(struct index *ix, const struct header *h, const unsigned char *p,
                         uint64_t size, struct diag *d)
 {
@@ -283,11 +283,6 @@ static int read_learned(struct index *ix, const struct header *h, const unsigned
     for (uint64_t i = 0; i < h->count * out; i++)
         if (!isfinite(l->projected[i]))
             return diag_set(d, 0, "The learned record holds %g.", l->projected[i]);
-    for (uint64_t i = 0; i < c; i++)
-        if (l->class_entry[i] >= h->count)
-            return diag_set(d, 0, "The learned record names entry %llu for a class; the index "
-                            "has %llu.", (unsigned long long)l->class_entry[i] + 1,
-                            (unsigned long long)h->count);
     if (!(isfinite(l->shrink) && l->shrink >= 0 && l->shrink <= 1 && isfinite(l->outlier_limit) &&
           l->outlier_limit >= 0))
         return diag_set(d, 0, "The learned record has shrink %g and outlier limit %g.",
@@ -346,6 +341,19 @@ static int read_shard(struct index *ix, const struct header *h, const unsigned c
         if (!isfinite(v[i]) || (i >= sh->values && v[i] < 0))
             return diag_set(d, 0, "The shard record holds %g.", v[i]);
     ix->is_shard = 1;
+    return 0;
+}
+
+/* The learned record's class entries within the index, or within the whole
+ * index of a shard (whose record keeps the whole index's numbers). */
+static int class_entries(const struct index *ix, struct diag *d)
+{
+    uint64_t total = ix->is_shard ? ix->shard.total : ix->count;
+    for (uint32_t i = 0; ix->learned && i < ix->learn.classes; i++)
+        if (ix->learn.class_entry[i] >= total)
+            return diag_set(d, 0, "The learned record names entry %llu for a class; the index "
+                            "has %llu.", (unsigned long long)ix->learn.class_entry[i] + 1,
+                            (unsigned long long)total);
     return 0;
 }
 
@@ -412,7 +420,7 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
      * rows are the header's one block. */
     if (!seen_layout && !seen_learned && index_layout_rows(&ix->layout, &ix->rows, d) < 0)
         return -1;
-    return 0;
+    return class_entries(ix, d);
 }
 
 /* Validate an index image: everything index.h promises. */

@@ -9,9 +9,6 @@ int index_split_init(struct index_split *sp, const struct index *ix, uint32_t sh
     memset(sp, 0, sizeof *sp);
     sp->ix = ix;
     sp->shards = shards;
-    if (ix->learned)
-        return diag_set(d, 0, "The index records a learned similarity, which a shard cannot "
-                        "hold yet; split an index built without --learn.");
     if (ix->is_shard)
         return diag_set(d, 0, "The index is shard %u of %u already; split the whole index.",
                         ix->shard.shard, ix->shard.shards);
@@ -29,14 +26,27 @@ int index_split_init(struct index_split *sp, const struct index *ix, uint32_t sh
     return 0;
 }
 
-/* The entries of shard k (from 1): entries floor((k-1) c / N) to
- * floor(k c / N) - 1 of c, in order. */
+/* The entries of shard k (from 1): sp->cut's, or entries floor((k-1) c / N)
+ * to floor(k c / N) - 1 of c, in order. */
 static void index_split_range(const struct index_split *sp, uint32_t k, uint64_t *first,
                               uint64_t *n)
 {
     uint64_t c = sp->ix->count;
-    *first = (k - 1) * c / sp->shards;
-    *n = k * c / sp->shards - *first;
+    *first = sp->cut ? sp->cut[k - 1] : (k - 1) * c / sp->shards;
+    *n = (sp->cut ? sp->cut[k] : k * c / sp->shards) - *first;
+}
+
+/* The learned record of a shard of entries first .. first + n - 1: the
+ * whole index's model unchanged (so that a query projects as in the whole
+ * index) and those entries' projections; class_entry keeps the whole
+ * index's numbers (idxquery names a class's label only in the shard that
+ * holds its entry). */
+static int split_learned(struct index_builder *b, const struct index *ix, uint64_t first,
+                         struct diag *d)
+{
+    struct index_learned l = ix->learn;
+    l.projected += first * l.out_dim;
+    return index_builder_set_learned(b, &l, d);
 }
 
 /* Shard k as a builder (split.h). */
@@ -59,6 +69,7 @@ struct index_builder *index_split_shard(const struct index_split *sp, uint32_t k
      * the shards merged back) as the whole index. */
     if (index_builder_add_range(b, ix, sh.first, n, d) < 0 ||
         index_builder_set_pipeline(b, ix->pipeline, d) < 0 ||
+        (ix->learned && split_learned(b, ix, sh.first, d) < 0) ||
         index_builder_set_shard(b, &sh, d) < 0) {
         index_builder_free(b);
         return NULL;

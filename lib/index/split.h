@@ -15,11 +15,14 @@ struct index_split {
     uint32_t shards;
     struct query_sim zcos, eros;        /* eros only without blocks */
     int have_eros;
+    /* Where the shards start: shard k holds entries cut[k - 1] to
+     * cut[k] - 1 (shards + 1 of them, set by the caller after
+     * index_split_init); NULL: floor((k - 1) c / N) to floor(k c / N) - 1. */
+    const uint64_t *cut;
 };
 
-/* Prepare to split ix into shards (2 to ix->count) shards.  Refused: a
- * learned index (its record would have to be split too) and an index
- * that is itself a shard (split the whole index).  Free with
+/* Prepare to split ix into shards (2 to ix->count) shards.  Refused: an
+ * index that is itself a shard (split the whole index).  Free with
  * index_split_free, also after a failure. */
 int index_split_init(struct index_split *sp, const struct index *ix, uint32_t shards,
                      struct diag *d);
