@@ -32,10 +32,11 @@ static void usage(int status)
         "Usage: %s -n N -o PREFIX [-z] INDEX\n"
         "Split INDEX ('-': standard input) into N shards, PREFIX.1.idx to\n"
         "PREFIX.N.idx: contiguous runs of its entries, in order, as even as they\n"
-        "divide.  Each shard records its place in INDEX and the statistics that\n"
-        "zcos and eros compute over all of INDEX's entries, so a query ranks a\n"
-        "shard's entries as it ranks them in INDEX, and mocapidx-shards merges the\n"
-        "shards' answers into INDEX's own.\n"
+        "divide with every take's windows (NAME@START-END) in one shard.  Each\n"
+        "shard records its place in INDEX and the statistics that zcos and eros\n"
+        "compute over all of INDEX's entries (and a learned index's model), so a\n"
+        "query ranks a shard's entries as it ranks them in INDEX, and\n"
+        "mocapidx-shards merges the shards' answers into INDEX's own.\n"
         "\n"
         "  -n, --shards=N      the number of shards, 2 to 4096 and at most the entries\n"
         "  -o, --output=PREFIX write PREFIX.K.idx for K = 1 .. N (atomically)\n"
@@ -138,8 +139,13 @@ int main(int argc, char **argv)
     cli_index_open(&ix, o.in_path);
     if (index_split_init(&sp, &ix, o.shards, &d) < 0)
         cli_fail(cli_input_name(o.in_path), &d);
+    /* Every take's windows in one shard, so that --suppress is exact. */
+    uint64_t *cut = cli_malloc(NULL, ((size_t)o.shards + 1) * sizeof *cut);
+    cli_index_take_cuts(&ix, o.shards, cut, cli_input_name(o.in_path));
+    sp.cut = cut;
     write_shards(&sp, &o);
     index_split_free(&sp);
+    free(cut);
     index_close(&ix);
     return 0;
 }

@@ -235,6 +235,11 @@ struct window_table;
  * NAME@START-END of which take), or fail (exit 1) naming where (NULL:
  * no file); release it with window_table_free. */
 void cli_index_windows(struct window_table *t, const struct index *ix, const char *where);
+/* idxsplit's cuts of ix into shards runs (shards + 1 in cut) that keep
+ * every take's windows in one shard (window_split_cuts), or fail naming
+ * where. */
+void cli_index_take_cuts(const struct index *ix, uint32_t shards, uint64_t *cut,
+                         const char *where);
 /* Read the queries of the file at path (NULL or "-": standard input) for
  * ix as idxquery reads them (query_list_read, or query_list_read_blocks
  * for an index of blocks), need_axes axes each; fail naming the file

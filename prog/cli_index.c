@@ -41,6 +41,19 @@ void cli_index_windows(struct window_table *t, const struct index *ix, const cha
         cli_fail(where, &d);
 }
 
+/* The cuts that keep takes whole (cli.h). */
+void cli_index_take_cuts(const struct index *ix, uint32_t shards, uint64_t *cut,
+                         const char *where)
+{
+    struct diag d = {0, ""};
+    struct window_table t;
+    cli_index_windows(&t, ix, where);
+    int rc = window_split_cuts(&t, shards, cut, entry_name, ix, &d);
+    window_table_free(&t);
+    if (rc < 0)
+        cli_fail(where, &d);
+}
+
 /* 1 when an operand names standard input (absent or "-"). */
 static int is_stdin(const char *operand)
 {

@@ -327,3 +327,62 @@ int window_suppress(const struct window_table *t, struct query_match *m, size_t 
         *count = out;
     return rc;
 }
+
+/* The nearer end of the run of take t->take[e] around the cut e (window.h). */
+static uint64_t take_boundary(const struct window_table *t, uint64_t e)
+{
+    uint64_t a = e, b = e;
+    int64_t take = t->take[e];
+    while (a > 0 && t->take[a - 1] == take)
+        a--;
+    while (b < t->count && t->take[b] == take)
+        b++;
+    return e - a <= b - e ? a : b;
+}
+
+/* Cuts that keep every take in one shard (window.h). */
+int window_split_cuts(const struct window_table *t, uint32_t shards, uint64_t *cut,
+                      const char *(*name)(const void *ctx, uint64_t i), const void *ctx,
+                      struct diag *d)
+{
+    uint64_t c = t->count;
+    cut[0] = 0;
+    for (uint32_t k = 1; k <= shards; k++) {
+        uint64_t e = k * c / shards;
+        if (e > 0 && e < c && t->take[e] >= 0 && t->take[e] == t->take[e - 1])
+            e = take_boundary(t, e);
+        cut[k] = e;
+        if (cut[k] <= cut[k - 1])
+            return diag_set(d, 0, "Keeping each take's windows in one shard leaves shard %u "
+                            "empty: the index's %llu entries are %zu takes; split it in fewer "
+                            "shards.", k, (unsigned long long)c, t->ntakes);
+    }
+    /* A take's windows must be one run: where two runs of it lie in two
+     * shards, say which. */
+    uint64_t *seen = malloc((t->ntakes ? t->ntakes : 1) * sizeof *seen);
+    if (!seen)
+        return diag_set(d, 0, "Out of memory for the takes of %llu entries.", (unsigned long long)c);
+    for (size_t i = 0; i < t->ntakes; i++)
+        seen[i] = UINT64_MAX;
+    int rc = 0;
+    for (uint32_t k = 1; k <= shards && rc == 0; k++)
+        for (uint64_t e = cut[k - 1]; e < cut[k] && rc == 0; e++) {
+            int64_t take = t->take[e];
+            if (take < 0)
+                continue;
+            uint64_t was = seen[take];
+            if (was != UINT64_MAX && was < cut[k - 1]) {
+                const char *s = name(ctx, e);
+                size_t len = 0;
+                uint64_t a, b;
+                window_parse_name(s, &len, &a, &b);
+                rc = diag_set(d, 0, "Take %.*s has windows in two shards (entries %llu and "
+                              "%llu): its windows are not together in the index; build it "
+                              "with each take's windows in a row.", (int)(len > 200 ? 200 : len),
+                              s, (unsigned long long)was + 1, (unsigned long long)e + 1);
+            }
+            seen[take] = e;
+        }
+    free(seen);
+    return rc;
+}

@@ -105,4 +105,17 @@ void window_table_free(struct window_table *t);
 int window_suppress(const struct window_table *t, struct query_match *m, size_t *count,
                     size_t keep, struct diag *d);
 
+/* Where idxsplit cuts count = t->count entries into shards runs so that
+ * every take's windows lie in one shard (then idxquery --suppress on each
+ * shard gives the shard's part of the whole index's suppressed ranking):
+ * cut[0] = 0, cut[shards] = count, and cut[k] = floor(k count / shards),
+ * moved, when entries cut[k] - 1 and cut[k] are windows of one take, to
+ * the nearer end of that take's run of entries (the start on a tie).
+ * Errors: a shard left empty (too few takes for the shards), a take whose
+ * windows are not together in the index and so land in two shards (the
+ * message names it, through name(ctx, i) as window_table_init's). */
+int window_split_cuts(const struct window_table *t, uint32_t shards, uint64_t *cut,
+                      const char *(*name)(const void *ctx, uint64_t i), const void *ctx,
+                      struct diag *d);
+
 #endif
