@@ -23,6 +23,31 @@ setup_file() {
         bvh2ang "$EX"/*/"$m.bvh.gz" | pcavec -k 3 -s > "$t/p/$m.vec"
     done
     idxbuild -s eros -o "$t/e.idx" "$t"/p/0[25-9]_0[1-8].vec
+    # learned from the bundled labels, the entries by label, so that the
+    # entries that name the labels (the first of each: dance 1, run 7,
+    # walk 13) lie in shards 1, 2 and 3 of 4
+    awk -F'\t' -v d="$t/z" '!/^#/ { sub(/\.bvh\.gz$/, "", $1); print d "/" $1 ".vec\t" $2 }' \
+        "$EX/motions/labels.tsv" | LC_ALL=C sort -t "$(printf '\t')" -k2,2 -s > "$t/labels.tsv"
+    idxbuild -s zcos --learn -o "$t/l.idx" -f "$t/labels.tsv"
+    # queries unlike every label: motions with their columns scaled
+    # unevenly; nearest walk, run and dance
+    odd "$t/z/09_01.vec" 5 > "$t/q/w.vec"
+    odd "$t/z/09_01.vec" 3 > "$t/q/r.vec"
+    odd "$t/z/05_03.vec" 3 > "$t/q/d.vec"
+    # windows of 1 s every 0.25 s of the bundled motions (2 to 20 a take)
+    mkdir -p "$t/w" "$t/wq"
+    for m in "$EX"/motions/*.bvh.gz; do
+        "$SCRIPTS/windows" -B "$MOCAPIDX_BUILDDIR" -l 1s -p 0.25s "$m" > "$t/w/$(basename "$m" .bvh.gz).vec"
+    done
+    for m in "$EX"/queries/*.bvh.gz; do
+        "$SCRIPTS/windows" -B "$MOCAPIDX_BUILDDIR" -l 1s -p 0.25s -q "$m" > "$t/wq/$(basename "$m" .bvh.gz).vec"
+    done
+    idxbuild $("$SCRIPTS/windows" -I) -o "$t/w.idx" "$t"/w/*.vec
+}
+
+# A vector file $1's values, column i scaled by 1 + (i $2 mod 7), less i mod $2.
+odd() {
+    mat2txt "$1" | awk -v k="$2" '{ for (i = 1; i <= NF; i++) $i = $i * (1 + (i * k) % 7) - (i % k); print }' | txt2mat
 }
 
 setup() {
@@ -100,10 +125,7 @@ setup() {
     idxsplit -n 2 -o s "$F/z.idx"
     run idxsplit -n 2 -o t s.1.idx
     expect_error 1 "idxsplit: s.1.idx: The index is shard 1 of 2 already; split the whole index."
-    idxbuild -s zcos --learn -o l.idx -l walk "$F"/z/0[2678]_*.vec -l run "$F"/z/09_*.vec -l dance "$F"/z/05_*.vec
-    run idxsplit -n 2 -o l l.idx
-    expect_error 1 "idxsplit: l.idx: The index records a learned similarity, which a shard cannot hold yet; split an index built without --learn."
-    [ ! -e l.1.idx ] && [ ! -e t.1.idx ]
+    [ ! -e t.1.idx ]
     run idxsplit -n 2 -o x no-such.idx
     expect_error 1 "idxsplit: no-such.idx: "
     # a write that fails removes the shards already written
@@ -263,4 +285,94 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     expect_status 2 "-k takes a whole number, not 'x'."
     run "$SHARDS" -x t "$F/q/05_10.vec"
     expect_status 2 "Try 'mocapidx-shards --help' for more information."
+}
+
+@test "shards: a learned index in 4 shards answers as the whole, byte for byte, outlier warnings included" {
+    idxsplit -n 4 -o l "$F/l.idx"
+    # the whole index's model in every shard, with its own entries' projections
+    for k in 1 2 3 4; do
+        [ "$(idxbuild --info l.$k.idx | grep '^learned')" = "$(idxbuild --info "$F/l.idx" | grep '^learned')" ]
+    done
+    [ "$(idxbuild --info l.2.idx | grep '^shard')" = $'shard\t2 of 4: entries 5 to 9 of 18' ]
+    local q=("$F"/q/w.vec "$F"/q/r.vec "$F"/q/05_10.vec "$F"/q/d.vec "$F"/q/08_03.vec "$F"/z/02_01.vec)
+    idxquery -k 5 "$F/l.idx" "${q[@]}" > one.tsv 2> one.err
+    "$SHARDS" -k 5 l "${q[@]}" > four.tsv 2> four.err
+    cmp one.tsv four.tsv
+    cmp one.err four.err
+    [ "$(wc -l < one.tsv)" -eq 30 ]
+    # three warnings, in query order, each naming the label its shard holds
+    [ "$(sed 's/.*the nearest, \([a-z]*\), is .*/\1/' one.err | tr '\n' ' ')" = "walk run dance " ]
+    [ "$(cut -d' ' -f4 one.err | tr '\n' ' ')" = "w r d " ]
+    cmp <(idxquery -H -k 18 "$F/l.idx" "${q[@]}" 2>/dev/null) <("$SHARDS" -H -k 18 l "${q[@]}" 2>/dev/null)
+    cmp <(idxquery "$F/l.idx" "${q[@]}" 2>&1) <("$SHARDS" l "${q[@]}" 2>&1)
+    # the unlearned similarity of the same shards
+    cmp <(idxquery --sim zcos -k 5 "$F/l.idx" "${q[@]}") <("$SHARDS" -s zcos -k 5 l "${q[@]}")
+    # a shard alone flags the query too; the label it cannot name, it numbers
+    run --separate-stderr idxquery -k 1 l.4.idx "$F/q/w.vec"
+    [ "$stderr" = "idxquery: warning: Query w is unlike every label the index learned: 1 - cos to the nearest, the label of entry 13 of the whole index (in another shard), is ${stderr##*another shard), is }" ]
+    [ "$(idxquery -k 1 l.3.idx "$F/q/w.vec" 2>&1 >/dev/null)" = "$(sed -n 1p one.err)" ]
+    # merged back: the unlearned index, which learns the whole one again
+    idxbuild -o back.idx l.1.idx l.2.idx l.3.idx l.4.idx
+    ! idxbuild --info back.idx | grep -q '^learned'
+    idxbuild --learn -o again.idx back.idx
+    cmp again.idx "$F/l.idx"
+}
+
+@test "idxeval on a learned shard: leave-one-out refused (it refits from every label), --queries and --sim as the shard" {
+    idxsplit -n 4 -o l "$F/l.idx"
+    run idxeval l.2.idx
+    expect_error 1 "idxeval: l.2.idx: The index is shard 2 of 4 of a learned index; idxeval leaves each entry out by refitting the learned similarity from the labels of all the others, which only the whole index holds: evaluate the whole index (or give --queries, or --sim)."
+    idxbuild -s zcos -o held.idx -l run "$F"/z/09_0[12].vec -l dance "$F"/z/05_03.vec
+    run idxeval --queries held.idx l.2.idx
+    expect_status 0 "kind"
+    [[ "$output" == *$'\nclass\trun\t2\t'* ]]
+    run idxeval --sim zcos l.2.idx
+    expect_status 0 "kind"
+}
+
+@test "idxsplit: a windows index splits between takes; shards --suppress answers as the whole index, byte for byte" {
+    idxsplit -n 4 -o w "$F/w.idx"
+    # 157 windows of 18 takes: the even cuts (after 39, 78, 117) fall inside
+    # takes 05_08, 05_15 and 06_01 and move to their nearer ends
+    [ "$(idxbuild --info "$F/w.idx" | grep -c '^takes.18$')" -eq 1 ]
+    [ "$(for k in 1 2 3 4; do idxbuild --info w.$k.idx | grep '^shard' | cut -d' ' -f5,7; done | tr '\n' ' ')" = \
+      "1 42 43 76 77 118 119 157 " ]
+    for k in 1 2 3 4; do idxbuild --list w.$k.idx | cut -f1 | sed 's/@.*//' | sort -u; done | sort | uniq -d > both
+    [ ! -s both ]
+    local q=("$F"/wq/05_10.vec "$F"/wq/08_03.vec "$F"/wq/09_06.vec)
+    for k in 1 3 10 40 200; do
+        idxquery --suppress -k $k "$F/w.idx" "${q[@]}" > one.tsv
+        "$SHARDS" --suppress -k $k w "${q[@]}" | cmp - one.tsv
+    done
+    [ "$(wc -l < one.tsv)" -gt 30 ]
+    # suppression drops windows: fewer lines than without it
+    [ "$(idxquery -k 200 "$F/w.idx" "${q[@]}" | wc -l)" -gt "$(wc -l < one.tsv)" ]
+    cmp <(idxquery --suppress -H -e 0.3 "$F/w.idx" "${q[@]}") <("$SHARDS" -H --suppress -e 0.3 w "${q[@]}")
+    cmp <(idxquery --suppress "$F/w.idx" "${q[@]}") <("$SHARDS" --suppress w "${q[@]}")
+    cmp <(idxquery -k 10 "$F/w.idx" "${q[@]}") <("$SHARDS" -k 10 w "${q[@]}")
+    # nothing matches: the header alone, and success
+    [ "$("$SHARDS" -H --suppress -a 0.01 w "${q[@]}")" = $'query\trank\tname\tlabel\tcos\tangle_deg' ]
+    run "$SHARDS" --help
+    expect_status 0 "--suppress"
+}
+
+@test "idxsplit: a split that would leave a shard empty, or a take in two shards, is refused" {
+    printf '1 0\n\n0.9 0.1\n\n0 1\n\n1 0.05\n' | txt2mat -s > a.vec
+    printf '0 4\n2 6\n4 8\n6 10\n' | txt2mat >> a.vec
+    printf '0.99 0.02\n\n0.98 0.03\n' | txt2mat -s > b.vec
+    printf '100 220\n200 320\n' | txt2mat >> b.vec
+    idxbuild -W -o t.idx a.vec b.vec
+    # 4 windows of a, 2 of b: the cut after 3 moves to a's end
+    idxsplit -n 2 -o s t.idx
+    [ "$(idxbuild --list s.1.idx | cut -f1 | tr '\n' ' ')" = "a@0-4 a@2-6 a@4-8 a@6-10 " ]
+    run idxsplit -n 3 -o u t.idx
+    expect_error 1 "idxsplit: t.idx: Keeping each take's windows in one shard leaves shard 1 empty: the index's 6 entries are 2 takes; split it in fewer shards."
+    # a take whose windows are not together: a second run of a after b
+    mkdir again
+    printf '0.5 0.5\n\n0.4 0.6\n' | txt2mat -s > again/a.vec
+    printf '20 24\n22 26\n' | txt2mat >> again/a.vec
+    idxbuild -W -o apart.idx a.vec b.vec again/a.vec
+    run idxsplit -n 2 -o v apart.idx
+    expect_error 1 "idxsplit: apart.idx: Take a has windows in two shards (entries 4 and 7): its windows are not together in the index; build it with each take's windows in a row."
+    [ ! -e u.1.idx ] && [ ! -e v.1.idx ]
 }
