@@ -376,3 +376,33 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     expect_error 1 "idxsplit: apart.idx: Take a has windows in two shards (entries 4 and 7): its windows are not together in the index; build it with each take's windows in a row."
     [ ! -e u.1.idx ] && [ ! -e v.1.idx ]
 }
+
+@test "idxsplit: a learned shard's class entries are checked against the whole index on open" {
+    need_python
+    idxsplit -n 4 -o l "$F/l.idx"
+    # Set class 1's entry and make the area's CRC right again.
+    cat > patch.py <<'PYEOF'
+import struct, sys, zlib
+data = bytearray(open(sys.argv[1], "rb").read())
+off, size = struct.unpack_from("<QQ", data, 40 + 3 * 24)
+ext = (off + size + 7) // 8 * 8
+at = ext + 8
+while struct.unpack_from("<I", data, at)[0] != 2:
+    at += 16 + (struct.unpack_from("<Q", data, at + 8)[0] + 7) // 8 * 8
+ind, outd, c = struct.unpack_from("<III", data, at + 16)
+struct.pack_into("<Q", data, at + 16 + 40 + 8 * (ind * (3 + outd) + c * outd), int(sys.argv[3]))
+struct.pack_into("<I", data, ext, zlib.crc32(bytes(data[ext + 4:])) & 0xffffffff)
+open(sys.argv[2], "wb").write(data)
+PYEOF
+    # entry 17 (from 0) is in shard 4, not in shard 1's 4 entries: valid
+    "$PY" patch.py l.1.idx far.idx 17
+    run idxquery -k 1 far.idx "$F/q/05_10.vec"
+    expect_status 0 "05_10"
+    "$PY" patch.py l.1.idx bad.idx 18
+    run idxquery -k 1 bad.idx "$F/q/05_10.vec"
+    expect_error 1 "idxquery: bad.idx: The learned record names entry 19 for a class; the index has 18."
+    # in the whole index, the limit is its own count
+    "$PY" patch.py "$F/l.idx" whole.idx 18
+    run idxbuild --info whole.idx
+    expect_error 1 "idxbuild: whole.idx: The learned record names entry 19 for a class; the index has 18."
+}
