@@ -366,7 +366,14 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     idxsplit -n 2 -o s t.idx
     [ "$(idxbuild --list s.1.idx | cut -f1 | tr '\n' ' ')" = "a@0-4 a@2-6 a@4-8 a@6-10 " ]
     run idxsplit -n 3 -o u t.idx
-    expect_error 1 "idxsplit: t.idx: Keeping each take's windows in one shard leaves shard 1 empty: the index's 6 entries are 2 takes; split it in fewer shards."
+    expect_error 1 "idxsplit: t.idx: Keeping each take's windows in one shard leaves shard 2 empty: the index's 6 entries are 2 takes; split it in fewer shards."
+    # with a third take of 2: the cut after 2 ties between a's ends, whose
+    # start would leave shard 1 empty, so it goes to a's end; the cut after
+    # 5 likewise to b's end
+    cp b.vec c.vec
+    idxbuild -W -o abc.idx a.vec b.vec c.vec
+    idxsplit -n 3 -o abc abc.idx
+    [ "$(for k in 1 2 3; do idxbuild --list abc.$k.idx | cut -f1 | sed 's/@.*//' | uniq; done | tr '\n' ' ')" = "a b c " ]
     # a take whose windows are not together: a second run of a after b
     mkdir again
     printf '0.5 0.5\n\n0.4 0.6\n' | txt2mat -s > again/a.vec

@@ -328,8 +328,9 @@ int window_suppress(const struct window_table *t, struct query_match *m, size_t 
     return rc;
 }
 
-/* The nearer end of the run of take t->take[e] around the cut e (window.h). */
-static uint64_t take_boundary(const struct window_table *t, uint64_t e)
+/* The nearer end of the run of take t->take[e] around the cut e, or its
+ * end when its start is at or before prev, the cut before (window.h). */
+static uint64_t take_boundary(const struct window_table *t, uint64_t e, uint64_t prev)
 {
     uint64_t a = e, b = e;
     int64_t take = t->take[e];
@@ -337,7 +338,7 @@ static uint64_t take_boundary(const struct window_table *t, uint64_t e)
         a--;
     while (b < t->count && t->take[b] == take)
         b++;
-    return e - a <= b - e ? a : b;
+    return e - a <= b - e && a > prev ? a : b;
 }
 
 /* Cuts that keep every take in one shard (window.h). */
@@ -350,7 +351,7 @@ int window_split_cuts(const struct window_table *t, uint32_t shards, uint64_t *c
     for (uint32_t k = 1; k <= shards; k++) {
         uint64_t e = k * c / shards;
         if (e > 0 && e < c && t->take[e] >= 0 && t->take[e] == t->take[e - 1])
-            e = take_boundary(t, e);
+            e = take_boundary(t, e, cut[k - 1]);
         cut[k] = e;
         if (cut[k] <= cut[k - 1])
             return diag_set(d, 0, "Keeping each take's windows in one shard leaves shard %u "

@@ -110,7 +110,8 @@ int window_suppress(const struct window_table *t, struct query_match *m, size_t 
  * shard gives the shard's part of the whole index's suppressed ranking):
  * cut[0] = 0, cut[shards] = count, and cut[k] = floor(k count / shards),
  * moved, when entries cut[k] - 1 and cut[k] are windows of one take, to
- * the nearer end of that take's run of entries (the start on a tie).
+ * the nearer end of that take's run of entries (the start on a tie), or
+ * to its end when its start would leave shard k empty.
  * Errors: a shard left empty (too few takes for the shards), a take whose
  * windows are not together in the index and so land in two shards (the
  * message names it, through name(ctx, i) as window_table_init's). */
