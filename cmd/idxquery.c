@@ -228,6 +228,20 @@ static void print_matches(const struct index *ix, const struct query_sim *qs,
     query_result_free(&r);
 }
 
+/* With --merge-key --suppress, "#takes FIRST LAST": the takes of the
+ * index's first and last entries ("" for an entry without a span), so
+ * that the merge can check that no take spans two shards. */
+static void print_take_ends(FILE *fp, const struct index *ix)
+{
+    const char *name[2] = {index_name(ix, 0), index_name(ix, ix->count - 1)};
+    size_t len[2];
+    uint64_t a, b;
+    for (int i = 0; i < 2; i++)
+        if (!window_parse_name(name[i], &len[i], &a, &b))
+            len[i] = 0;
+    fprintf(fp, "#takes\t%.*s\t%.*s\n", (int)len[0], name[0], (int)len[1], name[1]);
+}
+
 /* Options, index, queries, scan, output. */
 int main(int argc, char **argv)
 {
@@ -249,6 +263,8 @@ int main(int argc, char **argv)
         fprintf(out.fp, "#shard\t%u\t%u\t%llu\n", ix.is_shard ? ix.shard.shard : 0,
                 ix.is_shard ? ix.shard.shards : 0,
                 (unsigned long long)(ix.is_shard ? ix.shard.total : ix.count));
+    if (o.merge_key && o.suppress)
+        print_take_ends(out.fp, &ix);
     if (o.header)
         fputs("query\trank\tname\tlabel\tcos\tangle_deg\n", out.fp);
     struct window_table wt = {0, NULL, NULL, NULL, 0};

@@ -23,13 +23,16 @@ struct options {
     const char *in_path, *prefix;       /* INDEX, -o */
     uint32_t shards;                    /* -n */
     int gzip;
+    int cut_takes;                      /* --cut-takes: even cuts, through takes */
 };
+
+enum { OPT_CUT_TAKES = 256 };
 
 /* Print the help text (status 0) or the short hint (otherwise), then exit. */
 static void usage(int status)
 {
     cli_usage(status,
-        "Usage: %s -n N -o PREFIX [-z] INDEX\n"
+        "Usage: %s -n N -o PREFIX [-z] [--cut-takes] INDEX\n"
         "Split INDEX ('-': standard input) into N shards, PREFIX.1.idx to\n"
         "PREFIX.N.idx: contiguous runs of its entries, in order, as even as they\n"
         "divide with every take's windows (NAME@START-END) in one shard.  Each\n"
@@ -41,6 +44,8 @@ static void usage(int status)
         "  -n, --shards=N      the number of shards, 2 to 4096 and at most the entries\n"
         "  -o, --output=PREFIX write PREFIX.K.idx for K = 1 .. N (atomically)\n"
         "  -z, --gzip          write the shards gzip-compressed\n"
+        "      --cut-takes     cut evenly, also between windows of one take (then\n"
+        "                      mocapidx-shards --suppress refuses the shards)\n"
         CLI_COMMON_HELP("       ")
         "\n"
         "See idxsplit(1).\n"
@@ -56,11 +61,12 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"shards", required_argument, NULL, 'n'},
         {"output", required_argument, NULL, 'o'},
         {"gzip", no_argument, NULL, 'z'},
+        {"cut-takes", no_argument, NULL, OPT_CUT_TAKES},
         CLI_COMMON_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     int c;
-    *o = (struct options){ NULL, NULL, 0, 0 };
+    *o = (struct options){ NULL, NULL, 0, 0, 0 };
     while ((c = getopt_long(argc, argv, "n:o:zh", longopts, NULL)) != -1) {
         switch (c) {
         case 'n':
@@ -71,6 +77,9 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             break;
         case 'z':
             o->gzip = 1;
+            break;
+        case OPT_CUT_TAKES:
+            o->cut_takes = 1;
             break;
         CLI_COMMON_CASES(usage);
         }
@@ -140,9 +149,12 @@ int main(int argc, char **argv)
     if (index_split_init(&sp, &ix, o.shards, &d) < 0)
         cli_fail(cli_input_name(o.in_path), &d);
     /* Every take's windows in one shard, so that --suppress is exact. */
-    uint64_t *cut = cli_malloc(NULL, ((size_t)o.shards + 1) * sizeof *cut);
-    cli_index_take_cuts(&ix, o.shards, cut, cli_input_name(o.in_path));
-    sp.cut = cut;
+    uint64_t *cut = NULL;
+    if (!o.cut_takes) {
+        cut = cli_malloc(NULL, ((size_t)o.shards + 1) * sizeof *cut);
+        cli_index_take_cuts(&ix, o.shards, cut, cli_input_name(o.in_path));
+        sp.cut = cut;
+    }
     write_shards(&sp, &o);
     index_split_free(&sp);
     free(cut);

@@ -58,7 +58,7 @@ setup() {
 
 @test "idxsplit --help and --version; usage errors exit 2" {
     run idxsplit --help
-    expect_status 0 "Usage: idxsplit -n N -o PREFIX [-z] INDEX"
+    expect_status 0 "Usage: idxsplit -n N -o PREFIX [-z] [--cut-takes] INDEX"
     run idxsplit --version
     expect_status 0 "idxsplit (mocapidx)"
     run idxsplit -o s "$F/z.idx"
@@ -356,6 +356,25 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     expect_status 0 "--suppress"
 }
 
+@test "idxsplit --cut-takes cuts evenly through takes; shards answers as the whole but refuses --suppress" {
+    idxsplit --cut-takes -n 4 -o c "$F/w.idx"
+    [ "$(for k in 1 2 3 4; do idxbuild --info c.$k.idx | grep '^shard' | cut -d' ' -f5,7; done | tr '\n' ' ')" = \
+      "1 39 40 78 79 117 118 157 " ]
+    local q=("$F"/wq/05_10.vec "$F"/wq/08_03.vec)
+    cmp <(idxquery -k 40 "$F/w.idx" "${q[@]}") <("$SHARDS" -k 40 c "${q[@]}")
+    run --separate-stderr "$SHARDS" --suppress -k 40 c "${q[@]}"
+    [ "$status" -eq 1 ] && [ -z "$output" ]
+    [ "$stderr" = "mocapidx-shards: c.2.idx: Take 05_08 has windows in shards 1 and 2; --suppress needs every take in one shard (idxsplit without --cut-takes)." ]
+    # one take of all the windows: only --cut-takes splits it
+    mkdir one
+    idxbuild $("$SCRIPTS/windows" -I) -o one.idx "$F/w/05_08.vec"
+    run idxsplit -n 2 -o one/s one.idx
+    expect_error 1 "idxsplit: one.idx: Keeping each take's windows in one shard leaves shard 2 empty: the index's 20 entries are 1 take; split it in fewer shards (or give --cut-takes)."
+    idxsplit --cut-takes -n 2 -o one/s one.idx
+    [ "$(idxbuild --info one/s.2.idx | grep '^shard')" = $'shard\t2 of 2: entries 11 to 20 of 20' ]
+    [[ "$(idxsplit --help)" == *"--cut-takes"* ]]
+}
+
 @test "idxsplit: a split that would leave a shard empty, or a take in two shards, is refused" {
     printf '1 0\n\n0.9 0.1\n\n0 1\n\n1 0.05\n' | txt2mat -s > a.vec
     printf '0 4\n2 6\n4 8\n6 10\n' | txt2mat >> a.vec
@@ -366,7 +385,7 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     idxsplit -n 2 -o s t.idx
     [ "$(idxbuild --list s.1.idx | cut -f1 | tr '\n' ' ')" = "a@0-4 a@2-6 a@4-8 a@6-10 " ]
     run idxsplit -n 3 -o u t.idx
-    expect_error 1 "idxsplit: t.idx: Keeping each take's windows in one shard leaves shard 2 empty: the index's 6 entries are 2 takes; split it in fewer shards."
+    expect_error 1 "idxsplit: t.idx: Keeping each take's windows in one shard leaves shard 2 empty: the index's 6 entries are 2 takes; split it in fewer shards (or give --cut-takes)."
     # with a third take of 2: the cut after 2 ties between a's ends, whose
     # start would leave shard 1 empty, so it goes to a's end; the cut after
     # 5 likewise to b's end

@@ -355,8 +355,9 @@ int window_split_cuts(const struct window_table *t, uint32_t shards, uint64_t *c
         cut[k] = e;
         if (cut[k] <= cut[k - 1])
             return diag_set(d, 0, "Keeping each take's windows in one shard leaves shard %u "
-                            "empty: the index's %llu entries are %zu takes; split it in fewer "
-                            "shards.", k, (unsigned long long)c, t->ntakes);
+                            "empty: the index's %llu entries are %zu take%s; split it in "
+                            "fewer shards (or give --cut-takes).", k, (unsigned long long)c,
+                            t->ntakes, t->ntakes == 1 ? "" : "s");
     }
     /* A take's windows must be one run: where two runs of it lie in two
      * shards, say which. */

@@ -93,7 +93,8 @@ for size in $SIZES; do
     tf=$(best_of idxquery -k 10 --sim first "$tmp/s.idx" "$tmp/q.npy")
     split=- shard=- shards=- merge=- same=-
     if command -v parallel >/dev/null; then
-        split=$(time_of idxsplit -n 4 -o "$tmp/sh" "$tmp/s.idx")
+        # even shards: each chunk is one take, which idxsplit would keep whole
+        split=$(time_of idxsplit --cut-takes -n 4 -o "$tmp/sh" "$tmp/s.idx")
         idxquery -k 10 "$tmp/s.idx" "$tmp/q.npy" > "$tmp/one.tsv"
         rm -f "$tmp/s.idx"      # room for the shards' answers at 10M
         shard=0
