@@ -42,7 +42,7 @@ int main(int argc, char **argv)
     unsigned long long count = strtoull(argv[1], NULL, 10);
     size_t n = (size_t)strtoul(argv[2], NULL, 10);
     uint64_t seed = strtoull(argv[3], NULL, 10) * 0x9e3779b97f4a7c15ull + 1;
-    double *v = malloc(n * sizeof *v), span[2];
+    double *v = malloc(n * sizeof *v);
     FILE *fp = fopen(argv[4], "wb"), *qf = fopen(argv[5], "wb");
     if (!v || !fp || !qf || count == 0 || n == 0) {
         perror("genwindows");
@@ -54,13 +54,19 @@ int main(int argc, char **argv)
         if (npy_write_data(fp, 1, n, v) < 0)
             break;
     }
-    /* The spans: window i covers frames [4i, 4i + 8) of one long take. */
-    npy_write_header(fp, count, 2);
-    for (unsigned long long i = 0; i < count; i++) {
-        span[0] = 4.0 * (double)i;
-        span[1] = span[0] + 8;
-        fwrite(span, sizeof span, 1, fp);
+    /* The spans: window i covers frames [4i, 4i + 8) of one long take
+     * (in memory: npy.h writes a whole array; a chunk is 1M windows). */
+    double *span = malloc(2 * count * sizeof *span);
+    if (!span) {
+        perror("genwindows");
+        return 1;
     }
+    for (unsigned long long i = 0; i < count; i++) {
+        span[2 * i] = 4.0 * (double)i;
+        span[2 * i + 1] = span[2 * i] + 8;
+    }
+    npy_write_data(fp, count, 2, span);
+    free(span);
     unit_vector(&seed, v, n);
     npy_write_data(qf, 1, n, v);
     if (fclose(fp) != 0 || ferror(qf) || fclose(qf) != 0) {
