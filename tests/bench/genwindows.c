@@ -55,12 +55,17 @@ int main(int argc, char **argv)
             break;
     }
     /* The spans: window i covers frames [4i, 4i + 8) of one long take. */
-    npy_write_header(fp, count, 2);
-    for (unsigned long long i = 0; i < count; i++) {
-        span[0] = 4.0 * (double)i;
-        span[1] = span[0] + 8;
-        fwrite(span, sizeof span, 1, fp);
+    double *spans = malloc(count * sizeof span);
+    if (!spans) {
+        perror("genwindows");
+        return 1;
     }
+    for (unsigned long long i = 0; i < count; i++) {
+        spans[2 * i] = 4.0 * (double)i;
+        spans[2 * i + 1] = spans[2 * i] + 8;
+    }
+    npy_write_data(fp, count, 2, spans);
+    free(spans);
     unit_vector(&seed, v, n);
     npy_write_data(qf, 1, n, v);
     if (fclose(fp) != 0 || ferror(qf) || fclose(qf) != 0) {
