@@ -185,6 +185,8 @@ bin_PROGRAMS += idxsplit
 idxsplit_SOURCES = cmd/idxsplit.c
 GEN_MANS += man/idxsplit.1 man/mocapidx-shards.1
 TESTS += tests/idxsplit.bats
+# Indexes stored as floats (idxbuild --float32) across the index programs.
+TESTS += tests/float32.bats
 
 # ---------------------------------------------------------------- anim2bvh
 # anim2bvh: FBX, glTF, Collada ... -> BVH through libassimp, built only when

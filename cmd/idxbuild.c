@@ -20,7 +20,7 @@
 #define DEFAULT_LABEL "-"
 
 enum { OPT_REPLACE = 256, OPT_LIST, OPT_INFO, OPT_LEARN, OPT_LEARN_DIMS, OPT_LEARN_SHRINK,
-       OPT_PIPELINE };
+       OPT_PIPELINE, OPT_FLOAT32 };
 
 /* Everything the command line says. */
 struct options {
@@ -30,6 +30,7 @@ struct options {
     struct index_inputs inputs; /* in command-line order */
     int gzip, append, replace, windows, sim, kind;
     int show;                   /* 0, OPT_LIST or OPT_INFO */
+    int float32;                /* --float32 */
     int learn;                  /* --learn, its settings (0: the defaults) */
     struct learn_opts lo;
     uint32_t nblocks;           /* --blocks: arrays per vector file, their weights */
@@ -83,6 +84,9 @@ static void usage(int status)
         "  -W, --windows       the vector files are window files (scripts/windows):\n"
         "                      N window vectors, then their N x 2 [start, end)\n"
         "                      frames; window i becomes the entry NAME@START-END\n"
+        "      --float32       store the entries as floats (half the size; queries\n"
+        "                      still compute in doubles); an index read that stores\n"
+        "                      floats makes the build float32 too\n"
         "  -z, --gzip          write the index gzip-compressed\n"
         "      --list          print each entry of INDEX: name, label, shares (TSV)\n"
         "      --info          print INDEX's entry count, sizes, similarity, kind and,\n"
@@ -124,7 +128,7 @@ static void check_options(const struct options *o, int list_stdin)
     const char *mode = o->show == OPT_LIST ? "list" : "info";
     if (o->show && (o->out_path || o->append || o->replace || o->gzip || o->windows ||
                     o->sim >= 0 || o->kind >= 0 || s->nlabels || o->nblocks || o->learn ||
-                    o->pipeline))
+                    o->pipeline || o->float32))
         cli_usage_error("--%s takes one INDEX and no other option.", mode);
     if (o->show && s->n != 1)
         cli_usage_error("--%s takes exactly one INDEX.", mode);
@@ -173,6 +177,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"learn-dims", required_argument, NULL, OPT_LEARN_DIMS},
         {"learn-shrink", required_argument, NULL, OPT_LEARN_SHRINK},
         {"pipeline", required_argument, NULL, OPT_PIPELINE},
+        {"float32", no_argument, NULL, OPT_FLOAT32},
         {"list", no_argument, NULL, OPT_LIST},
         {"info", no_argument, NULL, OPT_INFO},
         CLI_COMMON_LONGOPTS,
@@ -241,6 +246,9 @@ static void parse_command_line(int argc, char **argv, struct options *o)
                 cli_usage_error("--pipeline: %s", d.msg);
             o->pipeline = optarg;
             break;
+        case OPT_FLOAT32:
+            o->float32 = 1;
+            break;
         case OPT_LIST:
         case OPT_INFO:
             if (o->show && o->show != c)
@@ -274,10 +282,11 @@ static void print_info(FILE *fp, const struct index *ix, const char *where)
     struct window_table t;
     uint64_t windows = 0;
     fprintf(fp, "entries\t%llu\naxes\t%u\ndim\t%u\nsim\t%s\nshares\t%s\ncompressed\t%s\n"
-            "kind\t%s%s\n",
+            "kind\t%s%s\nstorage\t%s\n",
             (unsigned long long)ix->count, ix->axes, ix->dim, index_sim_name(ix->sim),
             ix->has_shares ? "yes" : "no", ix->compressed ? "yes" : "no",
-            index_kind_name(ix->kind), ix->kind_recorded ? "" : " (not recorded: format 1)");
+            index_kind_name(ix->kind), ix->kind_recorded ? "" : " (not recorded: format 1)",
+            ix->float32 ? "float32" : "float64");
     if (ix->pipeline[0])
         fprintf(fp, "pipeline\t%s\n", ix->pipeline);
     if (ix->learned)
@@ -304,7 +313,7 @@ static void print_info(FILE *fp, const struct index *ix, const char *where)
 static void show(const char *path, int list)
 {
     struct index ix;
-    cli_index_open(&ix, path);
+    cli_index_open(&ix, path, 1);
     if (list)
         print_list(stdout, &ix);
     else
@@ -324,6 +333,8 @@ static void build(const struct options *o)
         (o->nblocks && index_build_set_blocks(&bd, o->weights, o->nblocks, &d) < 0) ||
         (o->pipeline && index_build_set_pipeline(&bd, o->pipeline, &d) < 0))
         cli_fail(NULL, &d);
+    if (o->float32)
+        index_builder_set_float32(bd.b);
     /* The temporary file exists from here on; any failure removes it. */
     cli_output_open(&out, o->out_path);
     if (o->append && index_build_append(&bd, o->out_path, &d) < 0)

@@ -220,7 +220,7 @@ int main(int argc, char **argv)
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    cli_index_open(&ix, o.in_path);
+    cli_index_open(&ix, o.in_path, 1);
     init_sim(&qs, &o, &ix);
     int nfiles = o.nqueries ? o.nqueries : 1;
     struct qfile *files = cli_malloc(NULL, (size_t)nfiles * sizeof *files);

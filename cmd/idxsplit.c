@@ -135,7 +135,7 @@ int main(int argc, char **argv)
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    cli_index_open(&ix, o.in_path);
+    cli_index_open(&ix, o.in_path, 0);
     if (index_split_init(&sp, &ix, o.shards, &d) < 0)
         cli_fail(cli_input_name(o.in_path), &d);
     write_shards(&sp, &o);

@@ -228,7 +228,7 @@ int cli_parse_sim(const char *arg);
 
 /* Open an index file, or standard input for NULL or "-", or fail naming
  * it (exit 1); close it with index_close. */
-void cli_index_open(struct index *ix, const char *path);
+void cli_index_open(struct index *ix, const char *path, int narrow);
 
 struct window_table;
 /* The window table of ix's entries (window.h: which are windows

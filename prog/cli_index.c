@@ -19,11 +19,12 @@ int cli_parse_sim(const char *arg)
 }
 
 /* Open the index at path (NULL or "-": standard input) or fail naming it;
- * index_close releases it, however it was opened. */
-void cli_index_open(struct index *ix, const char *path)
+ * narrow keeps a float32 index's entries as floats (index_open_narrow, for
+ * the scan alone).  index_close releases it, however it was opened. */
+void cli_index_open(struct index *ix, const char *path, int narrow)
 {
     struct diag d = {0, ""};
-    if (index_open(ix, path, &d) < 0)
+    if ((narrow ? index_open_narrow(ix, path, &d) : index_open(ix, path, &d)) < 0)
         cli_fail(cli_input_name(path), &d);
 }
 

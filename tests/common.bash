@@ -178,3 +178,17 @@ bvh_variant() {
 xpath_count() {
     xmllint --xpath "count($1)" "$2"
 }
+
+# The recommended pipeline's vectors of the bundled motions into $1/z and
+# of the bundled queries into $1/q, one NAME.vec each (setup_file of the
+# index tests).
+pipeline_examples() {
+    local m ex="$MOCAPIDX_SRCDIR/examples"
+    mkdir -p "$1/z" "$1/q"
+    for m in "$ex"/motions/*.bvh.gz; do
+        "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$m" > "$1/z/$(basename "$m" .bvh.gz).vec"
+    done
+    for m in "$ex"/queries/*.bvh.gz; do
+        "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$m" > "$1/q/$(basename "$m" .bvh.gz).vec"
+    done
+}

@@ -94,7 +94,7 @@ list() {
     expect_status 0
     [ "$output" = "$(printf 'a.b\t-\t-\nwalk01\twalk\t-\nwalk02\twalk\t-\nrun01\trun\t-\nrun02\trun\t-')" ]
     run idxbuild --info db.idx
-    [ "$output" = "$(printf 'entries\t5\naxes\t1\ndim\t3\nsim\tfirst\nshares\tno\ncompressed\tno\nkind\taxes')" ]
+    [ "$output" = "$(printf 'entries\t5\naxes\t1\ndim\t3\nsim\tfirst\nshares\tno\ncompressed\tno\nkind\taxes\nstorage\tfloat64')" ]
 }
 
 @test "idxbuild DIR: a directory stands for its vector files, in byte order" {
@@ -528,7 +528,7 @@ list() {
     check axes 65 "The header says each entry has 65 axes; the limit is 1 to 64."
     check sim 3 "The header records an unknown similarity 3."
     check flags 1 "so the shares section should be 24 bytes, but it is 0."
-    check flags 4 "The header has unknown flags 0x4; a later mocapidx may have written it (this program reads format 2.1)."
+    check flags 8 "The header has unknown flags 0x8; a later mocapidx may have written it (this program reads format 2.2)."
     check flags 2 "The header of a version 2.0 index has the extensions flag, which version 2.1 introduced."
     check hsize 128 "The header says it is 128 bytes long; version 1 and 2 headers are 144."
     check reserved 7 "The header records an unknown kind of vector 7; 1 (axes) and 2 (summary) are known."

@@ -10,13 +10,8 @@ SHARDS="$SCRIPTS/shards"
 
 setup_file() {
     local t=$BATS_FILE_TMPDIR m
-    mkdir -p "$t/z" "$t/q" "$t/p"
-    for m in "$EX"/motions/*.bvh.gz; do
-        "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$m" > "$t/z/$(basename "$m" .bvh.gz).vec"
-    done
-    for m in "$EX"/queries/*.bvh.gz; do
-        "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$m" > "$t/q/$(basename "$m" .bvh.gz).vec"
-    done
+    mkdir -p "$t/p"
+    pipeline_examples "$t"
     idxbuild -s zcos -o "$t/z.idx" -l walk "$t"/z/0[2678]_*.vec -l other "$t"/z/0[59]_*.vec
     # principal axes with their shares: eros's weights come from them
     for m in 02_01 02_03 05_03 05_08 07_01 08_01 09_01 09_02 09_03 05_10; do

@@ -122,6 +122,16 @@ struct index_shard {
     const double *weights;              /* axes */
 };
 
+/* zcos's statistics stored at build time (format 2.1's stats record):
+ * the column means and 1/deviations (values each) and every entry's
+ * standardised row norms (count x rows), which query_sim_init would
+ * otherwise compute over all entries before each query. */
+struct index_stats {
+    uint32_t values, rows;
+    const double *center, *inv_scale;   /* values each */
+    const double *znorm;                /* count x rows */
+};
+
 /* An index opened for reading.  All pointers point into the mapping (or
  * the inflated copy) and stay valid until index_close. */
 struct index {
@@ -133,7 +143,13 @@ struct index {
     int kind_recorded;          /* 0 for a format 1 index */
     int has_shares;             /* entries carry variance shares */
     int compressed;             /* the file (or standard input) was gzip */
-    const double *vectors;      /* count * axes * dim */
+    /* The entries' values, count * axes * dim: doubles into the file, or,
+     * for float32 storage (format 2.2), the floats vectors32 into the file
+     * and vectors a widened copy of them, or NULL when the index was opened
+     * with index_open_narrow (index_entry reads either). */
+    const double *vectors;
+    int float32;
+    const float *vectors32;
     const double *shares;       /* count * axes variance shares (0 when !has_shares) */
     /* The entries' layout and rows.  With one block, rows = axes rows of
      * dim values; with several (recorded since format 2.1) the header's
@@ -148,6 +164,8 @@ struct index {
     char pipeline[INDEX_MAX_PIPELINE + 1];
     int is_shard;               /* the index is a shard of a larger one */
     struct index_shard shard;
+    int has_stats;              /* zcos's statistics are stored */
+    struct index_stats stats;
     /* private */
     const unsigned char *entries;
     const char *strings;
@@ -155,6 +173,7 @@ struct index {
     void *base;
     size_t base_len;
     int mapped;
+    double *widened;            /* vectors of a float32 index, owned */
 };
 
 /* Open and validate an index file (plain or gzip), or standard input for
@@ -162,6 +181,11 @@ struct index {
  * count, offset, string or vector norm is an error naming the section.
  * Whatever was opened, index_close releases it. */
 int index_open(struct index *ix, const char *path, struct diag *d);
+
+/* The same, but a float32 index keeps its entries as floats alone
+ * (vectors NULL): for the scan of idxquery, which reads them one entry at
+ * a time through index_entry and so needs half the memory of a copy. */
+int index_open_narrow(struct index *ix, const char *path, struct diag *d);
 
 /* Validate an index image already in memory (the fuzz harness; index_open
  * uses it).  The buffer must stay alive; it is not freed by index_close. */
@@ -176,6 +200,26 @@ const char *index_label(const struct index *ix, uint64_t i);
 static inline const double *index_vector(const struct index *ix, uint64_t i)
 {
     return ix->vectors + (size_t)i * ix->axes * ix->dim;  /* axes 1, dim the values with blocks */
+}
+
+/* Entry i's values as doubles whatever the storage: a pointer into the
+ * index, or, for floats not widened, buf (axes * dim doubles) filled
+ * with them (exactly: every float is a double). */
+static inline const double *index_entry(const struct index *ix, uint64_t i,
+                                        double *restrict buf)
+{
+    size_t n = (size_t)ix->axes * ix->dim, j = 0;
+    if (ix->vectors)
+        return ix->vectors + (size_t)i * n;
+    const float *restrict f = ix->vectors32 + (size_t)i * n;
+    /* Eight at a time, which the compiler turns into SIMD conversions at
+     * -O2: this runs over every value of every query's scan. */
+    for (; j + 8 <= n; j += 8)
+        for (size_t k = 0; k < 8; k++)
+            buf[j + k] = f[j + k];
+    for (; j < n; j++)
+        buf[j] = f[j];
+    return buf;
 }
 
 /* Building an index: collect entries in memory, then write. */
@@ -229,6 +273,12 @@ int index_builder_add_range(struct index_builder *b, const struct index *ix, uin
  * i's label.  Valid until the next change to b. */
 void index_builder_view(const struct index_builder *b, struct index *ix);
 const char *index_builder_label(const struct index_builder *b, uint64_t i);
+
+/* Store the entries as floats (format 2.2): every value added so far and
+ * from now on is rounded to the nearest float, so that what is computed
+ * over the builder (learning, statistics) sees what the file will hold. */
+void index_builder_set_float32(struct index_builder *b);
+int index_builder_float32(const struct index_builder *b);
 
 /* Add every entry of an opened index (merge, append). */
 int index_builder_add_index(struct index_builder *b, const struct index *ix, int replace,

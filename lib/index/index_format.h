@@ -19,7 +19,8 @@
 
 #define MAGIC "MOCAPIDX"
 #define VERSION_MAJOR 2u      /* 2.0 records the kind of vector; 1.x opens */
-#define VERSION_MINOR 1u      /* 2.1 adds the extension records; written only when used */
+#define VERSION_MINOR 2u      /* 2.1 adds the extension records, 2.2 float32 vectors;
+                               * each written only when used */
 #define HEADER_SIZE 144u
 #define ENTRY_SIZE 24u
 #define FLAG_SHARES 1u
@@ -27,7 +28,10 @@
  * strings slot's reserved field holds their size.  A 2.0 reader refuses
  * the unknown flag, so it never misreads an index it cannot understand. */
 #define FLAG_EXTENSIONS 2u
-#define FLAGS_KNOWN (FLAG_SHARES | FLAG_EXTENSIONS)
+/* Since 2.2: the vectors section holds floats (binary32), not doubles,
+ * half the bytes to map and scan; a 2.1 reader refuses the unknown flag. */
+#define FLAG_FLOAT32 4u
+#define FLAGS_KNOWN (FLAG_SHARES | FLAG_EXTENSIONS | FLAG_FLOAT32)
 /* The extension area: u32 CRC-32 of the rest of the area, u32 record
  * count; then each record: u32 tag, u32 zero, u64 payload size, the
  * payload, zeros to the next multiple of 8. */
@@ -52,6 +56,12 @@
  * f64 zcenter[values], zinv[values], weights[axes] (struct index_shard). */
 #define EXT_SHARD 4u
 #define SHARD_HEAD 32u
+/* Stats: what zcos computes over all entries before a query, stored at
+ * build time so that a query reads the entries once: u32 values, u32 rows,
+ * then f64 center[values], inv_scale[values], znorm[count x rows]
+ * (struct index_stats); before a shard record. */
+#define EXT_STATS 5u
+#define STATS_HEAD 8u
 #define NORM_TOLERANCE 1e-6
 
 /* Similarity names by enum value (index_sim_parse, index_sim_name, the

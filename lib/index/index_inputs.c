@@ -523,6 +523,10 @@ static int add_index(struct index_build *bd, const char *path, const char *where
                         "index holds one kind: its vectors must come from the same pipeline.",
                         index_kind_name(ix->kind), index_kind_name((enum index_kind)bd->kind),
                         bd->kind_from);
+    /* Floats cannot give back the digits they lost, so one float32 index
+     * makes the whole build float32 (mocapidx-index(5)). */
+    if (ix->float32)
+        index_builder_set_float32(bd->b);
     if (index_builder_set_source(bd->b, where) < 0)
         return diag_set(d, 0, "Out of memory.");
     /* --blocks and an index before any vector file: the index's block

@@ -102,6 +102,9 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
     if ((h->flags & FLAG_EXTENSIONS) && (h->major < 2 || (h->major == 2 && h->minor < 1)))
         return diag_set(d, 0, "The header of a version %u.%u index has the extensions flag, "
                         "which version 2.1 introduced.", h->major, h->minor);
+    if ((h->flags & FLAG_FLOAT32) && (h->major < 2 || (h->major == 2 && h->minor < 2)))
+        return diag_set(d, 0, "The header of a version %u.%u index has the float32 flag, "
+                        "which version 2.2 introduced.", h->major, h->minor);
     if (h->dim < 1 || h->dim > INDEX_MAX_DIM)
         return diag_set(d, 0, "The header says the vectors have %u values; the limit is 1 to %u.",
                         h->dim, INDEX_MAX_DIM);
@@ -133,15 +136,17 @@ static int header_decode(struct header *h, const unsigned char *p, uint64_t *tot
     uint64_t expect[NSEC] = {
         h->count * ENTRY_SIZE,
         (h->flags & FLAG_SHARES) ? h->count * h->axes * 8 : 0,
-        h->count * h->axes * h->dim * 8,
+        h->count * h->axes * h->dim * ((h->flags & FLAG_FLOAT32) ? 4 : 8),
         0,
     };
     for (int s = 0; s < SEC_STRINGS; s++)
         if (h->sec[s].size != expect[s])
             return diag_set(d, 0, "The header says the index holds %llu entries (k = %u, n = %u), "
-                            "so the %s section should be %llu bytes, but it is %llu.",
+                            "so the %s section should be %llu bytes%s, but it is %llu.",
                             (unsigned long long)h->count, h->axes, h->dim, index_section_name[s],
-                            (unsigned long long)expect[s], (unsigned long long)h->sec[s].size);
+                            (unsigned long long)expect[s],
+                            s == SEC_VECTORS && (h->flags & FLAG_FLOAT32) ? " (floats)" : "",
+                            (unsigned long long)h->sec[s].size);
     uint64_t max_strings = h->count * 2 * (INDEX_MAX_STRING + 1);
     if (h->sec[SEC_STRINGS].size < 4 || h->sec[SEC_STRINGS].size > max_strings)
         return diag_set(d, 0, "The strings section is %llu bytes; %llu entries need 4 to %llu.",
@@ -349,6 +354,33 @@ static int read_shard(struct index *ix, const struct header *h, const unsigned c
     return 0;
 }
 
+/* The stats record (index_format.h) into ix->stats, checked against the
+ * index: the entries' values and rows, finite numbers, deviations and
+ * norms not negative. */
+static int read_stats(struct index *ix, const struct header *h, const unsigned char *p,
+                      uint64_t size, struct diag *d)
+{
+    struct index_stats *st = &ix->stats;
+    if (size < STATS_HEAD)
+        return diag_set(d, 0, "The stats record is invalid: %llu bytes.", (unsigned long long)size);
+    st->values = get32(p);
+    st->rows = get32(p + 4);
+    uint64_t want = STATS_HEAD + 8 * (2 * (uint64_t)st->values + h->count * st->rows);
+    if (st->values != ix->rows.values || st->rows != ix->rows.n || size != want)
+        return diag_set(d, 0, "The stats record holds statistics of %u values and %u rows in "
+                        "%llu bytes; the entries have %u values in %u rows.", st->values,
+                        st->rows, (unsigned long long)size, ix->rows.values, ix->rows.n);
+    const double *v = (const double *)(const void *)(p + STATS_HEAD);
+    st->center = v;
+    st->inv_scale = v + st->values;
+    st->znorm = v + 2 * (size_t)st->values;
+    for (uint64_t i = 0; i < (want - STATS_HEAD) / 8; i++)
+        if (!isfinite(v[i]) || (i >= st->values && v[i] < 0))
+            return diag_set(d, 0, "The stats record holds %g.", v[i]);
+    ix->has_stats = 1;
+    return 0;
+}
+
 /* The extension records after the strings section (index_format.h): their
  * CRC, then each record in turn; a tag this version does not know is an
  * error, since skipping it could misread the entries. */
@@ -364,7 +396,7 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
         return diag_set(d, 0, "The extension area holds %u records; 1 to %u are allowed.", count,
                         EXT_MAX_RECORDS);
     uint64_t at = EXT_HEAD;
-    int seen_layout = 0, seen_learned = 0, seen_pipeline = 0, seen_shard = 0;
+    int seen_layout = 0, seen_learned = 0, seen_pipeline = 0, seen_shard = 0, seen_stats = 0;
     for (uint32_t r = 0; r < count; r++) {
         if (h->ext_size - at < EXT_RECORD_HEAD)
             return diag_set(d, 0, "The extension area ends inside record %u.", r + 1);
@@ -389,16 +421,22 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
             if (read_pipeline(ix, q + EXT_RECORD_HEAD, size, d) < 0)
                 return -1;
             seen_pipeline = 1;
+        } else if (tag == EXT_STATS && !seen_stats && !seen_shard) {
+            if (!seen_layout && !seen_learned && index_layout_rows(&ix->layout, &ix->rows, d) < 0)
+                return -1;
+            if (read_stats(ix, h, q + EXT_RECORD_HEAD, size, d) < 0)
+                return -1;
+            seen_layout = seen_learned = seen_stats = 1;    /* they come before it */
         } else if (tag == EXT_SHARD && !seen_shard) {
             if (!seen_layout && !seen_learned && index_layout_rows(&ix->layout, &ix->rows, d) < 0)
                 return -1;
             if (read_shard(ix, h, q + EXT_RECORD_HEAD, size, d) < 0)
                 return -1;
-            seen_layout = seen_learned = seen_pipeline = seen_shard = 1;     /* the last record */
+            seen_layout = seen_learned = seen_pipeline = seen_shard = seen_stats = 1; /* the last */
         } else {
             return diag_set(d, 0, "Extension record %u has tag %u, %s.", r + 1, tag,
                             tag == EXT_LAYOUT || tag == EXT_LEARNED || tag == EXT_PIPELINE ||
-                            tag == EXT_SHARD
+                            tag == EXT_SHARD || tag == EXT_STATS
                                 ? "out of order or given twice"
                                 : "unknown to this version (a later mocapidx may have written "
                                   "the index)");
@@ -415,8 +453,65 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
     return 0;
 }
 
-/* Validate an index image: everything index.h promises. */
-int index_open_memory(struct index *ix, const void *data, size_t len, struct diag *d)
+/* The unit-length check of entries first .. end - 1: rc 1 and the first
+ * bad row's entry, row and length, or -1 when out of memory. */
+struct norm_part {
+    const struct index *ix;
+    uint64_t first, end, entry;
+    uint32_t row;
+    double norm;
+    int rc;
+};
+
+/* Below this many entries the check stays on one core. */
+#define NORM_SPLIT_MIN ((uint64_t)1 << 17)
+
+/* Check one part (a thread's body, or the caller's). */
+static void *norm_part(void *arg)
+{
+    struct norm_part *p = arg;
+    const struct index_rows *r = &p->ix->rows;
+    double *buf = NULL;
+    p->rc = 0;
+    if (p->ix->float32 && !(buf = malloc((size_t)r->values * sizeof *buf))) {
+        p->rc = -1;
+        return NULL;
+    }
+    for (uint64_t i = p->first; i < p->end && !p->rc; i++) {
+        const double *e = index_entry(p->ix, i, buf);
+        for (uint32_t j = 0; j < r->n; j++) {
+            const double *v = e + r->off[j];    /* SIMD-friendly: every open runs it */
+            double norm = sqrt(vec_dot(v, v, r->len[j]));
+            if (!(fabs(norm - 1.0) <= NORM_TOLERANCE)) {
+                *p = (struct norm_part){p->ix, p->first, p->end, i, j, norm, 1};
+                break;
+            }
+        }
+    }
+    free(buf);
+    return NULL;
+}
+
+/* A float32 index's entries widened to doubles (ix->widened, released by
+ * index_close), for the programs that compute over them as doubles. */
+static int widen(struct index *ix, struct diag *d)
+{
+    size_t n = (size_t)ix->count * ix->axes * ix->dim;
+    void *w;
+    if (posix_memalign(&w, 64, n * sizeof(double)) != 0)
+        return diag_set(d, 0, "Out of memory for the %zu values of the float32 index as "
+                        "doubles.", n);
+    ix->widened = w;
+    for (size_t i = 0; i < n; i++)
+        ix->widened[i] = ix->vectors32[i];
+    ix->vectors = ix->widened;
+    return 0;
+}
+
+/* Validate an index image (index_open_memory); narrow leaves the floats
+ * of a float32 index unwidened. */
+static int open_memory(struct index *ix, const void *data, size_t len, int narrow,
+                       struct diag *d)
 {
     const unsigned char *p = data;
     struct header h;
@@ -462,7 +557,11 @@ int index_open_memory(struct index *ix, const void *data, size_t len, struct dia
     ix->entries = p + h.sec[SEC_ENTRIES].off;
     ix->strings = (const char *)p + h.sec[SEC_STRINGS].off;
     ix->strings_size = h.sec[SEC_STRINGS].size;
-    ix->vectors = (const double *)(const void *)(p + h.sec[SEC_VECTORS].off);
+    ix->float32 = (h.flags & FLAG_FLOAT32) != 0;
+    if (ix->float32)
+        ix->vectors32 = (const float *)(const void *)(p + h.sec[SEC_VECTORS].off);
+    else
+        ix->vectors = (const double *)(const void *)(p + h.sec[SEC_VECTORS].off);
     ix->shares = ix->has_shares ? (const double *)(const void *)(p + h.sec[SEC_SHARES].off) : NULL;
     index_layout_single(&ix->layout, h.axes, h.dim);
     if (h.flags & FLAG_EXTENSIONS) {
@@ -486,19 +585,34 @@ int index_open_memory(struct index *ix, const void *data, size_t len, struct dia
                                 "variance share %g, outside [0, 1].", index_name(ix, i / h.axes),
                                 (unsigned long long)(i % h.axes) + 1, s);
         }
-    const struct index_rows *r = &ix->rows;
-    for (uint64_t i = 0; i < h.count; i++) {
-        const double *e = ix->vectors + i * r->values;
-        for (uint32_t j = 0; j < r->n; j++) {
-            const double *v = e + r->off[j];    /* checked on every open: SIMD-friendly */
-            double norm = sqrt(vec_dot(v, v, r->len[j]));
-            if (!(fabs(norm - 1.0) <= NORM_TOLERANCE))
-                return diag_set(d, 0, "The vectors section is invalid: entry %s's %s %u has "
-                                "length %.9g, not 1.", index_name(ix, i),
-                                ix->layout.nblocks > 1 ? "row" : "axis", j + 1, norm);
-        }
-    }
+    /* Every row of unit length: checked on two cores for a large index,
+     * the first bad entry of either half reported (the lower). */
+    struct norm_part lo = {ix, 0, h.count / 2, 0, 0, 0, 0};
+    struct norm_part hi = {ix, h.count / 2, h.count, 0, 0, 0, 0};
+    pthread_t thread;
+    int threaded = h.count >= NORM_SPLIT_MIN && sysconf(_SC_NPROCESSORS_ONLN) >= 2 &&
+                   pthread_create(&thread, NULL, norm_part, &hi) == 0;
+    if (!threaded)
+        lo.end = h.count;
+    norm_part(&lo);
+    if (threaded)
+        pthread_join(thread, NULL);
+    const struct norm_part *bad = lo.rc ? &lo : hi.rc && threaded ? &hi : NULL;
+    if (bad && bad->rc < 0)
+        return diag_set(d, 0, "Out of memory.");
+    if (bad)
+        return diag_set(d, 0, "The vectors section is invalid: entry %s's %s %u has "
+                        "length %.9g, not 1.", index_name(ix, bad->entry),
+                        ix->layout.nblocks > 1 ? "row" : "axis", bad->row + 1, bad->norm);
+    if (ix->float32 && !narrow && widen(ix, d) < 0)
+        return -1;
     return 0;
+}
+
+/* Validate an index image: everything index.h promises. */
+int index_open_memory(struct index *ix, const void *data, size_t len, struct diag *d)
+{
+    return open_memory(ix, data, len, 0, d);
 }
 
 /* Inflate a gzip-compressed index into a 64-byte aligned buffer.  The
@@ -585,7 +699,7 @@ done:
 /* Read standard input (plain or gzip) whole into a 64-byte aligned buffer
  * that grows as data arrives, and validate it: index_open's way for "-",
  * since a pipe can be neither mapped nor read twice. */
-static int open_stdin(struct index *ix, struct diag *d)
+static int open_stdin(struct index *ix, int narrow, struct diag *d)
 {
     struct input in;
     if (input_open(&in, NULL, d) < 0)
@@ -620,7 +734,7 @@ static int open_stdin(struct index *ix, struct diag *d)
     }
     int gzip = in.z != NULL;
     input_close(&in);
-    if (index_open_memory(ix, data, len, d) < 0) {
+    if (open_memory(ix, data, len, narrow, d) < 0) {
         free(data);
         return -1;
     }
@@ -634,12 +748,12 @@ static int open_stdin(struct index *ix, struct diag *d)
 /* Open an index: map a plain file, inflate a gzip one, read standard input
  * (path NULL or "-") whole; then validate.  index_close releases any of
  * them. */
-int index_open(struct index *ix, const char *path, struct diag *d)
+static int open_path(struct index *ix, const char *path, int narrow, struct diag *d)
 {
     unsigned char magic[2] = {0, 0};
     memset(ix, 0, sizeof *ix);
     if (!path || strcmp(path, "-") == 0)
-        return open_stdin(ix, d);
+        return open_stdin(ix, narrow, d);
     int fd = open(path, O_RDONLY);
     if (fd < 0)
         return diag_set(d, 0, "Cannot open the index: %s.", strerror(errno));
@@ -660,7 +774,7 @@ int index_open(struct index *ix, const char *path, struct diag *d)
         size_t len;
         if (inflate_file(path, &buf, &len, d) < 0)
             return -1;
-        if (index_open_memory(ix, buf, len, d) < 0) {
+        if (open_memory(ix, buf, len, narrow, d) < 0) {
             free(buf);
             return -1;
         }
@@ -677,12 +791,14 @@ int index_open(struct index *ix, const char *path, struct diag *d)
         return index_open_memory(ix, hdr, got > 0 ? (size_t)got : 0, d);
     }
     size_t len = (size_t)st.st_size;
-    void *map = mmap(NULL, len, PROT_READ, MAP_PRIVATE, fd, 0);
+    /* Populated at once: the open reads every page (the CRCs), and
+     * faulting them in one by one costs more than the reading. */
+    void *map = mmap(NULL, len, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
     int e = errno;
     close(fd);
     if (map == MAP_FAILED)
         return diag_set(d, 0, "Cannot map the index into memory: %s.", strerror(e));
-    if (index_open_memory(ix, map, len, d) < 0) {
+    if (open_memory(ix, map, len, narrow, d) < 0) {
         munmap(map, len);
         return -1;
     }
@@ -692,9 +808,22 @@ int index_open(struct index *ix, const char *path, struct diag *d)
     return 0;
 }
 
-/* Release what index_open mapped or inflated. */
+/* Open an index, widening float32 entries (index.h). */
+int index_open(struct index *ix, const char *path, struct diag *d)
+{
+    return open_path(ix, path, 0, d);
+}
+
+/* Open an index, a float32 one's entries left as floats (index.h). */
+int index_open_narrow(struct index *ix, const char *path, struct diag *d)
+{
+    return open_path(ix, path, 1, d);
+}
+
+/* Release what index_open mapped, inflated or widened. */
 void index_close(struct index *ix)
 {
+    free(ix->widened);
     if (ix->base) {
         if (ix->mapped)
             munmap(ix->base, ix->base_len);

@@ -8,6 +8,7 @@
 #include <zlib.h>
 #include "index.h"
 #include "index_format.h"
+#include "query.h"
 #include "strmap.h"
 
 /* Encode a header into its 144 bytes, CRC included (for the writer). */
@@ -63,6 +64,7 @@ struct index_builder {
     int has_shard;              /* a shard: the shard record, its arrays in shard_buf */
     struct index_shard shard;
     double *shard_buf;
+    int float32;                /* write the vectors as floats (values rounded on adding) */
 };
 
 /* A new, empty builder (similarity "first"); NULL when out of memory. */
@@ -200,6 +202,21 @@ int index_builder_set_shard(struct index_builder *b, const struct index_shard *s
     b->shard.weights = buf + 2 * (size_t)sh->values;
     b->has_shard = 1;
     return 0;
+}
+
+/* Store floats (index.h): round what is there, and what comes. */
+void index_builder_set_float32(struct index_builder *b)
+{
+    size_t n = (size_t)b->count * b->axes * b->dim;
+    for (size_t i = 0; i < n; i++)
+        b->vectors[i] = (float)b->vectors[i];
+    b->float32 = 1;
+}
+
+/* 1 when the entries are stored as floats. */
+int index_builder_float32(const struct index_builder *b)
+{
+    return b->float32;
 }
 
 /* The entries so far as an in-memory index (index.h). */
@@ -396,7 +413,7 @@ static int builder_add(struct index_builder *b, const char *name, const char *la
             ss += src[c] * src[c];
         double norm = normalise ? sqrt(ss) : 1.0;   /* divide: correctly rounded */
         for (uint32_t c = 0; c < rows->len[j]; c++)
-            dst[rows->off[j] + c] = src[c] / norm;
+            dst[rows->off[j] + c] = b->float32 ? (double)(float)(src[c] / norm) : src[c] / norm;
     }
     if (shares)
         memcpy(b->shares + (size_t)slot * k, shares, k * sizeof *shares);
@@ -498,6 +515,31 @@ static int sink_pad(struct sink *s, uint64_t align)
     return sink_write(s, zeros, pad, 0);
 }
 
+/* n doubles as floats, a buffer at a time: into the CRC *crc (s NULL) or
+ * the sink (finish with the last). */
+static int floats_out(struct sink *s, const double *v, uint64_t n, int finish, uint32_t *crc)
+{
+    /* Large writes: the page cache then holds the file in large pages,
+     * which a query maps and reads at twice the speed of small ones. */
+    enum { CHUNK = 1 << 22 };
+    float *buf = malloc(CHUNK * sizeof *buf);
+    uint64_t done = 0;
+    if (!buf)
+        return -1;
+    while (done < n) {
+        size_t m = n - done < CHUNK ? (size_t)(n - done) : CHUNK;
+        for (size_t i = 0; i < m; i++)
+            buf[i] = (float)v[done + i];
+        done += m;
+        if (!s)
+            *crc = crc32_fast(*crc, buf, m * sizeof *buf);
+        else if (sink_write(s, buf, m * sizeof *buf, finish && done == n) < 0)
+            break;
+    }
+    free(buf);
+    return done < n ? -1 : 0;
+}
+
 /* Append n doubles (or u64s, as bits) little-endian at *p. */
 static void put_doubles(unsigned char **p, const void *v, size_t n)
 {
@@ -531,8 +573,8 @@ static void put_shard(unsigned char **q, const struct index_shard *sh, uint64_t 
 
 /* The extension area (index_format.h) of b into *out (malloc'ed; *size 0
  * and *out NULL when there is nothing to record). */
-static int ext_build(const struct index_builder *b, unsigned char **out, uint32_t *size,
-                     struct diag *d)
+static int ext_build(const struct index_builder *b, const struct query_sim *zs,
+                     unsigned char **out, uint32_t *size, struct diag *d)
 {
     const struct index_layout *l = &b->layout;
     const struct index_learned *m = &b->learned;
@@ -547,9 +589,17 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
     uint64_t total = EXT_HEAD + (lay ? EXT_RECORD_HEAD + lay : 0) + (learn ? EXT_RECORD_HEAD + learn : 0) +
                      (pipe ? EXT_RECORD_HEAD + (pipe + 7) / 8 * 8 : 0);
     total += shard ? EXT_RECORD_HEAD + shard : 0;
+    /* zcos's statistics, unless they would not fit: queries then compute
+     * them as before the record existed. */
+    uint64_t stats = zs ? STATS_HEAD + 8 * (2 * (uint64_t)zs->rows.values +
+                                            b->count * zs->rows.n) : 0;
+    if (stats && total + EXT_RECORD_HEAD + stats <= EXT_MAX_SIZE)
+        total += EXT_RECORD_HEAD + stats;
+    else
+        stats = 0;
     *out = NULL;
     *size = 0;
-    if (!lay && !learn && !pipe && !shard)
+    if (!lay && !learn && !pipe && !shard && !stats)
         return 0;
     if (total > EXT_MAX_SIZE)
         return diag_set(d, 0, "The learned similarity needs %llu bytes, more than an index "
@@ -557,7 +607,7 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
     unsigned char *p = calloc(1, (size_t)total), *q;
     if (!p)
         return diag_set(d, 0, "Out of memory for the index's extension records.");
-    put32(p + 4, (lay != 0) + (learn != 0) + (pipe != 0) + (shard != 0));
+    put32(p + 4, (lay != 0) + (learn != 0) + (pipe != 0) + (stats != 0) + (shard != 0));
     q = p + EXT_HEAD;
     if (lay) {
         put32(q, EXT_LAYOUT);
@@ -598,6 +648,17 @@ static int ext_build(const struct index_builder *b, unsigned char **out, uint32_
         memcpy(q + EXT_RECORD_HEAD, b->pipeline, (size_t)pipe);
         q += EXT_RECORD_HEAD + (pipe + 7) / 8 * 8;
     }
+    if (stats) {
+        put32(q, EXT_STATS);
+        put64(q + 8, stats);
+        q += EXT_RECORD_HEAD;
+        put32(q, zs->rows.values);
+        put32(q + 4, zs->rows.n);
+        q += STATS_HEAD;
+        put_doubles(&q, zs->center, zs->rows.values);
+        put_doubles(&q, zs->inv_scale, zs->rows.values);
+        put_doubles(&q, zs->znorm, (size_t)b->count * zs->rows.n);
+    }
     if (shard)
         put_shard(&q, &b->shard, shard);
     put32(p, crc_of(p + 4, total - 4));
@@ -623,6 +684,8 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
     struct strmap labels = {0, 0, NULL, NULL};
     struct sink *s = calloc(1, sizeof *s);
     uint64_t ssize = 0, scap = 0;
+    struct query_sim zs;
+    memset(&zs, 0, sizeof zs);
 
     entries = malloc((size_t)b->count * ENTRY_SIZE);
     if (!s || !entries)
@@ -663,32 +726,50 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
     h.axes = b->axes;
     h.count = b->count;
     h.sim = b->sim;
-    h.flags = b->shares_mode == 1 ? FLAG_SHARES : 0;
+    h.flags = (b->shares_mode == 1 ? FLAG_SHARES : 0) | (b->float32 ? FLAG_FLOAT32 : 0);
     h.kind = b->kind != INDEX_KIND_UNKNOWN ? b->kind : index_kind_default(b->sim);
     const void *data[NSEC] = {entries, b->shares, b->vectors, strings};
     uint64_t size[NSEC] = {
         b->count * ENTRY_SIZE,
         b->shares_mode == 1 ? b->count * b->axes * 8 : 0,
-        b->count * b->axes * b->dim * 8,
+        b->count * b->axes * b->dim * (b->float32 ? 4 : 8),
         ssize,
     };
-    uint64_t off = HEADER_SIZE;
+    uint64_t off = HEADER_SIZE, nvalues = b->count * b->axes * b->dim;
     for (int i = 0; i < NSEC; i++) {
         off = (off + index_section_align[i] - 1) / index_section_align[i] * index_section_align[i];
         h.sec[i].off = off;
         h.sec[i].size = size[i];
-        h.sec[i].crc = crc_of(data[i], size[i]);
+        if (i == SEC_VECTORS && b->float32) {
+            if (floats_out(NULL, b->vectors, nvalues, 0, &h.sec[i].crc) < 0)
+                goto oom;
+        } else
+            h.sec[i].crc = crc_of(data[i], size[i]);
         off += size[i];
     }
+    /* zcos's statistics, computed as a query of the index would (the
+     * whole index's, for a shard), so that queries need not. */
+    if (b->sim == INDEX_SIM_ZCOS) {
+        struct index view;
+        index_builder_view(b, &view);
+        if (b->has_shard) {
+            view.is_shard = 1;
+            view.shard = b->shard;
+        }
+        if (query_sim_init(&zs, &view, INDEX_SIM_ZCOS, d) < 0)
+            goto done;
+    }
     /* Extension records (format 2.1): the layout, when there are blocks,
-     * the learned similarity and the pipeline. */
-    if (ext_build(b, &ext, &ext_size, d) < 0)
+     * the learned similarity, the pipeline, the statistics, the shard. */
+    if (ext_build(b, b->sim == INDEX_SIM_ZCOS ? &zs : NULL, &ext, &ext_size, d) < 0)
         goto done;
     if (ext_size) {
-        h.minor = VERSION_MINOR;
+        h.minor = 1;
         h.flags |= FLAG_EXTENSIONS;
         h.ext_size = ext_size;
     }
+    if (b->float32)
+        h.minor = VERSION_MINOR;
     unsigned char hdr[HEADER_SIZE];
     header_encode(&h, hdr);
 
@@ -699,7 +780,9 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
     int bad = sink_write(s, hdr, HEADER_SIZE, 0) < 0;
     for (int i = 0; i < NSEC && !bad; i++)
         bad = sink_pad(s, index_section_align[i]) < 0 ||
-              sink_write(s, data[i], size[i], i == NSEC - 1 && !ext_size) < 0;
+              (i == SEC_VECTORS && b->float32
+                   ? floats_out(s, b->vectors, nvalues, 0, NULL)
+                   : sink_write(s, data[i], size[i], i == NSEC - 1 && !ext_size)) < 0;
     if (ext_size && !bad)
         bad = sink_pad(s, 8) < 0 || sink_write(s, ext, ext_size, 1) < 0;
     if (gzip)
@@ -713,6 +796,7 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
 oom:
     diag_set(d, 0, "Out of memory while writing the index.");
 done:
+    query_sim_free(&zs);
     strmap_free(&labels);
     free(entries);
     free(strings);

@@ -1,9 +1,11 @@
 /* query.c - similarities between motions, and one-pass matching over the
  * vector block of a mapped index (idxquery, idxeval, tests). */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "query.h"
 #include "npy.h"
 #include "stats.h"
@@ -80,10 +82,13 @@ double zcos_median_scale(const double *sd, size_t n, double *tmp)
 /* Every entry's standardised row norms, once the statistics are set. */
 static int zcos_norms(struct query_sim *s, const struct index *ix)
 {
-    size_t kn = s->rows.values, k = s->rows.n;
-    for (uint64_t e = 0; e < ix->count; e++)
+    size_t k = s->rows.n;
+    double *buf = s->scratch;   /* values doubles: an entry of floats as doubles */
+    for (uint64_t e = 0; e < ix->count; e++) {
+        const double *v = index_entry(ix, e, buf);
         for (uint32_t j = 0; j < k; j++)
-            s->znorm[e * k + j] = znorm_row(s, j, ix->vectors + e * kn + s->rows.off[j]);
+            s->znorm_buf[e * k + j] = znorm_row(s, j, v + s->rows.off[j]);
+    }
     return 0;
 }
 
@@ -101,8 +106,17 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
     s->center = calloc(kn, sizeof *s->center);
     s->inv_scale = calloc(kn, sizeof *s->inv_scale);
     s->scratch = calloc(kn + k, sizeof *s->scratch);
-    s->znorm = calloc((size_t)ix->count * k, sizeof *s->znorm);
-    if (!s->center || !s->inv_scale || !s->scratch || !s->znorm)
+    if (!s->center || !s->inv_scale || !s->scratch)
+        return diag_set(d, 0, "Out of memory for the column statistics.");
+    if (ix->has_stats) {
+        /* Stored at build time by this very computation. */
+        memcpy(s->center, ix->stats.center, kn * sizeof *s->center);
+        memcpy(s->inv_scale, ix->stats.inv_scale, kn * sizeof *s->inv_scale);
+        s->znorm = ix->stats.znorm;
+        return 0;
+    }
+    s->znorm = s->znorm_buf = calloc((size_t)ix->count * k, sizeof *s->znorm_buf);
+    if (!s->znorm_buf)
         return diag_set(d, 0, "Out of memory for the column statistics of %llu entries.",
                         (unsigned long long)ix->count);
     if (ix->is_shard) {
@@ -114,7 +128,18 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
     /* The entries as a count x values matrix: its column means and
      * deviations. */
     struct matrix all = {(size_t)ix->count, kn, (double *)(uintptr_t)ix->vectors};
+    if (!ix->vectors) {
+        /* Floats not widened (index_open_narrow) of an index without the
+         * stats record: widened for this alone. */
+        if (!(all.data = malloc((size_t)ix->count * kn * sizeof *all.data)))
+            return diag_set(d, 0, "Out of memory for the column statistics of %llu entries.",
+                            (unsigned long long)ix->count);
+        for (size_t i = 0; i < (size_t)ix->count * kn; i++)
+            all.data[i] = ix->vectors32[i];
+    }
     stats_columns(&all, s->center, s->inv_scale);
+    if (!ix->vectors)
+        free(all.data);
     /* Shrink each row's column variances towards the row's typical one:
      * s'^2 = s^2 + (m/2)^2 (query.h), m the median of the row's
      * non-constant column deviations.  The scratch holds the sorted copy. */
@@ -258,9 +283,10 @@ void query_sim_free(struct query_sim *s)
 {
     free(s->center);
     free(s->inv_scale);
-    free(s->znorm);
+    free(s->znorm_buf);
     free(s->scratch);
-    s->center = s->inv_scale = s->znorm = s->scratch = NULL;
+    s->center = s->inv_scale = s->znorm_buf = s->scratch = NULL;
+    s->znorm = NULL;
 }
 
 /* Prepare motion q (row j at row_of(s, q, q_stride, j)) for zcos: into
@@ -444,15 +470,80 @@ static inline int offer(struct query_result *r, const struct query_opts *o, uint
     return 0;
 }
 
-/* Scan every entry once, in storage order, keeping what o asks for; then
- * sort only the kept matches, best first. */
+/* One part of a scan: entries first .. end - 1 into r (appended, or its
+ * top-K heap), with the query prepared in s (read only, so two parts run
+ * at once). */
+struct scan_part {
+    const struct query_sim *s;
+    const struct index *ix;
+    const struct query *q;
+    const struct query_opts *o;
+    const double *qw, *y;
+    double lo;
+    uint64_t first, end;
+    struct query_result *r;
+    struct diag *d;
+    int rc;
+};
+
+/* Scan one part in storage order (the thread's body, or the caller's). */
+static void *scan_part(void *arg)
+{
+    struct scan_part *p = arg;
+    const struct query_sim *s = p->s;
+    const struct index *ix = p->ix;
+    const struct query_opts *o = p->o;
+    const double *vs = s->entry_shares, *proj = s->learn ? s->learn->projected : NULL;
+    size_t n = s->dim, out = s->learn ? s->learn->out_dim : 0;
+    double *buf = NULL;
+    p->rc = 0;
+    /* Floats not widened are read an entry at a time into buf, as the
+     * doubles they are, so both storages rank alike. */
+    if (!ix->vectors && !p->y && !(buf = malloc((size_t)s->stride * sizeof *buf))) {
+        p->rc = diag_set(p->d, 0, "Out of memory.");
+        return NULL;
+    }
+    for (uint64_t i = p->first; i < p->end; i++) {
+        double sim;
+        const double *v = p->y ? NULL : index_entry(ix, i, buf);
+        if (p->y)
+            sim = learn_cosine(p->y, proj + i * out, out);
+        else if (s->sim == INDEX_SIM_ZCOS)
+            sim = zcos_against(s, v, s->znorm + i * s->rows.n);
+        else if (s->k == 1)
+            sim = clamp01(fabs(vec_dot(p->q->axes, v, n)));
+        else
+            sim = sim_core(s, p->q->axes, n, p->qw, v, n, vs ? vs + i * s->share_stride : NULL);
+        if (o->threshold) {
+            if (o->by_angle) {
+                if (sim < p->lo || query_angle_deg(sim) > o->angle_deg)
+                    continue;
+            } else if (1.0 - sim > o->eps) {
+                continue;
+            }
+        }
+        if (offer(p->r, o, i, sim, p->d) < 0) {
+            p->rc = -1;
+            break;
+        }
+    }
+    free(buf);
+    return NULL;
+}
+
+/* Below this many entries a scan stays on one core (a thread costs more
+ * than it saves). */
+#define SCAN_SPLIT_MIN ((uint64_t)1 << 17)
+
+/* Scan every entry once, keeping what o asks for; then sort only the kept
+ * matches, best first.  A large index is scanned in two halves on two
+ * cores, each keeping its own matches (its K best), merged and sorted by
+ * the same total order (similarity, then entry), so the result is the
+ * one-core result exactly. */
 int query_scan(const struct query_sim *s, const struct index *ix, const struct query *q,
                const struct query_opts *o, struct query_result *r, struct diag *d)
 {
     double qw[INDEX_MAX_AXES];
-    const double *v = ix->vectors;
-    const double *vs = s->entry_shares;
-    size_t n = s->dim, stride = s->stride;
     /* With an angle limit, a cheap cosine bound rejects most entries
      * before the exact acos test; the bound is loosened by a micro-degree
      * so rounding in cos() never rejects an entry the exact test keeps. */
@@ -464,36 +555,43 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
     if (o->top_k && result_reserve(r, o->top_k < ix->count ? o->top_k : ix->count, d) < 0)
         return -1;
     normalise_shares(q->shares, s->k, qw);
-    const double *y = NULL, *proj = s->learn ? s->learn->projected : NULL;
-    size_t out = s->learn ? s->learn->out_dim : 0;
+    const double *y = NULL;
     if (s->learn)
         y = query_learned_project(s, q->axes);
     else if (s->sim == INDEX_SIM_ZCOS)
-        zcos_prepare(s, q->axes, n);
-    for (uint64_t i = 0; i < ix->count; i++, v += stride) {
-        double sim;
-        if (y)
-            sim = learn_cosine(y, proj + i * out, out);
-        else if (s->sim == INDEX_SIM_ZCOS)
-            sim = zcos_against(s, v, s->znorm + i * s->rows.n);
-        else if (s->k == 1)
-            sim = clamp01(fabs(vec_dot(q->axes, v, n)));
-        else
-            sim = sim_core(s, q->axes, n, qw, v, n, vs ? vs + i * s->share_stride : NULL);
-        if (o->threshold) {
-            if (o->by_angle) {
-                if (sim < lo || query_angle_deg(sim) > o->angle_deg)
-                    continue;
-            } else if (1.0 - sim > o->eps) {
-                continue;
-            }
-        }
-        if (offer(r, o, i, sim, d) < 0)
-            return -1;
+        zcos_prepare(s, q->axes, s->dim);
+    struct query_result r2 = {NULL, 0, 0};
+    struct diag d2 = {0, ""};
+    uint64_t half = ix->count >= SCAN_SPLIT_MIN && sysconf(_SC_NPROCESSORS_ONLN) >= 2
+                        ? ix->count / 2 : ix->count;
+    struct scan_part one = {s, ix, q, o, qw, y, lo, 0, half, r, d, 0};
+    struct scan_part two = {s, ix, q, o, qw, y, lo, half, ix->count, &r2, &d2, 0};
+    pthread_t thread;
+    int threaded = half < ix->count && pthread_create(&thread, NULL, scan_part, &two) == 0;
+    if (half < ix->count && !threaded) {
+        one.end = ix->count;    /* no thread to be had: one core */
+        half = ix->count;
     }
-    if (r->count > 1)
+    scan_part(&one);
+    if (threaded)
+        pthread_join(thread, NULL);
+    int rc = one.rc;
+    if (rc == 0 && two.rc < 0) {
+        *d = d2;
+        rc = -1;
+    }
+    if (rc == 0 && r2.count && result_reserve(r, r->count + r2.count, d) < 0)
+        rc = -1;
+    if (rc == 0 && r2.count) {
+        memcpy(r->m + r->count, r2.m, r2.count * sizeof *r->m);
+        r->count += r2.count;
+    }
+    query_result_free(&r2);
+    if (rc == 0 && r->count > 1)
         qsort(r->m, r->count, sizeof *r->m, cmp_match);
-    return 0;
+    if (rc == 0 && o->top_k && r->count > o->top_k)
+        r->count = o->top_k;
+    return rc;
 }
 
 /* Release a result's storage. */

@@ -59,7 +59,8 @@ struct query_sim {
      * index's column mean and 1/std (0 for a constant column); per entry
      * and row, the norm of its standardised row; scratch for a query. */
     double *center, *inv_scale;     /* rows.values each */
-    double *znorm;                  /* count * rows.n */
+    const double *znorm;            /* count * rows.n: znorm_buf or the index's stats */
+    double *znorm_buf;
     double *scratch;                /* rows.values + rows.n */
 };
 

@@ -55,6 +55,8 @@ struct index_builder *index_split_shard(const struct index_split *sp, uint32_t k
     }
     index_builder_set_sim(b, ix->sim);
     index_builder_set_kind(b, ix->kind);
+    if (ix->float32)
+        index_builder_set_float32(b);   /* a shard stores what the whole stores */
     /* The pipeline goes with every shard, so that a shard is searched (and
      * the shards merged back) as the whole index. */
     if (index_builder_add_range(b, ix, sh.first, n, d) < 0 ||

@@ -8,6 +8,8 @@
 # shard's query, mocapidx-shards' wall time (the shards two at a time on
 # this machine's cores) and the merge alone (sort and awk over the shards'
 # answers).  The sharded answer is checked to be the index's, byte for byte.
+# Each size is measured twice: stored as float32 (idxbuild --float32 of the
+# float64 index) and as float64.
 # A benchmark, not a test: it never fails on a time.
 #
 # BENCH_SCALE_SIZES (default "1000000 10000000") picks the sizes; a size
@@ -57,8 +59,41 @@ best_of() {
 free_kb() { df -Pk "$tmp" | awk 'NR == 2 { print $4 }'; }
 mem_kb() { awk '$1 == "MemAvailable:" { print $2 }' /proc/meminfo; }
 
-printf '%-9s %-8s %-9s %-8s %-8s %-8s %-8s %-9s %-8s %s\n' entries build_s size_GB \
-    zcos_s first_s split_s shard_s shards_s merge_s same
+# The query, split and shard figures of index $1 (then removed): one row,
+# storage $2, build time $3.
+measure() {
+    local idx=$1 storage=$2 build=$3 gb tz tf split=- shard=- shards=- merge=- same=- k t
+    gb=$(awk -v b="$(stat -c %s "$idx")" 'BEGIN { printf "%.2f", b / 1e9 }')
+    tz=$(best_of idxquery -k 10 "$idx" "$tmp/q.npy")
+    tf=$(best_of idxquery -k 10 --sim first "$idx" "$tmp/q.npy")
+    if command -v parallel >/dev/null; then
+        split=$(time_of idxsplit -n 4 -o "$tmp/sh" "$idx")
+        idxquery -k 10 "$idx" "$tmp/q.npy" > "$tmp/one.tsv"
+        rm -f "$idx"      # room for the shards' answers at 10M
+        shard=0
+        for k in 1 2 3 4; do
+            t=$(best_of idxquery -k 10 "$tmp/sh.$k.idx" "$tmp/q.npy")
+            shard=$(awk -v a="$shard" -v b="$t" 'BEGIN { print (b > a ? b : a) }')
+            idxquery --merge-key -k 10 "$tmp/sh.$k.idx" "$tmp/q.npy" >> "$tmp/answers"
+        done
+        shards=$(best_of bash "$SRC/scripts/shards" -k 10 "$tmp/sh" "$tmp/q.npy")
+        # The merge alone: what mocapidx-shards does after the jobs.
+        merge=$(best_of bash -c "grep -v '^#shard' '$tmp/answers' | LC_ALL=C sort -t \"\$(printf '\\t')\" -k1,1n -k2,2gr -k3,3n |
+            awk -F'\\t' 'BEGIN { OFS = \"\\t\" } \$1 != q { q = \$1; r = 0 } { r++ } r > 10 { next } { print \$4, r, \$6, \$7, \$8, \$9 }'")
+        if bash "$SRC/scripts/shards" -k 10 "$tmp/sh" "$tmp/q.npy" | cmp -s - "$tmp/one.tsv"; then
+            same=yes
+        else
+            same=NO
+        fi
+        rm -f "$tmp"/sh.*.idx "$tmp/answers"
+    fi
+    rm -f "$idx"
+    printf '%-9s %-8s %-8s %-8s %-8s %-8s %-8s %-8s %-9s %-8s %s\n' "$size" "$storage" "$build" \
+        "$gb" "$tz" "$tf" "$split" "$shard" "$shards" "$merge" "$same"
+}
+
+printf '%-9s %-8s %-8s %-8s %-8s %-8s %-8s %-8s %-9s %-8s %s\n' entries storage build_s \
+    size_GB zcos_s first_s split_s shard_s shards_s merge_s same
 for size in $SIZES; do
     index_kb=$((size * (N * 8 + 48) / 1024))
     if [ "$(free_kb)" -lt $((index_kb * 35 / 10)) ]; then
@@ -88,35 +123,12 @@ for size in $SIZES; do
     else
         mv "${parts[0]}" "$tmp/s.idx"
     fi
-    gb=$(awk -v b="$(stat -c %s "$tmp/s.idx")" 'BEGIN { printf "%.2f", b / 1e9 }')
-    tz=$(best_of idxquery -k 10 "$tmp/s.idx" "$tmp/q.npy")
-    tf=$(best_of idxquery -k 10 --sim first "$tmp/s.idx" "$tmp/q.npy")
-    split=- shard=- shards=- merge=- same=-
-    if command -v parallel >/dev/null; then
-        split=$(time_of idxsplit -n 4 -o "$tmp/sh" "$tmp/s.idx")
-        idxquery -k 10 "$tmp/s.idx" "$tmp/q.npy" > "$tmp/one.tsv"
-        rm -f "$tmp/s.idx"      # room for the shards' answers at 10M
-        shard=0
-        for k in 1 2 3 4; do
-            t=$(best_of idxquery -k 10 "$tmp/sh.$k.idx" "$tmp/q.npy")
-            shard=$(awk -v a="$shard" -v b="$t" 'BEGIN { print (b > a ? b : a) }')
-            idxquery --merge-key -k 10 "$tmp/sh.$k.idx" "$tmp/q.npy" >> "$tmp/answers"
-        done
-        shards=$(best_of bash "$SRC/scripts/shards" -k 10 "$tmp/sh" "$tmp/q.npy")
-        # The merge alone: what mocapidx-shards does after the jobs.
-        merge=$(best_of bash -c "grep -v '^#shard' '$tmp/answers' | LC_ALL=C sort -t \"\$(printf '\\t')\" -k1,1n -k2,2gr -k3,3n |
-            awk -F'\\t' 'BEGIN { OFS = \"\\t\" } \$1 != q { q = \$1; r = 0 } { r++ } r > 10 { next } { print \$4, r, \$6, \$7, \$8, \$9 }'")
-        if bash "$SRC/scripts/shards" -k 10 "$tmp/sh" "$tmp/q.npy" | cmp -s - "$tmp/one.tsv"; then
-            same=yes
-        else
-            same=NO
-        fi
-        rm -f "$tmp"/sh.*.idx "$tmp/answers"
-    fi
-    rm -f "$tmp/s.idx"
-    printf '%-9s %-8s %-9s %-8s %-8s %-8s %-8s %-9s %-8s %s\n' "$size" "$build" "$gb" "$tz" \
-        "$tf" "$split" "$shard" "$shards" "$merge" "$same"
+    # float32: the float64 index rounded (idxbuild --float32 of it).
+    b32=$(time_of idxbuild --float32 -o "$tmp/s32.idx" "$tmp/s.idx")
+    measure "$tmp/s32.idx" float32 "$b32"
+    measure "$tmp/s.idx" float64 "$build"
 done
-echo "entries of $N values, float64; times in seconds, whole processes, best of $RUNS for queries"
+echo "entries of $N values; times in seconds, whole processes, best of $RUNS for queries"
+echo "build_s: float64 from window files (merged beyond 1M); float32: idxbuild --float32 of the float64 index"
 echo "shard_s: the slowest of the 4 shards' queries; shards_s: mocapidx-shards -k 10, 4 jobs on $(nproc) cores"
 echo "targets: 10M entries, one query at most 1.0 s (float32); the merge at most 10% of the slowest shard"
