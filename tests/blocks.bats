@@ -42,12 +42,14 @@ mk() {
     [ "$(idxeval z.idx)" = "$(idxeval b.idx)" ]
 }
 
-@test "blocks: one block is the index without blocks, byte for byte (format 2.0)" {
+@test "blocks: one block is the index without blocks, byte for byte (no layout record)" {
     for f in walk1 walk2 run1; do printf '1 2 3\n3 1 %s\n' "${#f}" | txt2mat > "$f.one"; done
     idxbuild -b 3 -o a.idx walk1.one walk2.one run1.one
     idxbuild -s zcos -o b.idx walk1.one walk2.one run1.one
     cmp a.idx b.idx
-    [ "$(od -An -tu2 -j8 -N4 a.idx | tr -s ' ')" = " 2 0" ]
+    # format 2.1 for zcos's stats record alone (tag 5, the one record)
+    [ "$(od -An -tu2 -j8 -N4 a.idx | tr -s ' ')" = " 2 1" ]
+    [ "$(tail -c +$(( $(stat -c %s a.idx) - $(od -An -tu4 -j132 -N4 a.idx) + 5 )) a.idx | od -An -tu4 -N8 | tr -s ' ')" = " 1 5" ]
 }
 
 @test "blocks: zcos is the weighted mean of the rows' cosines, each block's weight split over its rows" {
@@ -207,7 +209,7 @@ EOF
     run idxbuild --info t.idx
     expect_error 1 "idxbuild: t.idx: The index is truncated: its extension records end at byte "
     # an unknown flag: what a 2.0 reader says of a 2.1 index, and this one of a later one
-    patched header '<I' 36:6 0 "The header has unknown flags 0x4; a later mocapidx may have written it (this program reads format 2.1)."
+    patched header '<I' 36:10 0 "The header has unknown flags 0x8; a later mocapidx may have written it (this program reads format 2.2)."
 }
 
 @test "blocks: scripts/pipeline -b adds the root's and the arms' blocks, indexed with -b -I's options" {

@@ -278,7 +278,6 @@ const char *index_builder_label(const struct index_builder *b, uint64_t i);
  * from now on is rounded to the nearest float, so that what is computed
  * over the builder (learning, statistics) sees what the file will hold. */
 void index_builder_set_float32(struct index_builder *b);
-int index_builder_float32(const struct index_builder *b);
 
 /* Add every entry of an opened index (merge, append). */
 int index_builder_add_index(struct index_builder *b, const struct index *ix, int replace,

@@ -213,12 +213,6 @@ void index_builder_set_float32(struct index_builder *b)
     b->float32 = 1;
 }
 
-/* 1 when the entries are stored as floats. */
-int index_builder_float32(const struct index_builder *b)
-{
-    return b->float32;
-}
-
 /* The entries so far as an in-memory index (index.h). */
 void index_builder_view(const struct index_builder *b, struct index *ix)
 {
@@ -748,8 +742,10 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
         off += size[i];
     }
     /* zcos's statistics, computed as a query of the index would (the
-     * whole index's, for a shard), so that queries need not. */
-    if (b->sim == INDEX_SIM_ZCOS) {
+     * whole index's, for a shard), so that queries need not; not with a
+     * learned similarity, which queries use instead. */
+    int stats = b->sim == INDEX_SIM_ZCOS && !b->has_learned;
+    if (stats) {
         struct index view;
         index_builder_view(b, &view);
         if (b->has_shard) {
@@ -761,7 +757,7 @@ int index_builder_write(struct index_builder *b, FILE *fp, int gzip, struct diag
     }
     /* Extension records (format 2.1): the layout, when there are blocks,
      * the learned similarity, the pipeline, the statistics, the shard. */
-    if (ext_build(b, b->sim == INDEX_SIM_ZCOS ? &zs : NULL, &ext, &ext_size, d) < 0)
+    if (ext_build(b, stats ? &zs : NULL, &ext, &ext_size, d) < 0)
         goto done;
     if (ext_size) {
         h.minor = 1;
