@@ -201,3 +201,38 @@ PY
     idxeval "$F/z64.idx" | cut -f1 > m64
     echo "$output" | cut -f1 | diff - m64
 }
+
+@test "float32: a stats record that does not fit the index is refused on open" {
+    need_python
+    # patch OFFSET FMT VALUE: write VALUE (struct FMT) at OFFSET of the
+    # extension area of t.idx (a copy of z64.idx, whose one record is the
+    # stats record: its size at 16, values at 24, rows at 28, doubles from
+    # 32), the area's CRC recomputed.
+    cat > patch.py <<'PY'
+import struct, sys, zlib
+b = bytearray(open('t.idx', 'rb').read())
+off = len(b) - struct.unpack_from('<I', b, 40 + 3 * 24 + 20)[0]
+struct.pack_into(sys.argv[2], b, off + int(sys.argv[1]),
+                 float(sys.argv[3]) if 'd' in sys.argv[2] else int(sys.argv[3]))
+struct.pack_into('<I', b, off, zlib.crc32(bytes(b[off + 4:])))
+open('t.idx', 'wb').write(bytes(b))
+PY
+    patched() { cp "$F/z64.idx" t.idx; "$PY" patch.py "$@"; run idxquery t.idx "$F/q/05_10.vec"; }
+    # the one record is the stats record (tag 5); its entries' values
+    read -r tag values < <("$PY" -c "import struct, sys
+b = open(sys.argv[1], 'rb').read(); off = len(b) - struct.unpack_from('<I', b, 132)[0]
+print(*struct.unpack_from('<I', b, off + 8), *struct.unpack_from('<I', b, off + 24))" "$F/z64.idx")
+    [ "$tag" = 5 ] && [ "$values" -gt 0 ]
+    patched 16 '<Q' 4
+    expect_error 1 "idxquery: t.idx: The stats record is invalid: 4 bytes."
+    patched 24 '<I' 7
+    expect_error 1 "idxquery: t.idx: The stats record holds statistics of 7 values and 3 rows in "
+    patched 28 '<I' 2
+    expect_error 1 "idxquery: t.idx: The stats record holds statistics of $values values and 2 rows in "
+    patched 32 '<d' nan
+    expect_error 1 "idxquery: t.idx: The stats record holds nan."
+    patched $((32 + 8 * values)) '<d' -1
+    expect_error 1 "idxquery: t.idx: The stats record holds -1."
+    patched 32 '<d' 0.25      # a valid record, other numbers: opens
+    expect_status 0
+}

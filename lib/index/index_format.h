@@ -134,6 +134,10 @@ static const struct head_field shard_head[] = {
     HEAD_FIELD(struct index_shard, values, 24),
     HEAD_FIELD(struct index_shard, axes, 28),
 };
+static const struct head_field stats_head[] = {
+    HEAD_FIELD(struct index_stats, values, 0),
+    HEAD_FIELD(struct index_stats, rows, 4),
+};
 
 /* Decode the n fields f of head p into the struct at s (the reader). */
 static inline void head_get(void *s, const unsigned char *p, const struct head_field *f, size_t n)

@@ -307,6 +307,35 @@ static int read_pipeline(struct index *ix, const unsigned char *p, uint64_t size
     return 0;
 }
 
+/* A record's fixed head (head bytes of its size) decoded into s by its
+ * field table f; what names the record when it is too short. */
+static int read_head(void *s, const unsigned char *p, uint64_t size, uint32_t head,
+                     const struct head_field *f, size_t n, const char *what, struct diag *d)
+{
+    if (size < head)
+        return diag_set(d, 0, "The %s record is invalid: %llu bytes.", what,
+                        (unsigned long long)size);
+    head_get(s, p, f, n);
+    return 0;
+}
+
+/* The doubles after a record's head at p: zcos's centre and inverse scale,
+ * `values` each, then `tail` more (weights, norms), all finite and all but
+ * the centre not negative; what names the record in the message. */
+static int read_zstats(const unsigned char *p, uint32_t values, uint64_t tail, const char *what,
+                       const double **center, const double **inv, const double **rest,
+                       struct diag *d)
+{
+    const double *v = (const double *)(const void *)p;
+    for (uint64_t i = 0; i < 2 * (uint64_t)values + tail; i++)
+        if (!isfinite(v[i]) || (i >= values && v[i] < 0))
+            return diag_set(d, 0, "The %s record holds %g.", what, v[i]);
+    *center = v;
+    *inv = v + values;
+    *rest = v + 2 * (size_t)values;
+    return 0;
+}
+
 /* The shard record (index_format.h) into ix->shard, checked against the
  * index: its entries within the whole's, statistics of the entries' size,
  * finite, deviations and weights not negative. */
@@ -314,9 +343,8 @@ static int read_shard(struct index *ix, const struct header *h, const unsigned c
                       uint64_t size, struct diag *d)
 {
     struct index_shard *sh = &ix->shard;
-    if (size < SHARD_HEAD)
-        return diag_set(d, 0, "The shard record is invalid: %llu bytes.", (unsigned long long)size);
-    head_get(sh, p, HEAD_FIELDS(shard_head));
+    if (read_head(sh, p, size, SHARD_HEAD, HEAD_FIELDS(shard_head), "shard", d) < 0)
+        return -1;
     if (sh->shard < 1 || sh->shard > sh->shards || sh->total > INDEX_MAX_ENTRIES ||
         sh->first > sh->total || h->count > sh->total - sh->first)
         return diag_set(d, 0, "The shard record is invalid: shard %u of %u, entries %llu to %llu "
@@ -327,13 +355,9 @@ static int read_shard(struct index *ix, const struct header *h, const unsigned c
         return diag_set(d, 0, "The shard record holds statistics of %u values and %u weights in "
                         "%llu bytes; the entries have %u values and %u axes.", sh->values,
                         sh->axes, (unsigned long long)size, ix->rows.values, h->axes);
-    const double *v = (const double *)(const void *)(p + SHARD_HEAD);
-    sh->zcenter = v;
-    sh->zinv = v + sh->values;
-    sh->weights = v + 2 * (size_t)sh->values;
-    for (uint64_t i = 0; i < 2 * (uint64_t)sh->values + sh->axes; i++)
-        if (!isfinite(v[i]) || (i >= sh->values && v[i] < 0))
-            return diag_set(d, 0, "The shard record holds %g.", v[i]);
+    if (read_zstats(p + SHARD_HEAD, sh->values, sh->axes, "shard", &sh->zcenter, &sh->zinv,
+                    &sh->weights, d) < 0)
+        return -1;
     ix->is_shard = 1;
     return 0;
 }
@@ -358,22 +382,16 @@ static int read_stats(struct index *ix, const struct header *h, const unsigned c
                       uint64_t size, struct diag *d)
 {
     struct index_stats *st = &ix->stats;
-    if (size < STATS_HEAD)
-        return diag_set(d, 0, "The stats record is invalid: %llu bytes.", (unsigned long long)size);
-    st->values = get32(p);
-    st->rows = get32(p + 4);
+    if (read_head(st, p, size, STATS_HEAD, HEAD_FIELDS(stats_head), "stats", d) < 0)
+        return -1;
     uint64_t want = STATS_HEAD + 8 * (2 * (uint64_t)st->values + h->count * st->rows);
     if (st->values != ix->rows.values || st->rows != ix->rows.n || size != want)
         return diag_set(d, 0, "The stats record holds statistics of %u values and %u rows in "
                         "%llu bytes; the entries have %u values in %u rows.", st->values,
                         st->rows, (unsigned long long)size, ix->rows.values, ix->rows.n);
-    const double *v = (const double *)(const void *)(p + STATS_HEAD);
-    st->center = v;
-    st->inv_scale = v + st->values;
-    st->znorm = v + 2 * (size_t)st->values;
-    for (uint64_t i = 0; i < (want - STATS_HEAD) / 8; i++)
-        if (!isfinite(v[i]) || (i >= st->values && v[i] < 0))
-            return diag_set(d, 0, "The stats record holds %g.", v[i]);
+    if (read_zstats(p + STATS_HEAD, st->values, h->count * st->rows, "stats", &st->center,
+                    &st->inv_scale, &st->znorm, d) < 0)
+        return -1;
     ix->has_stats = 1;
     return 0;
 }
