@@ -172,10 +172,10 @@ static int outlier_limit(const double *x, const struct learn_basis *b,
         }
     struct learn_loo l;
     memset(&l, 0, sizeof l);
-    double *dist = learn_dalloc(nl, 1), *yi = learn_dalloc(a, 1), *y = learn_dalloc(a, 1);
+    double *dist = learn_dalloc(nl, 1), *yi = learn_dalloc(a, 1), *zbar = learn_dalloc(b->p, 1);
     double *cen = learn_dalloc(a, 1);
     int rc = -1;
-    if (!dist || !yi || !y || !cen || (t > 0 && learn_loo_alloc(&l, b->p, amax) < 0)) {
+    if (!dist || !yi || !zbar || !cen || (t > 0 && learn_loo_alloc(&l, b->p, amax) < 0)) {
         diag_set(d, 0, "Out of memory for the outlier limit of %zu entries.", nl);
         goto done;
     }
@@ -194,17 +194,14 @@ static int outlier_limit(const double *x, const struct learn_basis *b,
         if (learn_loo_solve(b, c, eff, i, wk, &l, d) < 0)
             goto done;
         learn_sol_project(b, &l.sol, amax, i, yi);
-        for (size_t e = 0; e < l.sol.a; e++)
-            cen[e] = 0;
-        for (size_t j = 0; j < n; j++) {
-            if (j == i || c->pos[j] != q)
-                continue;
-            learn_sol_project(b, &l.sol, amax, j, y);
-            for (size_t e = 0; e < l.sol.a; e++)
-                cen[e] += y[e];
-        }
-        for (size_t e = 0; e < l.sol.a; e++)
-            cen[e] /= (double)(c->count[q] - 1);
+        /* The centre of the others of i's class: the projection of their
+         * mean in basis coordinates, (sum - z_i) / (count - 1), one
+         * projection instead of one per member (linear in the entries,
+         * not quadratic). */
+        const double *zi = b->z + i * b->p, *sum = c->sum + q * b->p;
+        for (size_t e = 0; e < b->p; e++)
+            zbar[e] = (sum[e] - zi[e]) / (double)(c->count[q] - 1);
+        learn_sol_project_z(&l.sol, amax, b->p, zbar, cen);
         dist[k++] = 1.0 - learn_cosine(yi, cen, l.sol.a);
     }
     m->outlier_limit = percentile(dist, k, LEARN_OUTLIER_PERCENTILE);
@@ -213,7 +210,7 @@ done:
     learn_loo_free(&l);
     free(dist);
     free(yi);
-    free(y);
+    free(zbar);
     free(cen);
     return rc;
 }

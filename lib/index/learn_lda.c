@@ -566,8 +566,13 @@ int learn_loo_solve(const struct learn_basis *b, struct learn_classes *c,
 void learn_sol_project(const struct learn_basis *b, const struct learn_solution *sol,
                        size_t amax, size_t j, double *y)
 {
-    size_t p = b->p;
-    const double *z = b->z + j * p;
+    learn_sol_project_z(sol, amax, b->p, b->z + j * b->p, y);
+}
+
+/* Any point z of the basis coordinates (p values) in the space of sol. */
+void learn_sol_project_z(const struct learn_solution *sol, size_t amax, size_t p,
+                         const double *z, double *y)
+{
     for (size_t k = 0; k < sol->a; k++)
         y[k] = 0;
     for (size_t e = 0; e < p; e++) {

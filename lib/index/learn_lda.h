@@ -120,5 +120,9 @@ int learn_loo_solve(const struct learn_basis *b, struct learn_classes *c,
  * values into y (axes of stride amax). */
 void learn_sol_project(const struct learn_basis *b, const struct learn_solution *sol,
                        size_t amax, size_t j, double *y);
+/* The same for any point z of the basis coordinates (p values): the
+ * projection is affine, so a mean of points projects as their mean. */
+void learn_sol_project_z(const struct learn_solution *sol, size_t amax, size_t p,
+                         const double *z, double *y);
 
 #endif

@@ -17,12 +17,16 @@ fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# best CMD...: the least wall time of RUNS runs, in seconds.
+# best CMD...: the least wall time of RUNS runs, in seconds, to the
+# millisecond (bash's EPOCHREALTIME: /usr/bin/time's 0.01 s is a third of
+# a 100,000-entry query).
 best() {
-    local b= t
+    local b= t0 t1
     for _ in $(seq "$RUNS"); do
-        t=$( { /usr/bin/time -f %e "$@" > /dev/null; } 2>&1 | tail -n 1)
-        b=$(awk -v a="$b" -v t="$t" 'BEGIN { print (a == "" || t < a) ? t : a }')
+        t0=$EPOCHREALTIME
+        "$@" > /dev/null
+        t1=$EPOCHREALTIME
+        b=$(awk -v a="$b" -v t0="$t0" -v t1="$t1" 'BEGIN { t = t1 - t0; printf "%.3f", (a == "" || t < a) ? t : a }')
     done
     echo "$b"
 }
