@@ -18,6 +18,7 @@ lib_libmocapidx_a_SOURCES += lib/base/crc32.c lib/base/crc32.h \
 	lib/base/diag.c lib/base/diag.h lib/base/io.c lib/base/io.h \
 	lib/base/matrix.c lib/base/matrix.h lib/base/npy.c lib/base/npy.h \
 	lib/base/npy_write.c lib/base/stats.c lib/base/stats.h lib/base/text.c \
+	lib/base/twocores.c lib/base/twocores.h \
 	lib/base/text.h
 # lib/bvh/: BVH files: the parser, frames, column names, rotation representations.
 lib_libmocapidx_a_SOURCES += lib/bvh/bvh.c lib/bvh/bvh.h \

@@ -2,7 +2,6 @@
  * mmap of a plain file, the inflation of a gzip one, standard input read
  * whole, and the CRC of the large vector block on two cores (index.h). */
 #include <errno.h>
-#include <pthread.h>
 #include <fcntl.h>
 #include <math.h>
 #include <stdlib.h>
@@ -13,6 +12,7 @@
 #include <zlib.h>
 #include "index.h"
 #include "index_format.h"
+#include "twocores.h"
 #include "io.h"
 #include "matrix.h"
 
@@ -48,16 +48,12 @@ static void *crc_worker(void *arg)
  * zlib's crc32_combine, so the result is the plain CRC-32 of the block. */
 static uint32_t crc_of_block(const void *data, uint64_t len)
 {
-    if (len < ((uint64_t)8 << 20) || sysconf(_SC_NPROCESSORS_ONLN) < 2)
-        return crc_of(data, len);
     uint64_t half = len / 2;
-    struct crc_job job = {data, half, 0};
-    pthread_t thread;
-    if (pthread_create(&thread, NULL, crc_worker, &job) != 0)
+    struct crc_job first = {data, half, 0};
+    struct crc_job second = {(const unsigned char *)data + half, len - half, 0};
+    if (!twocores_run(crc_worker, &second, &first, len >= ((uint64_t)8 << 20)))
         return crc_of(data, len);
-    uint32_t second = crc_of((const unsigned char *)data + half, len - half);
-    pthread_join(thread, NULL);
-    return (uint32_t)crc32_combine(job.crc, second, (z_off_t)(len - half));
+    return (uint32_t)crc32_combine(first.crc, second.crc, (z_off_t)(len - half));
 }
 
 /* Decode and check the header bytes alone: magic, version, CRC, limits,
@@ -604,14 +600,11 @@ static int open_memory(struct index *ix, const void *data, size_t len, int narro
      * the first bad entry of either half reported (the lower). */
     struct norm_part lo = {ix, 0, h.count / 2, 0, 0, 0, 0};
     struct norm_part hi = {ix, h.count / 2, h.count, 0, 0, 0, 0};
-    pthread_t thread;
-    int threaded = h.count >= NORM_SPLIT_MIN && sysconf(_SC_NPROCESSORS_ONLN) >= 2 &&
-                   pthread_create(&thread, NULL, norm_part, &hi) == 0;
-    if (!threaded)
+    int threaded = twocores_run(norm_part, &lo, &hi, h.count >= NORM_SPLIT_MIN);
+    if (!threaded) {
         lo.end = h.count;
-    norm_part(&lo);
-    if (threaded)
-        pthread_join(thread, NULL);
+        norm_part(&lo);
+    }
     const struct norm_part *bad = lo.rc ? &lo : hi.rc && threaded ? &hi : NULL;
     if (bad && bad->rc < 0)
         return diag_set(d, 0, "Out of memory.");

@@ -1,14 +1,13 @@
 /* query.c - similarities between motions, and one-pass matching over the
  * vector block of a mapped index (idxquery, idxeval, tests). */
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 #include "query.h"
 #include "npy.h"
 #include "stats.h"
+#include "twocores.h"
 #include "learn.h"
 
 #ifndef M_PI
@@ -562,19 +561,13 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
         zcos_prepare(s, q->axes, s->dim);
     struct query_result r2 = {NULL, 0, 0};
     struct diag d2 = {0, ""};
-    uint64_t half = ix->count >= SCAN_SPLIT_MIN && sysconf(_SC_NPROCESSORS_ONLN) >= 2
-                        ? ix->count / 2 : ix->count;
+    uint64_t half = ix->count / 2;
     struct scan_part one = {s, ix, q, o, qw, y, lo, 0, half, r, d, 0};
     struct scan_part two = {s, ix, q, o, qw, y, lo, half, ix->count, &r2, &d2, 0};
-    pthread_t thread;
-    int threaded = half < ix->count && pthread_create(&thread, NULL, scan_part, &two) == 0;
-    if (half < ix->count && !threaded) {
-        one.end = ix->count;    /* no thread to be had: one core */
-        half = ix->count;
+    if (!twocores_run(scan_part, &one, &two, ix->count >= SCAN_SPLIT_MIN)) {
+        one.end = ix->count;    /* one core */
+        scan_part(&one);
     }
-    scan_part(&one);
-    if (threaded)
-        pthread_join(thread, NULL);
     int rc = one.rc;
     if (rc == 0 && two.rc < 0) {
         *d = d2;
