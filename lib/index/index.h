@@ -187,6 +187,10 @@ int index_open(struct index *ix, const char *path, struct diag *d);
  * a time through index_entry and so needs half the memory of a copy. */
 int index_open_narrow(struct index *ix, const char *path, struct diag *d);
 
+/* A float32 index's entries widened to doubles, in a new 64-byte aligned
+ * buffer (free it), or NULL when out of memory. */
+double *index_widened_copy(const struct index *ix);
+
 /* Validate an index image already in memory (the fuzz harness; index_open
  * uses it).  The buffer must stay alive; it is not freed by index_close. */
 int index_open_memory(struct index *ix, const void *data, size_t len, struct diag *d);

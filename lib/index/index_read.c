@@ -503,18 +503,26 @@ static void *norm_part(void *arg)
     return NULL;
 }
 
-/* A float32 index's entries widened to doubles (ix->widened, released by
- * index_close), for the programs that compute over them as doubles. */
-static int widen(struct index *ix, struct diag *d)
+/* A float32 index's entries as doubles (index.h). */
+double *index_widened_copy(const struct index *ix)
 {
     size_t n = (size_t)ix->count * ix->axes * ix->dim;
     void *w;
     if (posix_memalign(&w, 64, n * sizeof(double)) != 0)
-        return diag_set(d, 0, "Out of memory for the %zu values of the float32 index as "
-                        "doubles.", n);
-    ix->widened = w;
+        return NULL;
+    double *v = w;
     for (size_t i = 0; i < n; i++)
-        ix->widened[i] = ix->vectors32[i];
+        v[i] = ix->vectors32[i];
+    return v;
+}
+
+/* A float32 index's entries widened to doubles (ix->widened, released by
+ * index_close), for the programs that compute over them as doubles. */
+static int widen(struct index *ix, struct diag *d)
+{
+    if (!(ix->widened = index_widened_copy(ix)))
+        return diag_set(d, 0, "Out of memory for the %zu values of the float32 index as "
+                        "doubles.", (size_t)ix->count * ix->axes * ix->dim);
     ix->vectors = ix->widened;
     return 0;
 }

@@ -130,11 +130,9 @@ static int zcos_init(struct query_sim *s, const struct index *ix, struct diag *d
     if (!ix->vectors) {
         /* Floats not widened (index_open_narrow) of an index without the
          * stats record: widened for this alone. */
-        if (!(all.data = malloc((size_t)ix->count * kn * sizeof *all.data)))
+        if (!(all.data = index_widened_copy(ix)))
             return diag_set(d, 0, "Out of memory for the column statistics of %llu entries.",
                             (unsigned long long)ix->count);
-        for (size_t i = 0; i < (size_t)ix->count * kn; i++)
-            all.data[i] = ix->vectors32[i];
     }
     stats_columns(&all, s->center, s->inv_scale);
     if (!ix->vectors)
