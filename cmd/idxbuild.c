@@ -321,7 +321,7 @@ static void print_info(FILE *fp, const struct index *ix, const char *where)
 static void show(const char *path, int list)
 {
     struct index ix;
-    cli_index_open(&ix, path, 1);
+    cli_index_open(&ix, path, CLI_INDEX_NARROW);
     if (list)
         print_list(stdout, &ix);
     else

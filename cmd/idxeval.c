@@ -174,9 +174,9 @@ int main(int argc, char **argv)
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    cli_index_open(&ix, o.in_path, 0);
+    cli_index_open(&ix, o.in_path, CLI_INDEX_WIDE);
     if (o.queries_path)
-        cli_index_open(&qix, o.queries_path, 0);
+        cli_index_open(&qix, o.queries_path, CLI_INDEX_WIDE);
     evaluate(&o, &ix, o.queries_path ? &qix : NULL, &r);
     cli_output_open(&out, o.out_path);
     (o.sweep ? eval_write_sweep : eval_write_summary)(out.fp, &r, &ix);

@@ -202,7 +202,7 @@ int main(int argc, char **argv)
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    cli_index_open(&ix, o.in_path, 0);
+    cli_index_open(&ix, o.in_path, CLI_INDEX_WIDE);
     if (export_init(&x, &ix, o.sim, &d) < 0)
         cli_fail(cli_input_name(o.in_path), &d);
     struct rows rs = {&x, ix.count, NULL, NULL};

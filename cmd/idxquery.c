@@ -200,30 +200,50 @@ static void warn_outlier(const struct index *ix, const struct query_sim *qs,
  * numbered by *qnum over every file. */
 static void print_matches(const struct index *ix, const struct query_sim *qs,
                           const struct query_opts *qo, const struct qfile *f, FILE *fp,
-                          const struct window_table *wt, size_t keep, size_t *qnum)
+                          const struct window_table *wt, size_t keep, size_t *qnum,
+                          struct query_result *r, int first_scanned)
 {
     struct diag d = {0, ""};
-    struct query_result r = {NULL, 0, 0};
     for (size_t i = 0; i < f->ql.count; i++) {
         char num[CLI_QUERY_SUFFIX_MAX];
         cli_query_suffix(num, f->stem, f->ql.count, i);
-        if (query_scan(qs, ix, &f->ql.q[i], qo, &r, &d) < 0)
+        if (!(i == 0 && first_scanned) && query_scan(qs, ix, &f->ql.q[i], qo, r, &d) < 0)
             cli_fail(NULL, &d);
         if (qnum)
             ++*qnum;
         warn_outlier(ix, qs, &f->ql.q[i], f->stem, num, fp, qnum);
-        if (wt && window_suppress(wt, r.m, &r.count, keep, &d) < 0)
+        if (wt && window_suppress(wt, r->m, &r->count, keep, &d) < 0)
             cli_fail(NULL, &d);
-        for (size_t j = 0; j < r.count; j++) {
+        for (size_t j = 0; j < r->count; j++) {
             if (qnum)
-                fprintf(fp, "%zu\t%.17g\t%llu\t", *qnum, r.m[j].sim,
-                        (unsigned long long)(r.m[j].entry + (ix->is_shard ? ix->shard.first : 0)));
+                fprintf(fp, "%zu\t%.17g\t%llu\t", *qnum, r->m[j].sim,
+                        (unsigned long long)(r->m[j].entry + (ix->is_shard ? ix->shard.first : 0)));
             fprintf(fp, "%s%s\t%zu\t%s\t%s\t%.6f\t%.3f\n", f->stem ? f->stem : "", num, j + 1,
-                    index_name(ix, r.m[j].entry), index_label(ix, r.m[j].entry), r.m[j].sim,
-                    query_angle_deg(r.m[j].sim));
+                    index_name(ix, r->m[j].entry), index_label(ix, r->m[j].entry), r->m[j].sim,
+                    query_angle_deg(r->m[j].sim));
         }
     }
-    query_result_free(&r);
+}
+
+/* The index's vectors checked (it was opened unchecked) in the first
+ * query's scan, which reads them anyway, into r; or on their own when
+ * there is no query.  Done before anything is printed, so that a corrupt
+ * index leaves no output.  Returns the file whose first query r holds,
+ * or -1. */
+static int scan_first(struct index *ix, const struct query_sim *qs, const struct query_opts *qo,
+                      const struct qfile *files, int nfiles, struct query_result *r,
+                      const char *in_path)
+{
+    struct diag d = {0, ""};
+    for (int i = 0; i < nfiles; i++)
+        if (files[i].ql.count) {
+            if (query_scan_checking(qs, ix, &files[i].ql.q[0], qo, r, &d) < 0)
+                cli_fail(cli_input_name(in_path), &d);
+            return i;
+        }
+    if (index_check_vectors(ix, &d) < 0)
+        cli_fail(cli_input_name(in_path), &d);
+    return -1;
 }
 
 /* With --merge-key --suppress, "#takes FIRST LAST": the takes of the
@@ -250,12 +270,14 @@ int main(int argc, char **argv)
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    cli_index_open(&ix, o.in_path, 1);
+    cli_index_open(&ix, o.in_path, CLI_INDEX_UNCHECKED);
     init_sim(&qs, &o, &ix);
     int nfiles = o.nqueries ? o.nqueries : 1;
     struct qfile *files = cli_malloc(NULL, (size_t)nfiles * sizeof *files);
     for (int i = 0; i < nfiles; i++)
         read_queries(&files[i], &ix, &qs, o.nqueries ? o.queries[i] : NULL);
+    struct query_result r = {NULL, 0, 0};
+    int first = scan_first(&ix, &qs, &o.qo, files, nfiles, &r, o.in_path);
     cli_output_open(&out, o.out_path);
     if (o.merge_key)
         fprintf(out.fp, "#shard\t%u\t%u\t%llu\n", ix.is_shard ? ix.shard.shard : 0,
@@ -271,7 +293,8 @@ int main(int argc, char **argv)
     size_t qnum = 0;
     for (int i = 0; i < nfiles; i++)
         print_matches(&ix, &qs, &o.qo, &files[i], out.fp, o.suppress ? &wt : NULL, o.keep,
-                      o.merge_key ? &qnum : NULL);
+                      o.merge_key ? &qnum : NULL, &r, i == first);
+    query_result_free(&r);
     window_table_free(&wt);
     cli_output_commit(&out, cli_output_name(o.out_path));
     for (int i = 0; i < nfiles; i++) {

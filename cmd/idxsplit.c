@@ -145,7 +145,7 @@ int main(int argc, char **argv)
 
     cli_init(argc, argv);
     parse_command_line(argc, argv, &o);
-    cli_index_open(&ix, o.in_path, 0);
+    cli_index_open(&ix, o.in_path, CLI_INDEX_WIDE);
     if (index_split_init(&sp, &ix, o.shards, &d) < 0)
         cli_fail(cli_input_name(o.in_path), &d);
     /* Every take's windows in one shard, so that --suppress is exact. */

@@ -319,8 +319,10 @@ struct query_list;
 int cli_parse_sim(const char *arg);
 
 /* Open an index file, or standard input for NULL or "-", or fail naming
- * it (exit 1); close it with index_close. */
-void cli_index_open(struct index *ix, const char *path, int narrow);
+ * it (exit 1); close it with index_close.  How: index_open, or
+ * index_open_narrow, or index_open_unchecked. */
+enum cli_index_how { CLI_INDEX_WIDE, CLI_INDEX_NARROW, CLI_INDEX_UNCHECKED };
+void cli_index_open(struct index *ix, const char *path, enum cli_index_how how);
 
 struct window_table;
 /* The window table of ix's entries (window.h: which are windows

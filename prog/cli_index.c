@@ -18,13 +18,15 @@ int cli_parse_sim(const char *arg)
     return sim;
 }
 
-/* Open the index at path (NULL or "-": standard input) or fail naming it;
- * narrow keeps a float32 index's entries as floats (index_open_narrow, for
- * the scan alone).  index_close releases it, however it was opened. */
-void cli_index_open(struct index *ix, const char *path, int narrow)
+/* Open the index at path (NULL or "-": standard input) or fail naming it,
+ * as how says (cli.h).  index_close releases it, however it was opened. */
+void cli_index_open(struct index *ix, const char *path, enum cli_index_how how)
 {
     struct diag d = {0, ""};
-    if ((narrow ? index_open_narrow(ix, path, &d) : index_open(ix, path, &d)) < 0)
+    int rc = how == CLI_INDEX_UNCHECKED ? index_open_unchecked(ix, path, &d)
+             : how == CLI_INDEX_NARROW  ? index_open_narrow(ix, path, &d)
+                                        : index_open(ix, path, &d);
+    if (rc < 0)
         cli_fail(cli_input_name(path), &d);
 }
 

@@ -301,6 +301,58 @@ mk_kwas() {
     expect_error 1 "idxquery: $T/q.npy:"
 }
 
+@test "idxquery: the vectors are checked in the first scan, as on open, before anything is printed" {
+    # idxquery checks the vectors section (CRC, unit lengths) in the pass
+    # of its first query's scan, not in one of its own; every message is
+    # index_open's, and nothing reaches the output, even --merge-key's head.
+    cp "$T/five.idx" "$T/bad.idx"
+    "$UNIT/test_index" flip "$T/bad.idx" vectors
+    run idxquery --merge-key -H "$T/bad.idx" "$T/q.npy"
+    expect_error 1 "idxquery: $T/bad.idx: The vectors section is corrupt: its CRC-32 is "
+    [ "${#lines[@]}" -eq 1 ]
+    run idxquery -o "$T/out.tsv" "$T/bad.idx" "$T/q.npy"
+    expect_status 1 "The vectors section is corrupt"
+    [ ! -e "$T/out.tsv" ]
+    cp "$T/five.idx" "$T/bad.idx"
+    "$UNIT/test_index" poke "$T/bad.idx" vectors 23 64    # e1's second value: 2.05
+    run idxquery "$T/bad.idx" "$T/q.npy"
+    expect_error 1 "idxquery: $T/bad.idx: The vectors section is invalid: entry e1's axis 1 has length "
+    # with no query to scan, the check runs on its own
+    python3 -c 'import sys; sys.stdout.buffer.write(b"\x93NUMPY\x01\x00v\x00" + b"{\x27descr\x27: \x27<f8\x27, \x27fortran_order\x27: False, \x27shape\x27: (0, 2), }".ljust(117) + b"\n")' > "$T/none.npy"
+    run idxquery "$T/five.idx" "$T/none.npy"
+    expect_status 0
+    run idxquery "$T/bad.idx" "$T/none.npy"
+    expect_error 1 "The vectors section is invalid: entry e1's axis 1 has length "
+    # a learned index's scan reads the projections: the check runs first
+    "$UNIT/test_query" random-labelled "$T/l.idx" 300 2 3 4 learn
+    run idxquery -k 1 "$T/l.idx" "$T/q.npy"
+    expect_status 0 "q	1	m"
+    "$UNIT/test_index" flip "$T/l.idx" vectors
+    run idxquery -k 1 "$T/l.idx" "$T/q.npy"
+    expect_error 1 "idxquery: $T/l.idx: The vectors section is corrupt: its CRC-32 is "
+    # 200,000 entries: the scan and the check on two cores, in halves
+    # (the second half from entry 100,000), the halves' CRCs joined
+    "$UNIT/test_query" random "$T/big.idx" "$T/big.npy" 200000 4 7 "$T/bq.npy"
+    run idxquery -k 2 "$T/big.idx" "$T/bq.npy"
+    expect_status 0 "bq	1	m0000000	even	"
+    # refused SECTION HOW [OFFSET BYTE] MESSAGE: bad.idx with one more
+    # byte changed (test_index flip or poke) is refused with MESSAGE
+    refused() {
+        "$UNIT/test_index" "$2" "$T/bad.idx" "$1" "${@:3:$#-3}"
+        run idxquery -k 2 "$T/bad.idx" "$T/bq.npy"
+        expect_error 1 "${@: -1}"
+    }
+    cp "$T/big.idx" "$T/bad.idx"
+    refused vectors flip "The vectors section is corrupt: its CRC-32 is "   # entry 100,000
+    cp "$T/big.idx" "$T/bad.idx"
+    refused vectors poke $((150000 * 32 + 7)) 64 "The vectors section is invalid: entry m0150000's axis 1 has length "
+    refused vectors poke $((70000 * 32 + 7)) 64 "The vectors section is invalid: entry m0070000's axis 1 has length "
+    # and the names and labels, also checked in halves: the lower bad one
+    cp "$T/big.idx" "$T/bad.idx"
+    refused entries poke $((150000 * 24 + 17)) 255 "The entries section is invalid: entry 150001's name is 65288 bytes long; the limit is 4096."
+    refused entries poke $((3 * 24 + 21)) 255 "The entries section is invalid: entry 4's label is 65283 bytes long; the limit is 4096."
+}
+
 @test "idxquery: usage errors exit 2 with the hint" {
     for args in "-e 2" "-e x" "-e -0.1" "-a 91" "-a y" "-k 0" "-k 1.5" "--sim cosine" \
                 "-e 0.1 -a 10" "--bogus" "-Z"; do

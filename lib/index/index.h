@@ -166,6 +166,11 @@ struct index {
     struct index_shard shard;
     int has_stats;              /* zcos's statistics are stored */
     struct index_stats stats;
+    /* 1 after index_open_unchecked: the vectors section's CRC-32 and unit
+     * lengths are still to be checked (index_check_vectors, or the scan's
+     * pieces); vectors_crc is the header's CRC of that section. */
+    int unchecked;
+    uint32_t vectors_crc;
     /* private */
     const unsigned char *entries;
     const char *strings;
@@ -186,6 +191,44 @@ int index_open(struct index *ix, const char *path, struct diag *d);
  * (vectors NULL): for the scan of idxquery, which reads them one entry at
  * a time through index_entry and so needs half the memory of a copy. */
 int index_open_narrow(struct index *ix, const char *path, struct diag *d);
+
+/* index_open_narrow, all but the vectors section's check: its CRC-32
+ * and unit lengths are left (ix->unchecked) to the one pass that reads the
+ * vectors anyway, so that a query of a large index reads them from memory
+ * once (idxquery's first scan, query_scan with query_opts.check).  Nothing
+ * may be printed from the vectors before that check passes. */
+int index_open_unchecked(struct index *ix, const char *path, struct diag *d);
+
+/* The check of the vectors section, a part of the entries at a time: a
+ * part starts at entry first and grows by index_check_piece over the
+ * entries that follow, in order; the parts, in order and covering every
+ * entry, give index_check_verdict the section's CRC and its first entry
+ * whose row is not of unit length. */
+struct index_check_part {
+    uint64_t first, next;       /* entries first .. next - 1 checked */
+    uint32_t crc;               /* their bytes' CRC-32 */
+    int bad;                    /* 1: entry's row (0-based) has length norm */
+    uint64_t entry;
+    uint32_t row;
+    double norm;
+};
+
+/* Entries per piece: a few dozen kilobytes, so that a caller checking a
+ * piece and then computing over it reads the piece from cache. */
+uint64_t index_check_piece_entries(const struct index *ix);
+
+/* Check entries p->next .. end - 1 (buf: axes * dim doubles, for a float32
+ * index's entries). */
+void index_check_piece(const struct index *ix, struct index_check_part *p, uint64_t end,
+                       double *buf);
+
+/* The verdict over parts[0 .. n-1]: 0 and ix->unchecked cleared, or -1
+ * with index_open's message (the CRC first, then the first bad length). */
+int index_check_verdict(struct index *ix, const struct index_check_part *parts, size_t n,
+                        struct diag *d);
+
+/* The whole check at once (on two cores for a large index). */
+int index_check_vectors(struct index *ix, struct diag *d);
 
 /* A float32 index's entries widened to doubles, in a new 64-byte aligned
  * buffer (free it), or NULL when out of memory. */

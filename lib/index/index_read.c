@@ -1,6 +1,8 @@
 /* index_read.c - opening an index: header and section validation, the
  * mmap of a plain file, the inflation of a gzip one, standard input read
- * whole, and the CRC of the large vector block on two cores (index.h). */
+ * whole, and the check of the large vector block (its CRC and unit
+ * lengths in one pass, on two cores, or piece by piece by a scan that
+ * reads it anyway) (index.h). */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -43,8 +45,7 @@ static void *crc_worker(void *arg)
 }
 
 /* CRC-32 of a block, on two cores when it is large and there are two:
- * the vector block of a 100,000-entry index is 74 MB, and checking it is
- * most of what opening the index costs.  The halves' CRCs are joined with
+ * the entries section of a 10M-entry index is 480 MB.  The halves' CRCs are joined with
  * zlib's crc32_combine, so the result is the plain CRC-32 of the block. */
 static uint32_t crc_of_block(const void *data, uint64_t len)
 {
@@ -202,6 +203,43 @@ static int check_ref(const struct index *ix, uint64_t i, uint64_t off, uint32_t 
         return diag_set(d, 0, "The strings section is invalid: %s", msg);
     }
     return 0;
+}
+
+/* The names and labels of entries first .. end - 1 (a thread's body, or
+ * the caller's): rc -1 and d at the first bad one.  A label is often the
+ * one before it again (the writer stores each label once), and is then
+ * not checked twice. */
+struct refs_job {
+    const struct index *ix;
+    uint64_t first, end;
+    int rc;
+    struct diag d;
+};
+
+/* Below this many entries the check stays on one core. */
+#define REFS_SPLIT_MIN ((uint64_t)1 << 17)
+
+static void *refs_job(void *arg)
+{
+    struct refs_job *job = arg;
+    uint64_t last_off = 0;
+    uint32_t last_len = 0;
+    int have_last = 0;
+    for (uint64_t i = job->first; i < job->end; i++) {
+        const unsigned char *e = job->ix->entries + i * ENTRY_SIZE;
+        uint64_t off = get64(e + 8);
+        uint32_t len = get32(e + 20);
+        if (check_ref(job->ix, i, get64(e), get32(e + 16), "name", &job->d) < 0 ||
+            (!(have_last && off == last_off && len == last_len) &&
+             check_ref(job->ix, i, off, len, "label", &job->d) < 0)) {
+            job->rc = -1;
+            break;
+        }
+        last_off = off;
+        last_len = len;
+        have_last = 1;
+    }
+    return NULL;
 }
 
 /* The layout record (index_format.h) into ix->layout, checked against the
@@ -464,43 +502,122 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
     return class_entries(ix, d);
 }
 
-/* The unit-length check of entries first .. end - 1: rc 1 and the first
- * bad row's entry, row and length, or -1 when out of memory. */
-struct norm_part {
-    const struct index *ix;
-    uint64_t first, end, entry;
-    uint32_t row;
-    double norm;
-    int rc;
-};
+/* Bytes of entries checked at a time (index_check_piece_entries). */
+#define VECTORS_PIECE ((size_t)64 << 10)
 
-/* Below this many entries the check stays on one core. */
-#define NORM_SPLIT_MIN ((uint64_t)1 << 17)
+/* Below this many bytes of vectors the whole check stays on one core. */
+#define VECTORS_SPLIT_MIN ((uint64_t)8 << 20)
 
-/* Check one part (a thread's body, or the caller's). */
-static void *norm_part(void *arg)
+/* Bytes of one entry's values as stored. */
+static size_t entry_bytes(const struct index *ix)
 {
-    struct norm_part *p = arg;
-    const struct index_rows *r = &p->ix->rows;
-    double *buf = NULL;
-    p->rc = 0;
-    if (p->ix->float32 && !(buf = malloc((size_t)r->values * sizeof *buf))) {
-        p->rc = -1;
-        return NULL;
-    }
-    for (uint64_t i = p->first; i < p->end && !p->rc; i++) {
-        const double *e = index_entry(p->ix, i, buf);
+    return (size_t)ix->rows.values * (ix->float32 ? sizeof(float) : sizeof(double));
+}
+
+/* Entries per piece (index.h). */
+uint64_t index_check_piece_entries(const struct index *ix)
+{
+    size_t bytes = entry_bytes(ix);
+    return bytes < VECTORS_PIECE ? VECTORS_PIECE / bytes : 1;
+}
+
+/* CRC the piece's bytes, then check its rows' lengths while they are in
+ * cache (index.h). */
+void index_check_piece(const struct index *ix, struct index_check_part *p, uint64_t end,
+                       double *buf)
+{
+    const struct index_rows *r = &ix->rows;
+    size_t bytes = entry_bytes(ix);
+    const unsigned char *base = ix->float32 ? (const void *)ix->vectors32 : (const void *)ix->vectors;
+    p->crc = crc32_fast(p->crc, base + p->next * bytes, (end - p->next) * bytes);
+    for (uint64_t i = p->next; i < end && !p->bad; i++) {
+        const double *e = index_entry(ix, i, buf);
         for (uint32_t j = 0; j < r->n; j++) {
             const double *v = e + r->off[j];    /* SIMD-friendly: every open runs it */
             double norm = sqrt(vec_dot(v, v, r->len[j]));
             if (!(fabs(norm - 1.0) <= NORM_TOLERANCE)) {
-                *p = (struct norm_part){p->ix, p->first, p->end, i, j, norm, 1};
+                p->bad = 1;
+                p->entry = i;
+                p->row = j;
+                p->norm = norm;
                 break;
             }
         }
     }
+    p->next = end;
+}
+
+/* The verdict (index.h). */
+int index_check_verdict(struct index *ix, const struct index_check_part *parts, size_t n,
+                        struct diag *d)
+{
+    uint32_t crc = 0;
+    uint64_t at = 0;
+    const struct index_check_part *bad = NULL;
+    for (size_t k = 0; k < n; k++) {
+        if (parts[k].first != at || parts[k].next < at)
+            return diag_set(d, 0, "Internal error: the vectors' check parts do not follow "
+                            "each other.");
+        crc = (uint32_t)crc32_combine(crc, parts[k].crc,
+                                      (z_off_t)((parts[k].next - at) * entry_bytes(ix)));
+        at = parts[k].next;
+        if (!bad && parts[k].bad)
+            bad = &parts[k];
+    }
+    if (at != ix->count)
+        return diag_set(d, 0, "Internal error: the vectors' check stops at entry %llu of %llu.",
+                        (unsigned long long)at, (unsigned long long)ix->count);
+    if (CRC_MISMATCH(crc, ix->vectors_crc))
+        return diag_set(d, 0, "The %s section is corrupt: its CRC-32 is %08x, the header says %08x.",
+                        index_section_name[SEC_VECTORS], crc, ix->vectors_crc);
+    if (bad)
+        return diag_set(d, 0, "The vectors section is invalid: entry %s's %s %u has "
+                        "length %.9g, not 1.", index_name(ix, bad->entry),
+                        ix->layout.nblocks > 1 ? "row" : "axis", bad->row + 1, bad->norm);
+    ix->unchecked = 0;
+    return 0;
+}
+
+/* One part of the whole check (a thread's body, or the caller's). */
+struct check_job {
+    const struct index *ix;
+    struct index_check_part part;
+    uint64_t end;
+    int rc;
+};
+
+static void *check_job(void *arg)
+{
+    struct check_job *job = arg;
+    double *buf = NULL;
+    if (job->ix->float32 && !(buf = malloc((size_t)job->ix->rows.values * sizeof *buf))) {
+        job->rc = -1;
+        return NULL;
+    }
+    uint64_t piece = index_check_piece_entries(job->ix);
+    while (job->part.next < job->end)
+        index_check_piece(job->ix, &job->part,
+                          job->end - job->part.next < piece ? job->end : job->part.next + piece, buf);
     free(buf);
     return NULL;
+}
+
+/* The whole check (index.h): in two halves on two cores when large. */
+int index_check_vectors(struct index *ix, struct diag *d)
+{
+    uint64_t half = ix->count / 2;
+    struct check_job lo = {ix, {0, 0, 0, 0, 0, 0, 0}, half, 0};
+    struct check_job hi = {ix, {half, half, 0, 0, 0, 0, 0}, ix->count, 0};
+    int threaded = twocores_run(check_job, &lo, &hi,
+                                ix->count * entry_bytes(ix) >= VECTORS_SPLIT_MIN);
+    if (!threaded) {
+        lo.end = ix->count;
+        check_job(&lo);
+    }
+    if (lo.rc < 0 || (threaded && hi.rc < 0))
+        return diag_set(d, 0, "Out of memory.");
+    struct index_check_part parts[2] = {lo.part, hi.part};
+    return index_check_verdict(ix, parts, threaded ? 2 : 1, d);
 }
 
 /* A float32 index's entries as doubles (index.h). */
@@ -527,9 +644,12 @@ static int widen(struct index *ix, struct diag *d)
     return 0;
 }
 
-/* Validate an index image (index_open_memory); narrow leaves the floats
- * of a float32 index unwidened. */
-static int open_memory(struct index *ix, const void *data, size_t len, int narrow,
+/* How an index is opened: a float32 index's entries widened to doubles,
+ * or left as floats, or that and the vectors' check left to the caller. */
+enum open_mode { OPEN_WIDE, OPEN_NARROW, OPEN_UNCHECKED };
+
+/* Validate an index image (index_open_memory) as mode says. */
+static int open_memory(struct index *ix, const void *data, size_t len, enum open_mode mode,
                        struct diag *d)
 {
     const unsigned char *p = data;
@@ -561,6 +681,8 @@ static int open_memory(struct index *ix, const void *data, size_t len, int narro
     if ((uintptr_t)(p + h.sec[SEC_VECTORS].off) % sizeof(double) != 0)
         return diag_set(d, 0, "The index image is not aligned in memory for its vectors.");
     for (int s = 0; s < NSEC; s++) {
+        if (s == SEC_VECTORS)
+            continue;   /* checked with the unit lengths, below */
         uint32_t crc = crc_of_block(p + h.sec[s].off, h.sec[s].size);
         if (CRC_MISMATCH(crc, h.sec[s].crc))
             return diag_set(d, 0, "The %s section is corrupt: its CRC-32 is %08x, the header says %08x.",
@@ -590,11 +712,18 @@ static int open_memory(struct index *ix, const void *data, size_t len, int narro
         return -1;      /* cannot happen: the header's limits are the layout's */
     }
 
-    for (uint64_t i = 0; i < h.count; i++) {
-        const unsigned char *e = ix->entries + i * ENTRY_SIZE;
-        if (check_ref(ix, i, get64(e), get32(e + 16), "name", d) < 0 ||
-            check_ref(ix, i, get64(e + 8), get32(e + 20), "label", d) < 0)
-            return -1;
+    /* Every name and label: on two cores for a large index, the first bad
+     * entry of either half reported (the lower). */
+    struct refs_job lo = {ix, 0, h.count / 2, 0, {0, ""}};
+    struct refs_job hi = {ix, h.count / 2, h.count, 0, {0, ""}};
+    int threaded = twocores_run(refs_job, &lo, &hi, h.count >= REFS_SPLIT_MIN);
+    if (!threaded) {
+        lo.end = h.count;
+        refs_job(&lo);
+    }
+    if (lo.rc < 0 || (threaded && hi.rc < 0)) {
+        *d = lo.rc < 0 ? lo.d : hi.d;
+        return -1;
     }
     if (ix->has_shares)
         for (uint64_t i = 0; i < h.count * h.axes; i++) {
@@ -604,23 +733,11 @@ static int open_memory(struct index *ix, const void *data, size_t len, int narro
                                 "variance share %g, outside [0, 1].", index_name(ix, i / h.axes),
                                 (unsigned long long)(i % h.axes) + 1, s);
         }
-    /* Every row of unit length: checked on two cores for a large index,
-     * the first bad entry of either half reported (the lower). */
-    struct norm_part lo = {ix, 0, h.count / 2, 0, 0, 0, 0};
-    struct norm_part hi = {ix, h.count / 2, h.count, 0, 0, 0, 0};
-    int threaded = twocores_run(norm_part, &lo, &hi, h.count >= NORM_SPLIT_MIN);
-    if (!threaded) {
-        lo.end = h.count;
-        norm_part(&lo);
-    }
-    const struct norm_part *bad = lo.rc ? &lo : hi.rc && threaded ? &hi : NULL;
-    if (bad && bad->rc < 0)
-        return diag_set(d, 0, "Out of memory.");
-    if (bad)
-        return diag_set(d, 0, "The vectors section is invalid: entry %s's %s %u has "
-                        "length %.9g, not 1.", index_name(ix, bad->entry),
-                        ix->layout.nblocks > 1 ? "row" : "axis", bad->row + 1, bad->norm);
-    if (ix->float32 && !narrow && widen(ix, d) < 0)
+    ix->vectors_crc = h.sec[SEC_VECTORS].crc;
+    ix->unchecked = 1;
+    if (mode != OPEN_UNCHECKED && index_check_vectors(ix, d) < 0)
+        return -1;
+    if (ix->float32 && mode == OPEN_WIDE && widen(ix, d) < 0)
         return -1;
     return 0;
 }
@@ -628,7 +745,7 @@ static int open_memory(struct index *ix, const void *data, size_t len, int narro
 /* Validate an index image: everything index.h promises. */
 int index_open_memory(struct index *ix, const void *data, size_t len, struct diag *d)
 {
-    return open_memory(ix, data, len, 0, d);
+    return open_memory(ix, data, len, OPEN_WIDE, d);
 }
 
 /* Inflate a gzip-compressed index into a 64-byte aligned buffer.  The
@@ -715,7 +832,7 @@ done:
 /* Read standard input (plain or gzip) whole into a 64-byte aligned buffer
  * that grows as data arrives, and validate it: index_open's way for "-",
  * since a pipe can be neither mapped nor read twice. */
-static int open_stdin(struct index *ix, int narrow, struct diag *d)
+static int open_stdin(struct index *ix, enum open_mode mode, struct diag *d)
 {
     struct input in;
     if (input_open(&in, NULL, d) < 0)
@@ -750,7 +867,7 @@ static int open_stdin(struct index *ix, int narrow, struct diag *d)
     }
     int gzip = in.z != NULL;
     input_close(&in);
-    if (open_memory(ix, data, len, narrow, d) < 0) {
+    if (open_memory(ix, data, len, mode, d) < 0) {
         free(data);
         return -1;
     }
@@ -764,12 +881,12 @@ static int open_stdin(struct index *ix, int narrow, struct diag *d)
 /* Open an index: map a plain file, inflate a gzip one, read standard input
  * (path NULL or "-") whole; then validate.  index_close releases any of
  * them. */
-static int open_path(struct index *ix, const char *path, int narrow, struct diag *d)
+static int open_path(struct index *ix, const char *path, enum open_mode mode, struct diag *d)
 {
     unsigned char magic[2] = {0, 0};
     memset(ix, 0, sizeof *ix);
     if (!path || strcmp(path, "-") == 0)
-        return open_stdin(ix, narrow, d);
+        return open_stdin(ix, mode, d);
     int fd = open(path, O_RDONLY);
     if (fd < 0)
         return diag_set(d, 0, "Cannot open the index: %s.", strerror(errno));
@@ -790,7 +907,7 @@ static int open_path(struct index *ix, const char *path, int narrow, struct diag
         size_t len;
         if (inflate_file(path, &buf, &len, d) < 0)
             return -1;
-        if (open_memory(ix, buf, len, narrow, d) < 0) {
+        if (open_memory(ix, buf, len, mode, d) < 0) {
             free(buf);
             return -1;
         }
@@ -814,7 +931,7 @@ static int open_path(struct index *ix, const char *path, int narrow, struct diag
     close(fd);
     if (map == MAP_FAILED)
         return diag_set(d, 0, "Cannot map the index into memory: %s.", strerror(e));
-    if (open_memory(ix, map, len, narrow, d) < 0) {
+    if (open_memory(ix, map, len, mode, d) < 0) {
         munmap(map, len);
         return -1;
     }
@@ -827,13 +944,19 @@ static int open_path(struct index *ix, const char *path, int narrow, struct diag
 /* Open an index, widening float32 entries (index.h). */
 int index_open(struct index *ix, const char *path, struct diag *d)
 {
-    return open_path(ix, path, 0, d);
+    return open_path(ix, path, OPEN_WIDE, d);
 }
 
 /* Open an index, a float32 one's entries left as floats (index.h). */
 int index_open_narrow(struct index *ix, const char *path, struct diag *d)
 {
-    return open_path(ix, path, 1, d);
+    return open_path(ix, path, OPEN_NARROW, d);
+}
+
+/* Open an index, its vectors' check left to the caller (index.h). */
+int index_open_unchecked(struct index *ix, const char *path, struct diag *d)
+{
+    return open_path(ix, path, OPEN_UNCHECKED, d);
 }
 
 /* Release what index_open mapped, inflated or widened. */

@@ -481,9 +481,12 @@ struct scan_part {
     struct query_result *r;
     struct diag *d;
     int rc;
+    struct index_check_part *check;     /* NULL, or the vectors checked as they are read */
 };
 
-/* Scan one part in storage order (the thread's body, or the caller's). */
+/* Scan one part in storage order (the thread's body, or the caller's);
+ * with p->check, a piece of entries at a time is checked (index.h) and
+ * then scored while it is in cache. */
 static void *scan_part(void *arg)
 {
     struct scan_part *p = arg;
@@ -500,8 +503,11 @@ static void *scan_part(void *arg)
         p->rc = diag_set(p->d, 0, "Out of memory.");
         return NULL;
     }
+    uint64_t piece = p->check ? index_check_piece_entries(ix) : p->end - p->first;
     for (uint64_t i = p->first; i < p->end; i++) {
         double sim;
+        if (p->check && i == p->check->next)
+            index_check_piece(ix, p->check, p->end - i < piece ? p->end : i + piece, buf);
         const double *v = p->y ? NULL : index_entry(ix, i, buf);
         if (p->y)
             sim = learn_cosine(p->y, proj + i * out, out);
@@ -536,9 +542,11 @@ static void *scan_part(void *arg)
  * matches, best first.  A large index is scanned in two halves on two
  * cores, each keeping its own matches (its K best), merged and sorted by
  * the same total order (similarity, then entry), so the result is the
- * one-core result exactly. */
-int query_scan(const struct query_sim *s, const struct index *ix, const struct query *q,
-               const struct query_opts *o, struct query_result *r, struct diag *d)
+ * one-core result exactly.  With check (two parts), the vectors are
+ * checked as they are read; *nparts says how many parts were used. */
+static int scan(const struct query_sim *s, const struct index *ix, const struct query *q,
+                const struct query_opts *o, struct query_result *r, struct diag *d,
+                struct index_check_part *check, size_t *nparts)
 {
     double qw[INDEX_MAX_AXES];
     /* With an angle limit, a cheap cosine bound rejects most entries
@@ -560,11 +568,18 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
     struct query_result r2 = {NULL, 0, 0};
     struct diag d2 = {0, ""};
     uint64_t half = ix->count / 2;
-    struct scan_part one = {s, ix, q, o, qw, y, lo, 0, half, r, d, 0};
-    struct scan_part two = {s, ix, q, o, qw, y, lo, half, ix->count, &r2, &d2, 0};
+    struct scan_part one = {s, ix, q, o, qw, y, lo, 0, half, r, d, 0, check};
+    struct scan_part two = {s, ix, q, o, qw, y, lo, half, ix->count, &r2, &d2, 0,
+                            check ? check + 1 : NULL};
+    if (check) {
+        check[0] = (struct index_check_part){0, 0, 0, 0, 0, 0, 0};
+        check[1] = (struct index_check_part){half, half, 0, 0, 0, 0, 0};
+        *nparts = 2;
+    }
     if (!twocores_run(scan_part, &one, &two, ix->count >= SCAN_SPLIT_MIN)) {
         one.end = ix->count;    /* one core */
         scan_part(&one);
+        *nparts = 1;
     }
     int rc = one.rc;
     if (rc == 0 && two.rc < 0) {
@@ -583,6 +598,31 @@ int query_scan(const struct query_sim *s, const struct index *ix, const struct q
     if (rc == 0 && o->top_k && r->count > o->top_k)
         r->count = o->top_k;
     return rc;
+}
+
+/* Scan every entry once (query.h). */
+int query_scan(const struct query_sim *s, const struct index *ix, const struct query *q,
+               const struct query_opts *o, struct query_result *r, struct diag *d)
+{
+    size_t nparts = 0;
+    return scan(s, ix, q, o, r, d, NULL, &nparts);
+}
+
+/* Scan, checking the vectors of an index opened unchecked (query.h). */
+int query_scan_checking(const struct query_sim *s, struct index *ix, const struct query *q,
+                        const struct query_opts *o, struct query_result *r, struct diag *d)
+{
+    struct index_check_part parts[2];
+    size_t nparts = 0;
+    /* The learned scan reads the entries' projections, not the vectors. */
+    if (!ix->unchecked || s->learn) {
+        if (ix->unchecked && index_check_vectors(ix, d) < 0)
+            return -1;
+        return query_scan(s, ix, q, o, r, d);
+    }
+    if (scan(s, ix, q, o, r, d, parts, &nparts) < 0)
+        return -1;
+    return index_check_verdict(ix, parts, nparts, d);
 }
 
 /* Release a result's storage. */

@@ -154,6 +154,14 @@ struct query_result {
 int query_scan(const struct query_sim *s, const struct index *ix, const struct query *q,
                const struct query_opts *o, struct query_result *r, struct diag *d);
 
+/* query_scan of an index opened with index_open_unchecked, its vectors
+ * checked (index_check_piece) as the scan reads them, a piece at a time:
+ * one pass over them, not two.  A bad index fails with index_open's
+ * message, and the result must then not be used; an index already
+ * checked is simply scanned. */
+int query_scan_checking(const struct query_sim *s, struct index *ix, const struct query *q,
+                        const struct query_opts *o, struct query_result *r, struct diag *d);
+
 void query_result_free(struct query_result *r);
 
 /* acos(sim) in degrees (sim clamped to [-1, 1]), as printed and as -a
