@@ -179,24 +179,21 @@ EOF
     # patch FILE OFFSET FMT VALUE [fixcrc]: write VALUE (struct FMT) at OFFSET
     # of the extension area, recomputing its CRC when asked.
     cat > patch.py <<'EOF'
-import struct, sys, zlib
-path, what, fmt, val, fix = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5] == '1'
-b = bytearray(open(path, 'rb').read())
-ext = struct.unpack_from('<I', b, 40 + 3 * 24 + 20)[0]
-off = len(b) - ext
+import sys, extpatch as x
+path, what, fmt, val, fix = sys.argv[1:6]
+b = x.load(path)
 if what == 'header':
-    struct.pack_into(fmt, b, int(val.split(':')[0]), int(val.split(':')[1]))
-    struct.pack_into('<I', b, 140, zlib.crc32(bytes(b[:140])))
+    x.put(b, int(val.split(':')[0]), fmt, val.split(':')[1])
+    x.seal(b, area_crc=False)
 else:
-    struct.pack_into(fmt, b, off + int(what), float(val) if 'd' in fmt else int(val))
-    if fix:
-        struct.pack_into('<I', b, off, zlib.crc32(bytes(b[off + 4:])))
-open(path, 'wb').write(bytes(b))
+    x.put(b, x.area(b) + int(what), fmt, val)
+    x.seal(b, area_crc=fix == '1')
+x.save(path, b)
 EOF
     # patched ARGS MESSAGE: t.idx, b.idx patched so, is an error of that one
     # line; patched_prefix: an error whose message starts so.
-    patched() { cp b.idx t.idx; "$PY" patch.py t.idx "${@:1:4}"; run idxbuild --info t.idx; expect_error 1 "idxbuild: t.idx: $5"; }
-    patched_prefix() { cp b.idx t.idx; "$PY" patch.py t.idx "${@:1:4}"; run idxbuild --info t.idx; expect_status 1 "idxbuild: t.idx: $5"; }
+    patched() { cp b.idx t.idx; py_ext patch.py t.idx "${@:1:4}"; run idxbuild --info t.idx; expect_error 1 "idxbuild: t.idx: $5"; }
+    patched_prefix() { cp b.idx t.idx; py_ext patch.py t.idx "${@:1:4}"; run idxbuild --info t.idx; expect_status 1 "idxbuild: t.idx: $5"; }
     patched_prefix 12 '<I' 7 0 "The extension records are corrupt: their CRC-32 is "
     patched 8 '<I' 9 1 "Extension record 1 has tag 9, unknown to this version (a later mocapidx may have written the index)."
     patched 24 '<I' 3 1 "The layout record is invalid: 3 blocks in 40 bytes (2 to 16 blocks of 16 bytes after 8)."

@@ -88,6 +88,12 @@ need_numpy() {
     PYTHON=$(find_python numpy) || skip "python3 with numpy not available"
 }
 
+# Run python ($PY, else $PYTHON) with tests/extpatch.py importable: the
+# scripts that patch an index's fields and reseal its CRCs.
+py_ext() {
+    PYTHONPATH="$MOCAPIDX_SRCDIR/tests${PYTHONPATH:+:$PYTHONPATH}" "${PY:-$PYTHON}" "$@"
+}
+
 # Set $PY to a python3 (numpy not needed), or skip the test.
 need_python() {
     PY=$(find_python) || skip "python3 not available"

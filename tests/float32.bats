@@ -80,35 +80,11 @@ top10() {
     need_python
     # the stats record (tag 5) removed: queries compute the statistics again
     cat > strip.py <<'PY'
-import struct, sys, zlib
-b = bytearray(open(sys.argv[1], 'rb').read())
-ext = struct.unpack_from('<I', b, 40 + 3 * 24 + 20)[0]
-off = len(b) - ext
-count = struct.unpack_from('<I', b, off + 4)[0]
-at, keep = off + 8, []
-for r in range(count):
-    tag, _, size = struct.unpack_from('<IIQ', b, at)
-    end = at + 16 + (size + 7) // 8 * 8
-    if tag != 5:
-        keep.append(bytes(b[at:end]))
-    at = end
-area = struct.pack('<I', len(keep)) + b''.join(keep)
-if keep:
-    new = b[:off] + struct.pack('<I', zlib.crc32(area)) + area
-    struct.pack_into('<I', new, 40 + 3 * 24 + 20, len(area) + 4)
-else:
-    soff, ssize = struct.unpack_from('<QQ', b, 40 + 3 * 24)
-    new = b[:soff + ssize]
-    flags = struct.unpack_from('<I', new, 36)[0] & ~2
-    struct.pack_into('<I', new, 36, flags)
-    struct.pack_into('<I', new, 40 + 3 * 24 + 20, 0)
-    if not flags & 4:
-        struct.pack_into('<H', new, 10, 0)
-struct.pack_into('<I', new, 140, zlib.crc32(bytes(new[:140])))
-open(sys.argv[2], 'wb').write(bytes(new))
+import sys, extpatch as x
+x.save(sys.argv[2], x.strip(x.load(sys.argv[1]), 5))
 PY
     for s in 64 32; do
-        "$PY" strip.py "$F/z$s.idx" bare$s.idx
+        py_ext strip.py "$F/z$s.idx" bare$s.idx
         [ "$(stat -c %s bare$s.idx)" -lt "$(stat -c %s "$F/z$s.idx")" ]
         idxquery -k 18 "$F/z$s.idx" "$F"/q/*.vec > with
         idxquery -k 18 bare$s.idx "$F"/q/*.vec > without
@@ -209,18 +185,16 @@ PY
     # stats record: its size at 16, values at 24, rows at 28, doubles from
     # 32), the area's CRC recomputed.
     cat > patch.py <<'PY'
-import struct, sys, zlib
-b = bytearray(open('t.idx', 'rb').read())
-off = len(b) - struct.unpack_from('<I', b, 40 + 3 * 24 + 20)[0]
-struct.pack_into(sys.argv[2], b, off + int(sys.argv[1]),
-                 float(sys.argv[3]) if 'd' in sys.argv[2] else int(sys.argv[3]))
-struct.pack_into('<I', b, off, zlib.crc32(bytes(b[off + 4:])))
-open('t.idx', 'wb').write(bytes(b))
+import sys, extpatch as x
+b = x.load('t.idx')
+x.put(b, x.area(b) + int(sys.argv[1]), sys.argv[2], sys.argv[3])
+x.seal(b)
+x.save('t.idx', b)
 PY
-    patched() { cp "$F/z64.idx" t.idx; "$PY" patch.py "$@"; run idxquery t.idx "$F/q/05_10.vec"; }
+    patched() { cp "$F/z64.idx" t.idx; py_ext patch.py "$@"; run idxquery t.idx "$F/q/05_10.vec"; }
     # the one record is the stats record (tag 5); its entries' values
-    read -r tag values < <("$PY" -c "import struct, sys
-b = open(sys.argv[1], 'rb').read(); off = len(b) - struct.unpack_from('<I', b, 132)[0]
+    read -r tag values < <(py_ext -c "import struct, sys, extpatch as x
+b = x.load(sys.argv[1]); off = x.area(b)
 print(*struct.unpack_from('<I', b, off + 8), *struct.unpack_from('<I', b, off + 24))" "$F/z64.idx")
     [ "$tag" = 5 ] && [ "$values" -gt 0 ]
     patched 16 '<Q' 4

@@ -709,34 +709,31 @@ PY
     # u64 size; with AT "twice", the record doubled) in the pipeline
     # record of IN, the extension area's CRC recomputed, to OUT.
     cat > patch.py <<'PY'
-import struct, sys, zlib
+import sys, extpatch as x
 src, dst, at, val = sys.argv[1:5]
-b = bytearray(open(src, 'rb').read())
-ext = struct.unpack_from('<I', b, 40 + 3 * 24 + 20)[0]
-off = len(b) - ext
+b = x.load(src)
+off = x.area(b)
 if at == 'size':
-    struct.pack_into('<Q', b, off + 16, int(val))
+    x.put(b, off + 16, '<Q', val)
 elif at == 'twice':
-    rec = bytes(b[off + 8:])
-    b += rec
-    struct.pack_into('<I', b, off + 4, 2)
-    struct.pack_into('<I', b, 40 + 3 * 24 + 20, ext + len(rec))
-    struct.pack_into('<I', b, 140, zlib.crc32(bytes(b[:140])))
+    b += b[off + 8:]
+    x.put(b, off + 4, '<I', 2)
+    x.put(b, x.EXT_SIZE_AT, '<I', len(b) - off)
 else:
     b[off + 24 + int(at)] = int(val)
-struct.pack_into('<I', b, off, zlib.crc32(bytes(b[off + 4:])))
-open(dst, 'wb').write(bytes(b))
+x.seal(b)
+x.save(dst, b)
 PY
-    "$PY" patch.py rec.idx t.idx 3 9
+    py_ext patch.py rec.idx t.idx 3 9
     run idxbuild --info t.idx
     expect_error 1 "idxbuild: t.idx: The pipeline record is invalid: The pipeline name 'rec\\tmmended' holds a byte that is not printable ASCII."
-    "$PY" patch.py rec.idx t.idx size 0
+    py_ext patch.py rec.idx t.idx size 0
     run idxbuild --info t.idx
     expect_error 1 "idxbuild: t.idx: The pipeline record is invalid: 0 bytes (1 to 256)."
-    "$PY" patch.py rec.idx t.idx size 12
+    py_ext patch.py rec.idx t.idx size 12
     run idxbuild --info t.idx
     expect_error 1 "idxbuild: t.idx: The pipeline record is invalid: The pipeline name 'recommended\\x00' holds a byte that is not printable ASCII."
-    "$PY" patch.py rec.idx t.idx twice 0
+    py_ext patch.py rec.idx t.idx twice 0
     run idxbuild --info t.idx
     expect_error 1 "idxbuild: t.idx: Extension record 2 has tag 3, out of order or given twice."
     # after a layout record: entries of two blocks

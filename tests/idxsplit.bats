@@ -139,28 +139,23 @@ setup() {
     # Patch one field of the shard record and make the area's CRC right
     # again, so that the reader's own check of the field answers.
     cat > patch.py <<'EOF'
-import struct, sys, zlib
-data = bytearray(open(sys.argv[1], "rb").read())
-off, size = struct.unpack_from("<QQ", data, 40 + 3 * 24)
-ext = (off + size + 7) // 8 * 8
-at = ext + 8
-while struct.unpack_from("<I", data, at)[0] != 4:
-    at += 16 + (struct.unpack_from("<Q", data, at + 8)[0] + 7) // 8 * 8
-field, fmt, value = sys.argv[3], {"shard": ("<I", 0), "values": ("<I", 24), "stat": ("<d", 32)}[sys.argv[3]], sys.argv[4]
-struct.pack_into(fmt[0], data, at + 16 + fmt[1], float(value) if fmt[0] == "<d" else int(value))
-struct.pack_into("<I", data, ext, zlib.crc32(bytes(data[ext + 4:])) & 0xffffffff)
-open(sys.argv[2], "wb").write(data)
+import sys, extpatch as x
+b = x.load(sys.argv[1])
+fmt, at = {"shard": ("<I", 0), "values": ("<I", 24), "stat": ("<d", 32)}[sys.argv[3]]
+x.put(b, x.record(b, 4) + 16 + at, fmt, sys.argv[4])
+x.seal(b)
+x.save(sys.argv[2], b)
 EOF
-    "$PY" patch.py s.1.idx bad.idx shard 0
+    py_ext patch.py s.1.idx bad.idx shard 0
     run idxquery bad.idx "$F/q/05_10.vec"
     expect_error 1 "idxquery: bad.idx: The shard record is invalid: shard 0 of 2, entries 1 to 9 of 18."
-    "$PY" patch.py s.1.idx bad.idx shard 3
+    py_ext patch.py s.1.idx bad.idx shard 3
     run idxbuild --info bad.idx
     expect_error 1 "The shard record is invalid: shard 3 of 2"
-    "$PY" patch.py s.1.idx bad.idx values 7
+    py_ext patch.py s.1.idx bad.idx values 7
     run idxbuild --info bad.idx
     expect_error 1 "idxbuild: bad.idx: The shard record holds statistics of 7 values and 3 weights in "
-    "$PY" patch.py s.1.idx bad.idx stat nan
+    py_ext patch.py s.1.idx bad.idx stat nan
     run idxbuild --info bad.idx
     expect_error 1 "idxbuild: bad.idx: The shard record holds nan."
 }
@@ -403,27 +398,23 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     idxsplit -n 4 -o l "$F/l.idx"
     # Set class 1's entry and make the area's CRC right again.
     cat > patch.py <<'PYEOF'
-import struct, sys, zlib
-data = bytearray(open(sys.argv[1], "rb").read())
-off, size = struct.unpack_from("<QQ", data, 40 + 3 * 24)
-ext = (off + size + 7) // 8 * 8
-at = ext + 8
-while struct.unpack_from("<I", data, at)[0] != 2:
-    at += 16 + (struct.unpack_from("<Q", data, at + 8)[0] + 7) // 8 * 8
-ind, outd, c = struct.unpack_from("<III", data, at + 16)
-struct.pack_into("<Q", data, at + 16 + 40 + 8 * (ind * (3 + outd) + c * outd), int(sys.argv[3]))
-struct.pack_into("<I", data, ext, zlib.crc32(bytes(data[ext + 4:])) & 0xffffffff)
-open(sys.argv[2], "wb").write(data)
+import struct, sys, extpatch as x
+b = x.load(sys.argv[1])
+at = x.record(b, 2) + 16
+ind, outd, c = struct.unpack_from("<III", b, at)
+x.put(b, at + 40 + 8 * (ind * (3 + outd) + c * outd), "<Q", sys.argv[3])
+x.seal(b)
+x.save(sys.argv[2], b)
 PYEOF
     # entry 17 (from 0) is in shard 4, not in shard 1's 4 entries: valid
-    "$PY" patch.py l.1.idx far.idx 17
+    py_ext patch.py l.1.idx far.idx 17
     run idxquery -k 1 far.idx "$F/q/05_10.vec"
     expect_status 0 "05_10"
-    "$PY" patch.py l.1.idx bad.idx 18
+    py_ext patch.py l.1.idx bad.idx 18
     run idxquery -k 1 bad.idx "$F/q/05_10.vec"
     expect_error 1 "idxquery: bad.idx: The learned record names entry 19 for a class; the index has 18."
     # in the whole index, the limit is its own count
-    "$PY" patch.py "$F/l.idx" whole.idx 18
+    py_ext patch.py "$F/l.idx" whole.idx 18
     run idxbuild --info whole.idx
     expect_error 1 "idxbuild: whole.idx: The learned record names entry 19 for a class; the index has 18."
 }
