@@ -482,6 +482,22 @@ list() {
     [ ! -e m.idx ]
 }
 
+@test "index: the vectors' check in parts: any cut gives open's verdict; parts that miss entries are refused" {
+    "$T" random r.idx 2 3 100 5
+    run "$T" pieces r.idx
+    expect_status 0
+    [ "${lines[0]}" = unchecked ]
+    [ "${lines[1]}" = ok ] && [ "${lines[2]}" = ok ] && [ "${lines[3]}" = ok ]
+    [ "${lines[4]}" = "Internal error: the vectors' check parts do not follow each other." ]
+    [ "${lines[5]}" = "Internal error: the vectors' check stops at entry 99 of 100." ]
+    # a flipped vector byte: every cut finds it
+    "$T" flip r.idx vectors
+    run "$T" pieces r.idx
+    [ "${lines[1]}" = "${lines[3]}" ]
+    [[ "${lines[1]}" == "The vectors section is corrupt: its CRC-32 is "* ]]
+    [[ "${lines[2]}" == "The vectors section is corrupt: its CRC-32 is "* ]]
+}
+
 @test "index: truncation at any point is a clear error" {
     idxbuild -o good.idx -l walk walk01.vec walk02.vec run01.npy
     size=$(wc -c < good.idx)

@@ -195,15 +195,15 @@ int index_open_narrow(struct index *ix, const char *path, struct diag *d);
 /* index_open_narrow, all but the vectors section's check: its CRC-32
  * and unit lengths are left (ix->unchecked) to the one pass that reads the
  * vectors anyway, so that a query of a large index reads them from memory
- * once (idxquery's first scan, query_scan with query_opts.check).  Nothing
- * may be printed from the vectors before that check passes. */
+ * once (idxquery's first scan, query_scan_checking).  Nothing may be
+ * printed from the vectors before that check passes. */
 int index_open_unchecked(struct index *ix, const char *path, struct diag *d);
 
 /* The check of the vectors section, a part of the entries at a time: a
- * part starts at entry first and grows by index_check_piece over the
- * entries that follow, in order; the parts, in order and covering every
- * entry, give index_check_verdict the section's CRC and its first entry
- * whose row is not of unit length. */
+ * part starts at an entry (index_check_part_at) and grows by
+ * index_check_piece over the entries that follow, in order; the parts, in
+ * order and covering every entry, give index_check_verdict the section's
+ * CRC and its first entry whose row is not of unit length. */
 struct index_check_part {
     uint64_t first, next;       /* entries first .. next - 1 checked */
     uint32_t crc;               /* their bytes' CRC-32 */
@@ -212,6 +212,9 @@ struct index_check_part {
     uint32_t row;
     double norm;
 };
+
+/* A part starting at entry first, nothing checked yet. */
+struct index_check_part index_check_part_at(uint64_t first);
 
 /* Entries per piece: a few dozen kilobytes, so that a caller checking a
  * piece and then computing over it reads the piece from cache. */

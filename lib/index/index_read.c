@@ -521,6 +521,12 @@ uint64_t index_check_piece_entries(const struct index *ix)
     return bytes < VECTORS_PIECE ? VECTORS_PIECE / bytes : 1;
 }
 
+/* A new part (index.h). */
+struct index_check_part index_check_part_at(uint64_t first)
+{
+    return (struct index_check_part){first, first, 0, 0, 0, 0, 0};
+}
+
 /* CRC the piece's bytes, then check its rows' lengths while they are in
  * cache (index.h). */
 void index_check_piece(const struct index *ix, struct index_check_part *p, uint64_t end,
@@ -555,7 +561,7 @@ int index_check_verdict(struct index *ix, const struct index_check_part *parts, 
     uint64_t at = 0;
     const struct index_check_part *bad = NULL;
     for (size_t k = 0; k < n; k++) {
-        if (parts[k].first != at || parts[k].next < at)
+        if (parts[k].first != at)
             return diag_set(d, 0, "Internal error: the vectors' check parts do not follow "
                             "each other.");
         crc = (uint32_t)crc32_combine(crc, parts[k].crc,
@@ -606,8 +612,8 @@ static void *check_job(void *arg)
 int index_check_vectors(struct index *ix, struct diag *d)
 {
     uint64_t half = ix->count / 2;
-    struct check_job lo = {ix, {0, 0, 0, 0, 0, 0, 0}, half, 0};
-    struct check_job hi = {ix, {half, half, 0, 0, 0, 0, 0}, ix->count, 0};
+    struct check_job lo = {ix, index_check_part_at(0), half, 0};
+    struct check_job hi = {ix, index_check_part_at(half), ix->count, 0};
     int threaded = twocores_run(check_job, &lo, &hi,
                                 ix->count * entry_bytes(ix) >= VECTORS_SPLIT_MIN);
     if (!threaded) {

@@ -572,8 +572,8 @@ static int scan(const struct query_sim *s, const struct index *ix, const struct 
     struct scan_part two = {s, ix, q, o, qw, y, lo, half, ix->count, &r2, &d2, 0,
                             check ? check + 1 : NULL};
     if (check) {
-        check[0] = (struct index_check_part){0, 0, 0, 0, 0, 0, 0};
-        check[1] = (struct index_check_part){half, half, 0, 0, 0, 0, 0};
+        check[0] = index_check_part_at(0);
+        check[1] = index_check_part_at(half);
         *nparts = 2;
     }
     if (!twocores_run(scan_part, &one, &two, ix->count >= SCAN_SPLIT_MIN)) {

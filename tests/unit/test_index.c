@@ -19,6 +19,10 @@
  *                                  reseal it, so the content checks are reached
  *   test_index builder             builder error paths (zero vector, size
  *                                  mismatch, duplicates, shares mixing ...)
+ *   test_index pieces FILE         the vectors' check of an index opened
+ *                                  unchecked, in parts of every size, and
+ *                                  parts that miss entries (the verdict's
+ *                                  own error)
  */
 #include <math.h>
 #include <stdio.h>
@@ -238,9 +242,55 @@ static void builder_errors(void)
     index_builder_free(b);
 }
 
+/* The verdict over parts of ix cut at cuts[0 .. n-2], every part after
+ * the first starting gap entries late, the last stop_short entries early,
+ * printed. */
+static int verdict_of(struct index *ix, const uint64_t *cuts, size_t n, uint64_t gap,
+                      uint64_t stop_short)
+{
+    struct index_check_part parts[8];
+    struct diag d = {0, ""};
+    double *buf = malloc((size_t)ix->rows.values * sizeof *buf);
+    for (size_t k = 0; k < n; k++) {
+        uint64_t first = k ? cuts[k - 1] : 0, end = k + 1 < n ? cuts[k] : ix->count - stop_short;
+        parts[k] = index_check_part_at(first + (k ? gap : 0));
+        while (parts[k].next < end) {
+            uint64_t piece = index_check_piece_entries(ix), next = parts[k].next + piece;
+            index_check_piece(ix, &parts[k], next < end ? next : end, buf);
+        }
+    }
+    free(buf);
+    ix->unchecked = 1;
+    int rc = index_check_verdict(ix, parts, n, &d);
+    printf("%s\n", rc < 0 ? d.msg : ix->unchecked ? "still unchecked" : "ok");
+    return rc;
+}
+
+/* test_index pieces FILE: the check in 1, 2 and 3 parts, then wrong parts. */
+static int pieces(const char *path)
+{
+    struct index ix;
+    struct diag d = {0, ""};
+    if (index_open_unchecked(&ix, path, &d) < 0) {
+        fprintf(stderr, "test_index: %s: %s\n", path, d.msg);
+        return 1;
+    }
+    uint64_t c = ix.count, cuts[2] = {c / 3, c - 1};
+    printf("%s\n", ix.unchecked ? "unchecked" : "checked");
+    verdict_of(&ix, cuts, 1, 0, 0);
+    verdict_of(&ix, cuts, 2, 0, 0);
+    verdict_of(&ix, cuts, 3, 0, 0);
+    verdict_of(&ix, cuts, 3, 1, 0);     /* an entry between two parts is missed */
+    verdict_of(&ix, cuts, 2, 0, 1);     /* the last entry is never checked */
+    index_close(&ix);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     struct diag d;
+    if (argc == 3 && strcmp(argv[1], "pieces") == 0)
+        return pieces(argv[2]);
     if (argc >= 3 && strcmp(argv[1], "selftest") == 0) {
         selftest(argv[2]);
         if (!failures)
