@@ -112,7 +112,7 @@ static long test_frame_tokens(void)
     bvh_init(&b);
     if (bvh_read_header(&in, &b, &d) < 0 || bvh_rotation_columns(&b, 0, NULL, 0, &cols, &ncols, &d) < 0
         || bvh_read_motion(&in, &b, cols, ncols, 1, 1, &m, &d) < 0) {
-        char msg[300];
+        char msg[sizeof d.msg + 64];
         snprintf(msg, sizeof msg, "frame tokens:%ld: %s", d.line, d.msg);
         fail(msg);
     } else {
