@@ -132,16 +132,18 @@ static void parse_command_line(int argc, char **argv, struct options *o)
 }
 
 /* The similarity of the scan: --sim or the index's; zcos's default
- * epsilon when -e was not given. */
-static void init_sim(struct query_sim *qs, struct options *o, const struct index *ix)
+ * epsilon when -e was not given.  Statistics computed from the entries
+ * (the index opened unchecked) want them checked first. */
+static void init_sim(struct query_sim *qs, struct options *o, struct index *ix)
 {
     struct diag d = {0, ""};
     enum index_sim s = o->sim >= 0 ? (enum index_sim)o->sim : ix->sim;
+    int learned = ix->learned && o->sim < 0;    /* unless --sim says */
     if (!o->have_eps && s == INDEX_SIM_ZCOS)
         o->qo.eps = DEFAULT_EPS_ZCOS;
-    /* A learned index ranks by its learned similarity unless --sim says. */
-    if ((ix->learned && o->sim < 0 ? query_sim_init_learned(qs, ix, &d)
-                                   : query_sim_init(qs, ix, s, &d)) < 0)
+    if (!learned && query_sim_init_reads_vectors(ix, s) && index_check_vectors(ix, &d) < 0)
+        cli_fail(cli_input_name(o->in_path), &d);
+    if ((learned ? query_sim_init_learned(qs, ix, &d) : query_sim_init(qs, ix, s, &d)) < 0)
         cli_fail(cli_input_name(o->in_path), &d);
 }
 

@@ -353,6 +353,24 @@ mk_kwas() {
     refused entries poke $((3 * 24 + 21)) 255 "The entries section is invalid: entry 4's label is 65283 bytes long; the limit is 4096."
 }
 
+@test "idxquery: a NaN in the vectors is refused before it is ranked or feeds zcos's statistics" {
+    need_python
+    "$UNIT/test_query" mkindex "$T/z.idx" zcos 1 2 0 a x 1 0 b y 0 1 c x 0.6 0.8 d y 0.8 0.6
+    # without the stats record (tag 5), zcos computes its statistics from
+    # the vectors: they are checked before that
+    py_ext -c 'import sys, extpatch as x; x.save(sys.argv[2], x.strip(x.load(sys.argv[1]), 5))' \
+        "$T/z.idx" "$T/zn.idx"
+    for f in z zn; do
+        run idxquery "$T/$f.idx" "$T/q.npy"
+        expect_status 0 "q	1	a	x	1.000000	0.000"
+        cp "$T/$f.idx" "$T/bad.idx"
+        "$UNIT/test_index" poke "$T/bad.idx" vectors 23 0x7f   # entry b's second value:
+        "$UNIT/test_index" poke "$T/bad.idx" vectors 22 0xf8   # a quiet NaN
+        run idxquery "$T/bad.idx" "$T/q.npy"
+        expect_error 1 "idxquery: $T/bad.idx: The vectors section is invalid: entry b's axis 1 has length nan, not 1."
+    done
+}
+
 @test "idxquery: usage errors exit 2 with the hint" {
     for args in "-e 2" "-e x" "-e -0.1" "-a 91" "-a y" "-k 0" "-k 1.5" "--sim cosine" \
                 "-e 0.1 -a 10" "--bogus" "-Z"; do

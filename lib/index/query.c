@@ -542,12 +542,16 @@ static void *scan_part(void *arg)
  * matches, best first.  A large index is scanned in two halves on two
  * cores, each keeping its own matches (its K best), merged and sorted by
  * the same total order (similarity, then entry), so the result is the
- * one-core result exactly.  With check (two parts), the vectors are
- * checked as they are read; *nparts says how many parts were used. */
+ * one-core result exactly.  With checking (ix itself, opened unchecked),
+ * the vectors are checked as they are read, and the verdict is had before
+ * the matches are merged or sorted: a bad entry's score (NaN, say) never
+ * reaches the sort. */
 static int scan(const struct query_sim *s, const struct index *ix, const struct query *q,
                 const struct query_opts *o, struct query_result *r, struct diag *d,
-                struct index_check_part *check, size_t *nparts)
+                struct index *checking)
 {
+    struct index_check_part parts[2], *check = checking ? parts : NULL;
+    size_t nparts = 2;
     double qw[INDEX_MAX_AXES];
     /* With an angle limit, a cheap cosine bound rejects most entries
      * before the exact acos test; the bound is loosened by a micro-degree
@@ -571,21 +575,20 @@ static int scan(const struct query_sim *s, const struct index *ix, const struct 
     struct scan_part one = {s, ix, q, o, qw, y, lo, 0, half, r, d, 0, check};
     struct scan_part two = {s, ix, q, o, qw, y, lo, half, ix->count, &r2, &d2, 0,
                             check ? check + 1 : NULL};
-    if (check) {
-        check[0] = index_check_part_at(0);
-        check[1] = index_check_part_at(half);
-        *nparts = 2;
-    }
+    parts[0] = index_check_part_at(0);
+    parts[1] = index_check_part_at(half);
     if (!twocores_run(scan_part, &one, &two, ix->count >= SCAN_SPLIT_MIN)) {
         one.end = ix->count;    /* one core */
         scan_part(&one);
-        *nparts = 1;
+        nparts = 1;
     }
     int rc = one.rc;
     if (rc == 0 && two.rc < 0) {
         *d = d2;
         rc = -1;
     }
+    if (rc == 0 && checking)
+        rc = index_check_verdict(checking, parts, nparts, d);
     if (rc == 0 && r2.count && result_reserve(r, r->count + r2.count, d) < 0)
         rc = -1;
     if (rc == 0 && r2.count) {
@@ -604,25 +607,26 @@ static int scan(const struct query_sim *s, const struct index *ix, const struct 
 int query_scan(const struct query_sim *s, const struct index *ix, const struct query *q,
                const struct query_opts *o, struct query_result *r, struct diag *d)
 {
-    size_t nparts = 0;
-    return scan(s, ix, q, o, r, d, NULL, &nparts);
+    return scan(s, ix, q, o, r, d, NULL);
 }
 
 /* Scan, checking the vectors of an index opened unchecked (query.h). */
 int query_scan_checking(const struct query_sim *s, struct index *ix, const struct query *q,
                         const struct query_opts *o, struct query_result *r, struct diag *d)
 {
-    struct index_check_part parts[2];
-    size_t nparts = 0;
     /* The learned scan reads the entries' projections, not the vectors. */
     if (!ix->unchecked || s->learn) {
         if (ix->unchecked && index_check_vectors(ix, d) < 0)
             return -1;
         return query_scan(s, ix, q, o, r, d);
     }
-    if (scan(s, ix, q, o, r, d, parts, &nparts) < 0)
-        return -1;
-    return index_check_verdict(ix, parts, nparts, d);
+    return scan(s, ix, q, o, r, d, ix);
+}
+
+/* Does query_sim_init compute from the entries' values (query.h)? */
+int query_sim_init_reads_vectors(const struct index *ix, enum index_sim sim)
+{
+    return sim == INDEX_SIM_ZCOS && !ix->has_stats;
 }
 
 /* Release a result's storage. */

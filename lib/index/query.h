@@ -154,6 +154,11 @@ struct query_result {
 int query_scan(const struct query_sim *s, const struct index *ix, const struct query *q,
                const struct query_opts *o, struct query_result *r, struct diag *d);
 
+/* 1 when query_sim_init(ix, sim) computes from the entries' values (zcos
+ * without the stats record): an index opened unchecked must then be
+ * checked first (index_check_vectors). */
+int query_sim_init_reads_vectors(const struct index *ix, enum index_sim sim);
+
 /* query_scan of an index opened with index_open_unchecked, its vectors
  * checked (index_check_piece) as the scan reads them, a piece at a time:
  * one pass over them, not two.  A bad index fails with index_open's
