@@ -45,7 +45,7 @@ static void *crc_worker(void *arg)
 }
 
 /* CRC-32 of a block, on two cores when it is large and there are two:
- * the entries section of a 10M-entry index is 480 MB.  The halves' CRCs are joined with
+ * the entries section of a 10M-entry index is 240 MB.  The halves' CRCs are joined with
  * zlib's crc32_combine, so the result is the plain CRC-32 of the block. */
 static uint32_t crc_of_block(const void *data, uint64_t len)
 {
