@@ -216,12 +216,10 @@ struct index_check_part {
 /* A part starting at entry first, nothing checked yet. */
 struct index_check_part index_check_part_at(uint64_t first);
 
-/* Entries per piece: a few dozen kilobytes, so that a caller checking a
- * piece and then computing over it reads the piece from cache. */
-uint64_t index_check_piece_entries(const struct index *ix);
-
-/* Check entries p->next .. end - 1 (buf: axes * dim doubles, for a float32
- * index's entries). */
+/* Check the next piece of the part, entries p->next onwards but not end
+ * or beyond: a few dozen kilobytes, so that a caller checking a piece and
+ * then computing over it reads the piece from cache (buf: axes * dim
+ * doubles, for a float32 index's entries). */
 void index_check_piece(const struct index *ix, struct index_check_part *p, uint64_t end,
                        double *buf);
 

@@ -502,7 +502,7 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
     return class_entries(ix, d);
 }
 
-/* Bytes of entries checked at a time (index_check_piece_entries). */
+/* Bytes of entries checked at a time (index_check_piece). */
 #define VECTORS_PIECE ((size_t)64 << 10)
 
 /* Below this many bytes of vectors the whole check stays on one core. */
@@ -512,13 +512,6 @@ static int read_extensions(struct index *ix, const struct header *h, const unsig
 static size_t entry_bytes(const struct index *ix)
 {
     return (size_t)ix->rows.values * (ix->float32 ? sizeof(float) : sizeof(double));
-}
-
-/* Entries per piece (index.h). */
-uint64_t index_check_piece_entries(const struct index *ix)
-{
-    size_t bytes = entry_bytes(ix);
-    return bytes < VECTORS_PIECE ? VECTORS_PIECE / bytes : 1;
 }
 
 /* A new part (index.h). */
@@ -534,6 +527,9 @@ void index_check_piece(const struct index *ix, struct index_check_part *p, uint6
 {
     const struct index_rows *r = &ix->rows;
     size_t bytes = entry_bytes(ix);
+    uint64_t piece = bytes < VECTORS_PIECE ? VECTORS_PIECE / bytes : 1;
+    if (end - p->next > piece)
+        end = p->next + piece;
     const unsigned char *base = ix->float32 ? (const void *)ix->vectors32 : (const void *)ix->vectors;
     p->crc = crc32_fast(p->crc, base + p->next * bytes, (end - p->next) * bytes);
     for (uint64_t i = p->next; i < end && !p->bad; i++) {
@@ -600,10 +596,8 @@ static void *check_job(void *arg)
         job->rc = -1;
         return NULL;
     }
-    uint64_t piece = index_check_piece_entries(job->ix);
     while (job->part.next < job->end)
-        index_check_piece(job->ix, &job->part,
-                          job->end - job->part.next < piece ? job->end : job->part.next + piece, buf);
+        index_check_piece(job->ix, &job->part, job->end, buf);
     free(buf);
     return NULL;
 }

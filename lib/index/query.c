@@ -503,11 +503,10 @@ static void *scan_part(void *arg)
         p->rc = diag_set(p->d, 0, "Out of memory.");
         return NULL;
     }
-    uint64_t piece = p->check ? index_check_piece_entries(ix) : p->end - p->first;
     for (uint64_t i = p->first; i < p->end; i++) {
         double sim;
         if (p->check && i == p->check->next)
-            index_check_piece(ix, p->check, p->end - i < piece ? p->end : i + piece, buf);
+            index_check_piece(ix, p->check, p->end, buf);
         const double *v = p->y ? NULL : index_entry(ix, i, buf);
         if (p->y)
             sim = learn_cosine(p->y, proj + i * out, out);

@@ -254,10 +254,8 @@ static int verdict_of(struct index *ix, const uint64_t *cuts, size_t n, uint64_t
     for (size_t k = 0; k < n; k++) {
         uint64_t first = k ? cuts[k - 1] : 0, end = k + 1 < n ? cuts[k] : ix->count - stop_short;
         parts[k] = index_check_part_at(first + (k ? gap : 0));
-        while (parts[k].next < end) {
-            uint64_t piece = index_check_piece_entries(ix), next = parts[k].next + piece;
-            index_check_piece(ix, &parts[k], next < end ? next : end, buf);
-        }
+        while (parts[k].next < end)
+            index_check_piece(ix, &parts[k], end, buf);
     }
     free(buf);
     ix->unchecked = 1;
