@@ -125,7 +125,9 @@ PIPELINE_SCRIPT = $(SCRIPTS)/$(SCRIPT_PREFIX)$(if $(filter recommended studio,$(
 PIPELINE_SCRIPT_FLAGS = $(if $(filter studio%,$(PIPELINE)),-b)
 to_vector = $(PIPELINE_SCRIPT) $(PIPELINE_SCRIPT_FLAGS) $(if $(BIN),-B '$(BIN)') $(1) > $(2).tmp && mv $(2).tmp $(2) || { rm -f $(2).tmp; exit 1; }
 PIPELINE_IDXBUILD_FLAGS = $(shell $(PIPELINE_SCRIPT) $(PIPELINE_SCRIPT_FLAGS) -I)
-PIPELINE_ID = $(PIPELINE)
+# The script's checksum beside its name: vectors that another version of
+# the script made (an upgrade, an edit) are remade, not mixed with new ones.
+PIPELINE_ID = $(PIPELINE) $(firstword $(shell cksum < '$(PIPELINE_SCRIPT)'))
 PIPELINE_NOTE = the $(PIPELINE) pipeline$(if $(filter recommended,$(PIPELINE)), (make demo PIPELINE=paper: the paper's method), ($(PIPELINE_SCRIPT) $(PIPELINE_SCRIPT_FLAGS)))
 else ifeq ($(PIPELINE),paper)
 # The last stage: principal axes (pcavec), or summary rows (matstat).
@@ -156,8 +158,9 @@ PIPELINE_RECORD = $(if $(filter paper,$(PIPELINE)),$(if $(strip $(BVH2ANG_FLAGS)
 same = $(and $(findstring x$(1),x$(2)),$(findstring x$(2),x$(1)))
 update_stamp = $(if $(filter-out clean,$(or $(MAKECMDGOALS),all)),$(if $(call same,$(file < $($(1))),$($(2))),,$(shell mkdir -p '$(OUT)' && printf '%s\n' '$($(2))' > '$($(1))')))
 
-# $(OUT)/pipeline.id names the pipeline that made the vectors of OUT; it is
-# rewritten (and so the vectors remade) only when that changes.
+# $(OUT)/pipeline.id names the pipeline that made the vectors of OUT (with
+# a script's checksum); it is rewritten (and so the vectors remade) only
+# when that changes.
 PIPELINE_STAMP := $(OUT)/pipeline.id
 $(call update_stamp,PIPELINE_STAMP,PIPELINE_ID)
 

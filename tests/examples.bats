@@ -92,6 +92,29 @@ few_motions() {
     cmp "$T/rec.vec" "$T/out/vec/09_01.vec"
 }
 
+@test "examples: another version of the pipeline script remakes the vectors; the same one remakes nothing" {
+    need_path_without_space examples/Makefile
+    not_under_valgrind
+    few_motions
+    mkdir "$T/s"
+    cp "$SCRIPTS/pipeline" "$T/s/pipeline"
+    run make -s -f "$EX/Makefile" BIN="$BIN" SCRIPTS="$T/s" OUT="$T/out" MOTIONS="$T/m" all
+    expect_status 0
+    [ "$(cat "$T/out/pipeline.id")" = "recommended $(cksum < "$T/s/pipeline" | cut -d' ' -f1)" ]
+    # the motions and the stamp from 2000, the vector from 2001: up to date
+    touch -d '2000-01-01' "$T"/m/*.bvh.gz "$T/out/pipeline.id"
+    touch -d '2001-01-01' "$T/out/vec/09_01.vec"
+    run make -s -f "$EX/Makefile" BIN="$BIN" SCRIPTS="$T/s" OUT="$T/out" MOTIONS="$T/m" all
+    expect_status 0
+    [ "$(stat -c %Y "$T/out/vec/09_01.vec")" = "$(date -d '2001-01-01' +%s)" ]
+    # an edited (upgraded) script: the stamp is rewritten and the vector made again
+    echo '# another version' >> "$T/s/pipeline"
+    run make -s -f "$EX/Makefile" BIN="$BIN" SCRIPTS="$T/s" OUT="$T/out" MOTIONS="$T/m" all
+    expect_status 0
+    [ "$(stat -c %Y "$T/out/vec/09_01.vec")" != "$(date -d '2001-01-01' +%s)" ]
+    [ "$(cat "$T/out/pipeline.id")" = "recommended $(cksum < "$T/s/pipeline" | cut -d' ' -f1)" ]
+}
+
 @test "examples: pipeline resamples to 30 frames a second (bvh2ang --fps 30), with drms per second (matstat --fps 30)" {
     need_edge
     # 120 fps takes keep every 4th frame, 24 and 25 fps ones are
@@ -340,7 +363,8 @@ build_make() {
     run build_make demo
     expect_status 0
     [[ "$output" == *"motions.idx with the recommended pipeline"* ]]
-    [ "$(cat "$MOCAPIDX_BUILDDIR/examples-out/pipeline.id")" = recommended ]
+    # the script's name and checksum: another version of it remakes the vectors
+    [ "$(cat "$MOCAPIDX_BUILDDIR/examples-out/pipeline.id")" = "recommended $(cksum < "$MOCAPIDX_SRCDIR/scripts/pipeline" | cut -d' ' -f1)" ]
 }
 
 # CI builds and tests in the source tree of a fresh clone (the README's
