@@ -39,13 +39,17 @@ static void usage(int status)
         "      --bins=N           dirhist's points on the sphere (default 64)\n"
         "      --kappa=K          dirhist's kernel concentration: a direction's\n"
         "                         weight at a point is exp(K (cos - 1)) (default 25)\n"
+        "      --anchor=C         one more column of value C in every mean, std\n"
+        "                         or drms row: a row much smaller than C (a take\n"
+        "                         standing still) points along it, and a row's\n"
+        "                         cosine sees its size against C (not with dirhist)\n"
         CLI_FILTER_HELP("      ")
         "\n"
         CLI_EXIT_STATUS_HELP,
         cli_program);
 }
 
-enum { OPT_FPS = 256 };
+enum { OPT_FPS = 256, OPT_ANCHOR };
 
 /* Set the time between rows from option (-t's seconds or --fps's rate). */
 static void set_time(struct options *o, const char *option, double frame_time)
@@ -64,6 +68,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         {"rows", required_argument, NULL, 'r'},
         CLI_FRAME_TIME_LONGOPT,
         {"fps", required_argument, NULL, OPT_FPS},
+        {"anchor", required_argument, NULL, OPT_ANCHOR},
         CLI_SUMMARY_LONGOPTS,
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
@@ -82,6 +87,9 @@ static void parse_command_line(int argc, char **argv, struct options *o)
             break;
         case OPT_FPS:
             set_time(o, "--fps", 1.0 / cli_parse_double("--fps", optarg, 1.0 / 3600, 1e9));
+            break;
+        case OPT_ANCHOR:
+            o->spec.anchor = cli_parse_double("--anchor", optarg, 1e-9, 1e9);
             break;
         CLI_SUMMARY_CASES(o->spec);
         CLI_FILTER_CASES(usage, o->out_path);

@@ -216,8 +216,8 @@ EOF
     for m in 02_01 05_03 07_01 09_01; do
         "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/$m.bvh.gz" > "$m.vec"
     done
-    # three arrays: the 3 x 180 rotation rows, the 2 x 4 root rows, the 1 x 20 limb row
-    [ "$(mat2txt 02_01.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "3x180 2x4 1x20" ]
+    # three arrays: the 3 x 180 rotation rows, the 2 x 5 anchored root rows, the 1 x 20 limb row
+    [ "$(mat2txt 02_01.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "3x180 2x5 1x20" ]
     # the first block is the pipeline without -b, byte for byte
     "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec
     cmp -n "$(stat -c %s plain.vec)" plain.vec 02_01.vec
@@ -226,7 +226,7 @@ EOF
     [ "$(idxquery -k 1 b.idx 05_03.vec | cut -f3)" = "05_03" ]
     # a query without the blocks is refused with the reason
     run idxquery b.idx plain.vec
-    expect_error 1 "idxquery: plain.vec: The query input ends after array 1, inside a query: the index's entries are 3 blocks (3x180,2x4,1x20), so every query is 3 arrays."
+    expect_error 1 "idxquery: plain.vec: The query input ends after array 1, inside a query: the index's entries are 3 blocks (3x180,2x5,1x20), so every query is 3 arrays."
     # a failing stage fails the script and writes nothing
     printf 'not a bvh\n' > bad.bvh
     run sh -c "'$SCRIPTS/pipeline' -B '$MOCAPIDX_BUILDDIR' -b bad.bvh > out.vec"
@@ -238,7 +238,7 @@ EOF
     EX="$MOCAPIDX_SRCDIR/examples"
     [ "$("$SCRIPTS/pipeline-any" -b -I)" = "-b 1,0.5,0.5" ]
     "$SCRIPTS/pipeline-any" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > a.vec
-    [ "$(mat2txt a.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "1x1536 2x4 1x20" ]
+    [ "$(mat2txt a.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "1x1536 2x5 1x20" ]
     # its blocks after the first are scripts/pipeline -b's
     "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > b.vec
     "$SCRIPTS/pipeline-any" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec

@@ -97,6 +97,39 @@ print(R.shape == ref.shape, np.abs(R - ref).max() < 1e-12)
     expect_status 0 "1 2"
 }
 
+@test "matstat: --anchor=C adds a column of C to every row, and a zero row is then a row" {
+    mat '1 5 -4\n2 5 4\n3 5 -4\n6 5 4\n' "$BATS_TEST_TMPDIR/m.npy"
+    run sh -c "matstat --rows=mean,std --anchor=0.5 '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
+    expect_status 0 $'3 5 0 0.5\n1.87082869339 0 4 0.5'
+    run sh -c "matstat --rows=drms --fps 2 --anchor 1e-9 '$BATS_TEST_TMPDIR/m.npy' | mat2txt -p 12"
+    expect_status 0 "3.82970843103 0 16 1e-09"
+    # without the anchor the rows are the same bytes of data, one column short
+    [ "$(matstat --anchor=2 "$BATS_TEST_TMPDIR/m.npy" | mat2txt -p 17 | cut -d' ' -f1-3)" = "$(matstat "$BATS_TEST_TMPDIR/m.npy" | mat2txt -p 17)" ]
+    # a take standing still: its zero rows are an error without the anchor, the anchor's axis with it
+    mat '0 0\n0 0\n' "$BATS_TEST_TMPDIR/still.npy"
+    run matstat "$BATS_TEST_TMPDIR/still.npy"
+    expect_error 1 "matstat: $BATS_TEST_TMPDIR/still.npy: Every column mean of the 2 x 2 input is 0; a zero mean row has no direction to index."
+    run sh -c "matstat --anchor=0.5 '$BATS_TEST_TMPDIR/still.npy' | mat2txt"
+    expect_status 0 $'0 0 0.5\n0 0 0.5'
+    # a stream gets the column on every array's rows
+    cat "$BATS_TEST_TMPDIR/m.npy" "$BATS_TEST_TMPDIR/still.npy" > "$BATS_TEST_TMPDIR/s.npy"
+    run sh -c "matstat -r mean --anchor=3 '$BATS_TEST_TMPDIR/s.npy' | mat2txt"
+    expect_status 0 $'3 5 0 3\n\n0 0 3'
+}
+
+@test "matstat: --anchor errors: not a positive number, with dirhist" {
+    for bad in 0 -1 x 1e10 nan; do
+        run matstat --anchor="$bad" "$P/line.npy"
+        [ "$status" -eq 2 ]
+        [ "${lines[0]}" = "matstat: --anchor must be between 1e-09 and 1e+09, not '$bad'." ] ||
+            [ "${lines[0]}" = "matstat: --anchor takes a number, not '$bad'." ]
+        [ "${lines[1]}" = "Try 'matstat --help' for more information." ]
+    done
+    run matstat --anchor=1 --rows=dirhist "$P/line.npy"
+    expect_status 2
+    [ "${lines[0]}" = "matstat: --anchor adds a column to the mean, std and drms rows; --rows=dirhist has none." ]
+}
+
 @test "matstat: --rows=drms is the size of the row-to-row differences, per row or per second with -t" {
     # differences: 1 1 3 (root mean square sqrt(11/3)), 0 0 0, 8 -8 8 (8)
     mat '1 5 -4\n2 5 4\n3 5 -4\n6 5 4\n' "$BATS_TEST_TMPDIR/m.npy"

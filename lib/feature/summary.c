@@ -64,6 +64,9 @@ int summary_check(struct summary_spec *s, const char *list_option, const char *t
     if ((s->bins || s->kappa > 0) && !summary_has(s, SUMMARY_DIRHIST))
         return diag_set(d, 0, "--%s sets dirhist's histogram; it needs %s=dirhist.",
                         s->bins ? "bins" : "kappa", list_option);
+    if (s->anchor > 0 && summary_has(s, SUMMARY_DIRHIST))
+        return diag_set(d, 0, "--anchor adds a column to the mean, std and drms rows; "
+                        "%s=dirhist has none.", list_option);
     if (s->frame_time > 0 && !summary_has(s, SUMMARY_DRMS))
         return diag_set(d, 0, "%s scales the drms row; it needs drms in %s.", time_option,
                         list_option);
@@ -118,11 +121,16 @@ static int column_rows(const struct matrix *x, const struct summary_spec *s,
             for (size_t j = 0; j < n; j++)
                 drms[j] /= s->frame_time;
     }
-    int rc = matrix_alloc(out, s->nrows, n, d);
+    int anchored = s->anchor > 0;
+    int rc = matrix_alloc(out, s->nrows, n + (size_t)anchored, d);
     for (size_t i = 0; rc == 0 && i < s->nrows; i++) {
         const double *src = MATRIX_ROW(&stats, (size_t)s->row[i]);
-        rc = check_row(src, s->row[i], x, d);
-        memcpy(MATRIX_ROW(out, i), src, n * sizeof *src);
+        double *dst = MATRIX_ROW(out, i);
+        if (!anchored)
+            rc = check_row(src, s->row[i], x, d);
+        memcpy(dst, src, n * sizeof *src);
+        if (anchored)
+            dst[n] = s->anchor;
     }
     matrix_free(&stats);
     if (rc < 0)

@@ -8,7 +8,12 @@
  * divided by the frame time when one is given, so per second).  dirhist is
  * the 1 x n/3*bins soft histogram of the x y z direction triples
  * (dirhist.h); its width differs from the others', so it stands alone.  A
- * summary row that is zero has no direction to index, so it is an error.
+ * summary row that is zero has no direction to index, so it is an error,
+ * unless an anchor is given: then every mean, std and drms row gets one
+ * more column of the anchor's value, so that a row far smaller than the
+ * anchor (a take standing still) points along that column whatever its
+ * noise, and a row's cosine with another sees its size against the
+ * anchor's as well as its direction.
  */
 #ifndef MOCAPIDX_SUMMARY_H
 #define MOCAPIDX_SUMMARY_H
@@ -30,6 +35,7 @@ struct summary_spec {
     double frame_time;          /* > 0: drms per second; 0: per row */
     size_t bins;                /* dirhist's lattice points */
     double kappa;               /* dirhist's kernel concentration */
+    double anchor;              /* > 0: one more column of this value; 0: none */
 };
 
 /* Parse a comma list of row names into s->row and s->nrows (the other
@@ -43,17 +49,19 @@ int summary_parse(const char *list, const char *extra, size_t *extra_at,
                   struct summary_spec *s, struct diag *d);
 
 /* Check the parameters the program set in s against its rows, then give
- * those not set (0) their defaults: a frame time without drms, or bins or
- * kappa without dirhist, is an error naming the option (time_option, e.g.
- * "--frame-time", "--bins" or "--kappa") and list_option, the option that
- * lists the rows.  Returns 0 or -1. */
+ * those not set (0) their defaults: a frame time without drms, bins or
+ * kappa without dirhist, or an anchor with dirhist, is an error naming the
+ * option (time_option, e.g. "--frame-time", "--bins", "--kappa" or
+ * "--anchor") and list_option, the option that lists the rows.  Returns 0
+ * or -1. */
 int summary_check(struct summary_spec *s, const char *list_option, const char *time_option,
                   struct diag *d);
 
 /* The s->nrows x width matrix of x's summary rows in s's order into out
- * (allocated here; free with matrix_free).  An input without rows or
- * columns, drms of a single row, or a zero summary row is an error saying
- * why.  Returns 0, or -1 with d set and out empty. */
+ * (allocated here; free with matrix_free): width n, or n + 1 with an
+ * anchor.  An input without rows or columns, drms of a single row, or a
+ * zero summary row without an anchor is an error saying why.  Returns 0,
+ * or -1 with d set and out empty. */
 int summary_rows(const struct matrix *x, const struct summary_spec *s, struct matrix *out,
                  struct diag *d);
 
