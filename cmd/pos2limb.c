@@ -15,6 +15,7 @@ struct options {
     const char *in_path, *out_path;
     double fps;
     int channels;
+    int ends;                   /* --ends: the limb ends' row instead */
 };
 
 /* Full help on stdout for --help (status 0), the hint otherwise. */
@@ -30,15 +31,22 @@ static void usage(int status)
         "height and of its speed, then the rms of its velocity's x, y and z over\n"
         "the frames where it is above the shoulder, and the share of those frames.\n"
         "\n"
+        "      --ends              write the 1 x 12 row of the limbs' ends instead:\n"
+        "                          for each wrist relative to its shoulder and each\n"
+        "                          ankle relative to its hip, the mean absolute x, y\n"
+        "                          and z of its velocity (which limb moves, and along\n"
+        "                          which axis)\n"
         "      --fps=N             the input's frame rate, frames a second\n"
         "                          (default %d, as from bvh2pos --fps %d)\n"
-        "      --channels          print the 20 column names, one per line,\n"
-        "                          instead of the row\n"
+        "      --channels          print the column names (20, or 12 with --ends),\n"
+        "                          one per line, instead of the row\n"
         CLI_FILTER_HELP("       ")
         "\n"
         CLI_EXIT_STATUS_HELP,
         cli_program, DEFAULT_FPS, DEFAULT_FPS);
 }
+
+enum { OPT_ENDS = 256 };
 
 /* Fill o from the command line; usage errors exit 2. */
 static void parse_command_line(int argc, char **argv, struct options *o)
@@ -46,6 +54,7 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     static const struct option longopts[] = {
         CLI_FPS_LONGOPT,
         CLI_CHANNELS_LONGOPT,
+        {"ends", no_argument, NULL, OPT_ENDS},
         CLI_FILTER_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
@@ -55,21 +64,28 @@ static void parse_command_line(int argc, char **argv, struct options *o)
         switch (c) {
         CLI_FPS_CASE(o->fps);
         CLI_CHANNELS_CASE(o->channels);
+        case OPT_ENDS:
+            o->ends = 1;
+            break;
         CLI_FILTER_CASES(usage, o->out_path);
         }
     }
     if (o->channels)
-        cli_print_columns(argc, argv, optind, LIMB_COLS, limb_column_name);
+        cli_print_columns(argc, argv, optind, o->ends ? LIMB_END_COLS : LIMB_COLS,
+                          o->ends ? limb_end_column_name : limb_column_name);
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 
-/* cli_matrix_fn: the 1 x LIMB_COLS row of the positions pos. */
+/* cli_matrix_fn: the 1 x LIMB_COLS row (or 1 x LIMB_END_COLS, --ends) of
+ * the positions pos. */
 static int limb_row(const void *ctx, const struct matrix *pos, struct matrix *row,
                     struct diag *d)
 {
     const struct options *o = ctx;
-    *row = (struct matrix){1, LIMB_COLS, cli_malloc(NULL, LIMB_COLS * sizeof *row->data)};
-    return limb_features(pos, o->fps, row->data, d);
+    size_t n = o->ends ? LIMB_END_COLS : LIMB_COLS;
+    *row = (struct matrix){1, n, cli_malloc(NULL, n * sizeof *row->data)};
+    return o->ends ? limb_end_features(pos, o->fps, row->data, d)
+                   : limb_features(pos, o->fps, row->data, d);
 }
 
 /* pos2limb's main: options (--channels prints the names and exits), then the row. */

@@ -209,15 +209,15 @@ EOF
     patched header '<I' 36:10 0 "The header has unknown flags 0x8; a later mocapidx may have written it (this program reads format 2.2)."
 }
 
-@test "blocks: scripts/pipeline -b adds the root's and the arms' blocks, indexed with -b -I's options" {
+@test "blocks: scripts/pipeline -b adds the root's, the arms' and the limb ends' blocks, indexed with -b -I's options" {
     EX="$MOCAPIDX_SRCDIR/examples"
-    [ "$("$SCRIPTS/pipeline" -b -I)" = "-b 1,0.5,0.5" ]
+    [ "$("$SCRIPTS/pipeline" -b -I)" = "-b 1,0.5,0.5,0.5" ]
     [ "$("$SCRIPTS/pipeline" -I)" = "-s zcos" ]
     for m in 02_01 05_03 07_01 09_01; do
         "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/$m.bvh.gz" > "$m.vec"
     done
-    # three arrays: the 3 x 180 rotation rows, the 2 x 5 anchored root rows, the 1 x 20 limb row
-    [ "$(mat2txt 02_01.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "3x180 2x5 1x20" ]
+    # four arrays: the 3 x 180 rotation rows, the 2 x 5 anchored root rows, the 1 x 20 limb row, the 1 x 12 limb ends
+    [ "$(mat2txt 02_01.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "3x180 2x5 1x20 1x12" ]
     # the first block is the pipeline without -b, byte for byte
     "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec
     cmp -n "$(stat -c %s plain.vec)" plain.vec 02_01.vec
@@ -226,7 +226,7 @@ EOF
     [ "$(idxquery -k 1 b.idx 05_03.vec | cut -f3)" = "05_03" ]
     # a query without the blocks is refused with the reason
     run idxquery b.idx plain.vec
-    expect_error 1 "idxquery: plain.vec: The query input ends after array 1, inside a query: the index's entries are 3 blocks (3x180,2x5,1x20), so every query is 3 arrays."
+    expect_error 1 "idxquery: plain.vec: The query input ends after array 1, inside a query: the index's entries are 4 blocks (3x180,2x5,1x20,1x12), so every query is 4 arrays."
     # a failing stage fails the script and writes nothing
     printf 'not a bvh\n' > bad.bvh
     run sh -c "'$SCRIPTS/pipeline' -B '$MOCAPIDX_BUILDDIR' -b bad.bvh > out.vec"
@@ -236,9 +236,9 @@ EOF
 
 @test "blocks: scripts/pipeline-any -b adds the same blocks after the histogram" {
     EX="$MOCAPIDX_SRCDIR/examples"
-    [ "$("$SCRIPTS/pipeline-any" -b -I)" = "-b 1,0.5,0.5" ]
+    [ "$("$SCRIPTS/pipeline-any" -b -I)" = "-b 1,0.5,0.5,0.5" ]
     "$SCRIPTS/pipeline-any" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > a.vec
-    [ "$(mat2txt a.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "1x1536 2x5 1x20" ]
+    [ "$(mat2txt a.vec | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }')" = "1x1536 2x5 1x20 1x12" ]
     # its blocks after the first are scripts/pipeline -b's
     "$SCRIPTS/pipeline" -B "$MOCAPIDX_BUILDDIR" -b "$EX/motions/02_01.bvh.gz" > b.vec
     "$SCRIPTS/pipeline-any" -B "$MOCAPIDX_BUILDDIR" "$EX/motions/02_01.bvh.gz" > plain.vec

@@ -126,19 +126,19 @@ print(x.shape, np.abs((r.astype(np.float64) ** 2).sum(axis=2) - 1 / 3).max() < 1
     need_numpy
     idxexport -o b.npy "$F/b.idx"
     idxbuild --info "$F/b.idx" > info.txt
-    grep -q $'^blocks\t3x180:1,2x5:0.5,1x20:0.5$' info.txt
-    # weights 1, 0.5, 0.5 over the rows 3, 2, 1: per row 1/3, 1/4, 1/2; sum 2
+    grep -q $'^blocks\t3x180:1,2x5:0.5,1x20:0.5,1x12:0.5$' info.txt
+    # weights 1, 0.5, 0.5, 0.5 over the rows 3, 2, 1, 1: per row 1/3, 1/4, 1/2, 1/2; sum 2.5
     run "$PYTHON" -c '
 import numpy as np, sys
 x = np.load(sys.argv[1]).astype(np.float64)
-sizes = [180] * 3 + [5] * 2 + [20]
-want = [1/3/2] * 3 + [0.5/2/2] * 2 + [0.5/2]
+sizes = [180] * 3 + [5] * 2 + [20, 12]
+want = [1/3/2.5] * 3 + [0.5/2/2.5] * 2 + [0.5/2.5] * 2
 at, err = 0, 0
 for n, w in zip(sizes, want):
     err = max(err, np.abs((x[:, at:at + n] ** 2).sum(axis=1) - w).max())
     at += n
 print(x.shape, at == x.shape[1], err < 1e-6)' b.npy
-    expect_status 0 "(18, 570) True True"
+    expect_status 0 "(18, 582) True True"
 }
 
 @test "idxexport: the learned rows are unit projections; --sim zcos exports the unlearned space" {

@@ -225,6 +225,51 @@ EOF
               END { printf "wave %.3f raise %.3f\n", w / nw, r / nr; exit !(nw == 22 && nr == 28 && w / nw > 2 * r / nr) }' "$T/rows.txt"
 }
 
+@test "pos2limb --ends: --channels lists the 12 names; a wrist moved sideways and up, by hand" {
+    run pos2limb --ends --channels
+    expect_status 0
+    [ "${#lines[@]}" -eq 12 ]
+    [ "$(echo ${lines[@]:0:3})" = "lwrist.vx.absmean lwrist.vy.absmean lwrist.vz.absmean" ]
+    [ "${lines[3]}" = rwrist.vx.absmean ] && [ "${lines[6]}" = lankle.vx.absmean ] && [ "${lines[11]}" = rankle.vz.absmean ]
+    # 5 frames at 30 a second: the left wrist goes 0.1 out, back, out, back
+    # (|v_x| = 3 at each of the 4 steps), the right one up 0.2 once (|v_y|
+    # = 6 at 1 of 4); the ankles stand still.
+    printf '%s 1 0 -0.2 %s 0\n' 0.2 1 0.3 1.2 0.2 1.2 0.3 1.2 0.2 1.2 | frames | txt2mat -o "$T/p.npy"
+    run limb "$T/p.npy" --ends
+    expect_status 0
+    agree "$output" "3 0 0 0 1.5 0 0 0 0 0 0 0" 1e-12
+    # --fps scales every value; the sign of a step does not count
+    run limb "$T/p.npy" --ends --fps 60
+    agree "$output" "6 0 0 0 3 0 0 0 0 0 0 0" 1e-12
+    # the checks are those of the row: fewer than 2 frames
+    printf '0.2 1 0 -0.2 1 0\n' | frames | txt2mat -o "$T/one.npy"
+    run pos2limb --ends -o "$T/out.npy" "$T/one.npy"
+    expect_error 1 "pos2limb: $T/one.npy: The input has 1 frame; at least 2 are needed (the velocities are differences of successive frames)."
+    [ ! -e "$T/out.npy" ]
+}
+
+@test "pos2limb --ends: a CMU take equals numpy; its mirror swaps the sides exactly" {
+    need_cmu
+    need_numpy
+    bvh2pos --fps 30 "$CMU/05_03.bvh.gz" > "$T/p.npy"
+    got=$(limb "$T/p.npy" --ends)
+    want=$("$PYTHON" - "$T/p.npy" <<'EOF'
+import sys, numpy as np
+P = np.load(sys.argv[1]); row = []
+for root, end in ((4, 6), (7, 9), (10, 12), (13, 15)):
+    w = P[:, 3*end:3*end+3] - P[:, 3*root:3*root+3]
+    row += list(np.abs(np.diff(w, axis=0) * 30.0).mean(axis=0))
+print(" ".join("%.17g" % v for v in row))
+EOF
+)
+    agree "$got" "$want" 1e-12
+    mat2txt -p 17 "$T/p.npy" | mirror | txt2mat -o "$T/m.npy"
+    b=$(limb "$T/m.npy" --ends)
+    set -- $got
+    [ "$b" = "${*:4:3} ${*:1:3} ${*:10:3} ${*:7:3}" ]
+    [ "$b" != "$got" ]
+}
+
 @test "pos2limb: a matrix that is not 48 columns wide is refused, nothing written" {
     printf '0.2 1 0 -0.2 1 0\n0.2 1.1 0 -0.2 1 0\n' | frames | txt2mat -o "$T/p.npy"
     pos2dir "$T/p.npy" > "$T/dir.npy"

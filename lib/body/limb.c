@@ -93,9 +93,8 @@ static void per_frame(const struct matrix *pos, double fps, struct matrix *x,
     }
 }
 
-/* pos2limb's row: the checks, the per-frame values, their statistics. */
-int limb_features(const struct matrix *pos, double fps, double out[LIMB_COLS],
-                  struct diag *d)
+/* The checks both rows make of their input (see limb.h). */
+static int check_input(const struct matrix *pos, struct diag *d)
 {
     if (pos->cols != LIMB_IN_COLS)
         return diag_set(d, 0, "The input has %zu columns, expected %d (the 16 canonical "
@@ -105,7 +104,14 @@ int limb_features(const struct matrix *pos, double fps, double out[LIMB_COLS],
         return diag_set(d, 0, "The input has %zu frame%s; at least 2 are needed (the "
                         "velocities are differences of successive frames).", pos->rows,
                         pos->rows == 1 ? "" : "s");
-    if (check_values(pos, d) < 0)
+    return check_values(pos, d);
+}
+
+/* pos2limb's row: the checks, the per-frame values, their statistics. */
+int limb_features(const struct matrix *pos, double fps, double out[LIMB_COLS],
+                  struct diag *d)
+{
+    if (check_input(pos, d) < 0)
         return -1;
     struct matrix x, buf;
     if (matrix_alloc(&x, pos->rows - 1, 4, d) < 0)
@@ -131,5 +137,43 @@ int limb_features(const struct matrix *pos, double fps, double out[LIMB_COLS],
     }
     matrix_free(&buf);
     matrix_free(&x);
+    return 0;
+}
+
+/* The limb ends of the ends' row, in column order: the end and its root. */
+static const struct end {
+    int root, end;
+} ends[4] = {
+    {CANON_LSHOULDER, CANON_LWRIST},
+    {CANON_RSHOULDER, CANON_RWRIST},
+    {CANON_LHIP, CANON_LANKLE},
+    {CANON_RHIP, CANON_RANKLE},
+};
+
+/* The name of the ends' column c, for pos2limb --ends --channels. */
+void limb_end_column_name(int c, char *buf, size_t size)
+{
+    snprintf(buf, size, "%s.v%c.absmean", canon_names[ends[c / 3].end], "xyz"[c % 3]);
+}
+
+/* pos2limb --ends' row: the mean absolute velocity components of each end
+ * relative to its root (see limb.h). */
+int limb_end_features(const struct matrix *pos, double fps, double out[LIMB_END_COLS],
+                      struct diag *d)
+{
+    if (check_input(pos, d) < 0)
+        return -1;
+    double sum[LIMB_END_COLS] = {0};
+    for (size_t t = 1; t < pos->rows; t++) {
+        const double *p = MATRIX_ROW(pos, t), *q = MATRIX_ROW(pos, t - 1);
+        for (int e = 0; e < 4; e++) {
+            const double *pe = p + 3 * ends[e].end, *pr = p + 3 * ends[e].root;
+            const double *qe = q + 3 * ends[e].end, *qr = q + 3 * ends[e].root;
+            for (int k = 0; k < 3; k++)
+                sum[3 * e + k] += fabs(((pe[k] - pr[k]) - (qe[k] - qr[k])) * fps);
+        }
+    }
+    for (int c = 0; c < LIMB_END_COLS; c++)
+        out[c] = sum[c] / (double)(pos->rows - 1);
     return 0;
 }

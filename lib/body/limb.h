@@ -21,6 +21,16 @@
  * passes); p90 is numpy's default 'linear' percentile: the m = T - 1
  * values sorted, p = 0.9 (m - 1), the value at floor(p) plus (p - floor(p))
  * times the step to the value at ceil(p).
+ *
+ * The ends' row (pos2limb --ends), LIMB_END_COLS values, says which limb
+ * moves and along which axis: for each limb end e relative to its root r,
+ * the left wrist and the right wrist to their shoulders, then the left
+ * ankle and the right ankle to their hips,
+ *   v_t = ((e_t - r_t) - (e_{t-1} - r_{t-1})) fps,  t = 1 .. T-1
+ * and the mean over those frames of |v_x|, |v_y| and |v_z|: 3 columns an
+ * end.  A wave moves the wrist sideways (x), a raise up and down (y), a
+ * step the ankle forward (z); the row's direction, not its size (the
+ * style's energy), tells them apart once the row is normalised.
  */
 #ifndef MOCAPIDX_LIMB_H
 #define MOCAPIDX_LIMB_H
@@ -30,6 +40,7 @@
 #include "matrix.h"
 
 #define LIMB_COLS 20
+#define LIMB_END_COLS 12
 #define LIMB_IN_COLS 48     /* 16 canonical joints x 3 */
 
 /* The largest absolute input value accepted: canonical positions are in
@@ -48,5 +59,14 @@ void limb_column_name(int c, char *buf, size_t size);
  * both counted from 1), or when the scratch memory cannot be had. */
 int limb_features(const struct matrix *pos, double fps, double out[LIMB_COLS],
                   struct diag *d);
+
+/* The name of the ends' column c (0 .. LIMB_END_COLS - 1) into buf (at
+ * least 32 bytes): "lwrist.vx.absmean" ... "rankle.vz.absmean". */
+void limb_end_column_name(int c, char *buf, size_t size);
+
+/* The ends' row of pos (see above) at fps frames a second (> 0) into
+ * out[LIMB_END_COLS]; the same checks and errors as limb_features. */
+int limb_end_features(const struct matrix *pos, double fps, double out[LIMB_END_COLS],
+                      struct diag *d);
 
 #endif
