@@ -277,6 +277,20 @@ print(parts.shape, np.array_equal(parts, np.load("whole.npy")))'
     expect_status 2 "Try 'mocapidx-shards --help' for more information."
 }
 
+@test "shards: a refusing shard's message comes out even while an earlier shard is still running" {
+    # --halt now once killed the slower shard 1 and, with --keep-order,
+    # held back shard 2's message: the user saw no reason.  Shard 1 made
+    # slow through a wrapper around idxquery (-B).
+    idxsplit -n 2 -o t "$F/z.idx"
+    mkdir slow
+    printf '#!/bin/sh\ncase "$*" in *t.1.idx*) sleep 1 ;; esac\nexec "%s/idxquery" "$@"\n' "$MOCAPIDX_BUILDDIR" > slow/idxquery
+    chmod +x slow/idxquery
+    run --separate-stderr "$SHARDS" -B slow -k 3 t "$F/p/05_10.vec"
+    [ "$status" -eq 1 ] && [ -z "$output" ]
+    [[ "$stderr" == *"idxquery: $F/p/05_10.vec: Query array 1 is "* ]]
+    [[ "$stderr" == *"mocapidx-shards: a shard's query failed (its message is above)."* ]]
+}
+
 @test "shards: a learned index in 4 shards answers as the whole, byte for byte, outlier warnings included" {
     idxsplit -n 4 -o l "$F/l.idx"
     # the whole index's model in every shard, with its own entries' projections
