@@ -7,13 +7,28 @@
 #include "skeleton.h"
 #include "stats.h"
 
-/* The two sides, in column order: the shoulder and the wrist. */
-static const struct side {
-    int shoulder, wrist;
-} sides[2] = {
+/* The limb ends and their roots, in column order: the two arms (the
+ * sides of the 20-column row, left first), then the legs (the ends' row
+ * has all four). */
+static const struct end {
+    int root, end;
+} ends[4] = {
     {CANON_LSHOULDER, CANON_LWRIST},
     {CANON_RSHOULDER, CANON_RWRIST},
+    {CANON_LHIP, CANON_LANKLE},
+    {CANON_RHIP, CANON_RANKLE},
 };
+
+/* The velocity of end e relative to its root from frame q to frame p,
+ * per second, into u. */
+static void end_velocity(const double *p, const double *q, const struct end *e, double fps,
+                         double u[3])
+{
+    const double *pe = p + 3 * e->end, *pr = p + 3 * e->root;
+    const double *qe = q + 3 * e->end, *qr = q + 3 * e->root;
+    for (int k = 0; k < 3; k++)
+        u[k] = ((pe[k] - pr[k]) - (qe[k] - qr[k])) * fps;
+}
 
 /* The per-side column names after the wrist's name, in order. */
 static const char *const block1[6] = {
@@ -28,7 +43,7 @@ void limb_column_name(int c, char *buf, size_t size)
 {
     int s = c < 12 ? c / 6 : (c - 12) / 4;
     const char *what = c < 12 ? block1[c % 6] : block2[(c - 12) % 4];
-    snprintf(buf, size, "%s.%s", canon_names[sides[s].wrist], what);
+    snprintf(buf, size, "%s.%s", canon_names[ends[s].end], what);
 }
 
 /* Ascending order of doubles, for qsort (no NaN reaches it). */
@@ -77,11 +92,8 @@ static void per_frame(const struct matrix *pos, double fps, struct matrix *x,
     for (size_t t = 1; t < pos->rows; t++) {
         const double *p = MATRIX_ROW(pos, t), *q = MATRIX_ROW(pos, t - 1);
         for (int s = 0; s < 2; s++) {
-            const double *ws = p + 3 * sides[s].wrist, *sh = p + 3 * sides[s].shoulder;
-            const double *wq = q + 3 * sides[s].wrist, *sq = q + 3 * sides[s].shoulder;
-            double u[3], h = ws[1] - sh[1];
-            for (int k = 0; k < 3; k++)
-                u[k] = ((ws[k] - sh[k]) - (wq[k] - sq[k])) * fps;
+            double u[3], h = p[3 * ends[s].end + 1] - p[3 * ends[s].root + 1];
+            end_velocity(p, q, &ends[s], fps, u);
             MATRIX_AT(x, t - 1, 2 * s) = h;
             MATRIX_AT(x, t - 1, 2 * s + 1) = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
             if (h > 0) {
@@ -140,16 +152,6 @@ int limb_features(const struct matrix *pos, double fps, double out[LIMB_COLS],
     return 0;
 }
 
-/* The limb ends of the ends' row, in column order: the end and its root. */
-static const struct end {
-    int root, end;
-} ends[4] = {
-    {CANON_LSHOULDER, CANON_LWRIST},
-    {CANON_RSHOULDER, CANON_RWRIST},
-    {CANON_LHIP, CANON_LANKLE},
-    {CANON_RHIP, CANON_RANKLE},
-};
-
 /* The name of the ends' column c, for pos2limb --ends --channels. */
 void limb_end_column_name(int c, char *buf, size_t size)
 {
@@ -167,10 +169,10 @@ int limb_end_features(const struct matrix *pos, double fps, double out[LIMB_END_
     for (size_t t = 1; t < pos->rows; t++) {
         const double *p = MATRIX_ROW(pos, t), *q = MATRIX_ROW(pos, t - 1);
         for (int e = 0; e < 4; e++) {
-            const double *pe = p + 3 * ends[e].end, *pr = p + 3 * ends[e].root;
-            const double *qe = q + 3 * ends[e].end, *qr = q + 3 * ends[e].root;
+            double u[3];
+            end_velocity(p, q, &ends[e], fps, u);
             for (int k = 0; k < 3; k++)
-                sum[3 * e + k] += fabs(((pe[k] - pr[k]) - (qe[k] - qr[k])) * fps);
+                sum[3 * e + k] += fabs(u[k]);
         }
     }
     for (int c = 0; c < LIMB_END_COLS; c++)
