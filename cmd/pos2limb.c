@@ -30,6 +30,7 @@ static void usage(int status)
         "wrist relative to its shoulder, the mean, std and 90th percentile of its\n"
         "height and of its speed, then the rms of its velocity's x, y and z over\n"
         "the frames where it is above the shoulder, and the share of those frames.\n"
+        "A .npy stream (matwin's windows) gives one row per array, in order.\n"
         "\n"
         "      --ends              write the 1 x 12 row of the limbs' ends instead:\n"
         "                          for each wrist relative to its shoulder and each\n"
@@ -76,17 +77,20 @@ static void parse_command_line(int argc, char **argv, struct options *o)
     o->in_path = cli_single_operand(argc, argv, optind);
 }
 
-/* cli_matrix_fn: the 1 x LIMB_COLS row (or 1 x LIMB_END_COLS, --ends) of
- * the positions pos. */
-static int limb_row(const void *ctx, const struct matrix *pos, struct matrix *row,
-                    struct diag *d)
+/* cli_array_fn: the 1 x LIMB_COLS row (or 1 x LIMB_END_COLS, --ends) of
+ * the positions pos (array number index of the stream name), written to fp. */
+static int limb_row(void *ctx, struct matrix *pos, const char *name, long index, FILE *fp)
 {
     const struct options *o = ctx;
-    size_t n = o->ends ? LIMB_END_COLS : LIMB_COLS;
-    *row = (struct matrix){1, n, cli_malloc(NULL, n * sizeof *row->data)};
-    return o->ends ? limb_end_features(pos, o->fps, row->data, d)
-                   : limb_features(pos, o->fps, row->data, d);
+    struct diag d = {0, ""};
+    double v[LIMB_COLS > LIMB_END_COLS ? LIMB_COLS : LIMB_END_COLS];
+    struct matrix row = {1, o->ends ? LIMB_END_COLS : LIMB_COLS, v};
+    if ((o->ends ? limb_end_features(pos, o->fps, v, &d) : limb_features(pos, o->fps, v, &d)) < 0)
+        cli_fail_array(name, index, &d);
+    npy_write(fp, &row);        /* write errors surface at the commit */
+    return 0;
 }
 
-/* pos2limb's main: options (--channels prints the names and exits), then the row. */
-CLI_RUN_MAIN(cli_matrix_filter, limb_row)
+/* pos2limb's main: options (--channels prints the names and exits), then
+ * one row per array of the input stream (a take, or matwin's windows). */
+CLI_RUN_MAIN(cli_each_array, limb_row)

@@ -322,14 +322,24 @@ EOF
     expect_status 1 "pos2limb: "
 }
 
-@test "pos2limb: reads one matrix: a second array of a stream is ignored with a warning" {
+@test "pos2limb: a stream of arrays gives one row per array, in order; a bad one is named" {
     printf '0.2 1 0 -0.2 1 0\n0.2 2 0 -0.2 1 0\n' | frames | txt2mat -o "$T/a.npy"
-    printf '0.2 1 0 -0.2 2 0\n0.2 2 0 -0.2 1 0\n' | frames | txt2mat -o "$T/b.npy"
+    printf '0.2 1 0 -0.2 2 0\n0.2 2 0 -0.2 1 0\n0.2 2.5 0 -0.2 1 0\n' | frames | txt2mat -o "$T/b.npy"
     cat "$T/a.npy" "$T/b.npy" > "$T/ab.npy"
-    run --separate-stderr pos2limb -o "$T/out.npy" "$T/ab.npy"
-    [ "$status" -eq 0 ]
-    [ "$stderr" = "pos2limb: $T/ab.npy: warning: more data follows the first array; only the first is used." ]
-    pos2limb "$T/a.npy" | cmp - "$T/out.npy"
+    for opt in "" --ends; do
+        run --separate-stderr pos2limb $opt -o "$T/out.npy" "$T/ab.npy"
+        [ "$status" -eq 0 ] && [ -z "$stderr" ]
+        { pos2limb $opt "$T/a.npy"; pos2limb $opt "$T/b.npy"; } | cmp - "$T/out.npy"
+        [ "$(mat2txt "$T/out.npy" | grep -c .)" -eq 2 ]
+    done
+    # The second take's rows differ from the first's: each array is its own take.
+    ! cmp -s <(pos2limb "$T/a.npy") <(pos2limb "$T/b.npy")
+    printf '0.2 1 0 -0.2 1 0\n' | frames | txt2mat -o "$T/one.npy"
+    cat "$T/a.npy" "$T/one.npy" > "$T/bad.npy"
+    rm -f "$T/out.npy"
+    run pos2limb -o "$T/out.npy" "$T/bad.npy"
+    expect_error 1 "pos2limb: $T/bad.npy: Array 2 of the stream: "
+    [ ! -e "$T/out.npy" ]
 }
 
 @test "pos2limb: -o writes what standard output gets, a 1 x 20 .npy; gzip input is read" {
