@@ -282,6 +282,9 @@ eval-cross: all
 eval-windows: all
 	bash '$(srcdir)/eval/eval-windows.sh' -B '$(abs_top_builddir)' -w '$(abs_top_builddir)/eval-windows-out' \
 	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu"
+	@echo "== the same takes, with the blocks (scripts/windows -b):"
+	bash '$(srcdir)/eval/eval-windows.sh' -B '$(abs_top_builddir)' -b -w '$(abs_top_builddir)/eval-windows-out/b' \
+	  -d "$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data/cmu" -m 0
 
 .PHONY: eval-windows
 
@@ -297,7 +300,10 @@ eval-studio: all
 	    -w '$(abs_top_builddir)/eval-studio' -d "$$d" && \
 	  echo "== long takes spliced from its clips (scripts/windows):" && \
 	  bash '$(srcdir)/eval/eval-windows.sh' -B '$(abs_top_builddir)' \
-	    -w '$(abs_top_builddir)/eval-studio/windows' -d "$$d" -m 0; \
+	    -w '$(abs_top_builddir)/eval-studio/windows' -d "$$d" -m 0 && \
+	  echo "== the same, with the blocks (scripts/windows -b):" && \
+	  bash '$(srcdir)/eval/eval-windows.sh' -B '$(abs_top_builddir)' -b \
+	    -w '$(abs_top_builddir)/eval-studio/windows-b' -d "$$d" -m 0; \
 	else echo "eval-studio: skipped: no $$d/labels.tsv"; fi
 .PHONY: eval-studio
 

@@ -82,8 +82,9 @@ static void usage(int status)
         "                      runs on its queries; without it, the first index read\n"
         "                      that records one decides\n"
         "  -W, --windows       the vector files are window files (scripts/windows):\n"
-        "                      N window vectors, then their N x 2 [start, end)\n"
-        "                      frames; window i becomes the entry NAME@START-END\n"
+        "                      N window vectors (with -b, each block's N in turn),\n"
+        "                      then their N x 2 [start, end) frames; window i\n"
+        "                      becomes the entry NAME@START-END\n"
         "      --float32       store the entries as floats (half the size; queries\n"
         "                      still compute in doubles); an index read that stores\n"
         "                      floats makes the build float32 too\n"
@@ -146,11 +147,10 @@ static void check_options(const struct options *o, int list_stdin)
     if (n > 1)
         cli_usage_error("Standard input can be read only once; give '-' once, as an index or "
                         "as the list of -f.");
-    if (o->nblocks && (o->windows || (o->sim >= 0 && o->sim != INDEX_SIM_ZCOS) ||
-                       o->kind == INDEX_KIND_AXES))
-        cli_usage_error("--blocks takes summary rows compared by zcos, of whole motions: not %s.",
-                        o->windows ? "--windows" : o->sim >= 0 && o->sim != INDEX_SIM_ZCOS
-                                                       ? "another similarity" : "--kind axes");
+    if (o->nblocks && ((o->sim >= 0 && o->sim != INDEX_SIM_ZCOS) || o->kind == INDEX_KIND_AXES))
+        cli_usage_error("--blocks takes summary rows compared by zcos: not %s.",
+                        o->sim >= 0 && o->sim != INDEX_SIM_ZCOS ? "another similarity"
+                                                                 : "--kind axes");
     if (o->learn && ((o->sim >= 0 && o->sim != INDEX_SIM_ZCOS) || o->kind == INDEX_KIND_AXES))
         cli_usage_error("--learn learns from zcos's embedding of summary rows: not %s%s.",
                         o->kind == INDEX_KIND_AXES ? "--kind axes" : "-s ",

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # eval-windows.sh - where in a long take: segment mAP and hit@1 of scripts/windows.
 #
-# Usage: eval-windows.sh [-d MOTIONS] [-w WORKDIR] [-B BINDIR] [-j JOBS] [-l LEN] [-p HOP] [-m MINUTES]
+# Usage: eval-windows.sh [-d MOTIONS] [-w WORKDIR] [-B BINDIR] [-j JOBS] [-b] [-l LEN] [-p HOP] [-m MINUTES]
 #
 # Builds long takes with ground truth from the labelled clips of MOTIONS
 # (default ../shared/data/cmu) with splice-takes: every 4th clip of each
@@ -11,9 +11,10 @@
 # HOP: its defaults unless given), into one index built with
 # `idxbuild $(scripts/windows -I)`; each query clip goes through
 # scripts/windows -q and `idxquery --suppress` ranks every window of the
-# takes against it.  score-windows scores the ranked lists: a hit is right
-# when it overlaps a segment of the query's label by at least half of the
-# shorter of the two, right hits on a segment already found are skipped.
+# takes against it (-b: scripts/windows -b, with its blocks).
+# score-windows scores the ranked lists: a hit is right when it overlaps a
+# segment of the query's label by at least half of the shorter of the two,
+# right hits on a segment already found are skipped.
 # Prints segment AP and hit@1 per label and over all queries (TSV).
 #
 # Then it splices a take of MINUTES minutes (default 10; 0: skip) and
@@ -23,15 +24,16 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 motions=$here/../../shared/data/cmu work=eval-windows-out bin= jobs=2 minutes=10 wopts=()
 usage() {
-    echo "Usage: $0 [-d MOTIONS] [-w WORKDIR] [-B BINDIR] [-j JOBS] [-l LEN] [-p HOP] [-m MINUTES]" >&2
+    echo "Usage: $0 [-d MOTIONS] [-w WORKDIR] [-B BINDIR] [-j JOBS] [-b] [-l LEN] [-p HOP] [-m MINUTES]" >&2
     exit 2
 }
-while getopts 'd:w:B:j:l:p:m:h' opt; do
+while getopts 'd:w:B:j:bl:p:m:h' opt; do
     case $opt in
     d) motions=$OPTARG ;;
     w) work=$OPTARG ;;
     B) bin=${OPTARG%/}/ ;;
     j) jobs=$OPTARG ;;
+    b) wopts+=(-b) ;;
     l) wopts+=(-l "$OPTARG") ;;
     p) wopts+=(-p "$OPTARG") ;;
     m) minutes=$OPTARG ;;

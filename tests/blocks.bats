@@ -162,12 +162,10 @@ EOF
     done
     run idxbuild -b 1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1 -o x.idx walk1.vec
     expect_status 2 "idxbuild: The block weights '1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1' name more than 16 blocks."
-    run idxbuild -b 2,1 -W -o x.idx walk1.vec
-    expect_status 2 "idxbuild: --blocks takes summary rows compared by zcos, of whole motions: not --windows."
     run idxbuild -b 2,1 -s first -o x.idx walk1.vec
-    expect_status 2 "idxbuild: --blocks takes summary rows compared by zcos, of whole motions: not another similarity."
-    run idxbuild -b 2,1 --kind axes -o x.idx walk1.vec
-    expect_status 2 "idxbuild: --blocks takes summary rows compared by zcos, of whole motions: not --kind axes."
+    expect_status 2 "idxbuild: --blocks takes summary rows compared by zcos: not another similarity."
+    run idxbuild -b 2,1 -W --kind axes -o x.idx walk1.vec
+    expect_status 2 "idxbuild: --blocks takes summary rows compared by zcos: not --kind axes."
     run idxbuild -b 2,1 --info x.idx
     expect_status 2 "idxbuild: --info takes one INDEX and no other option."
     [ ! -e x.idx ]

@@ -64,6 +64,54 @@ setup() {
     expect_status 2 "--list takes one INDEX and no other option."
 }
 
+@test "idxbuild -W --blocks: each block's windows in turn, then the spans; window i packs its blocks" {
+    # Three windows of two blocks: 1 x 2 rows, then 1 x 3 rows.
+    { printf '1 0\n\n0 1\n\n1 1\n' | txt2mat -s; printf '1 0 0\n\n0 1 0\n\n0 0 1\n' | txt2mat -s
+      printf '0 4\n2 6\n4 8\n' | txt2mat; } > "$T/bw.vec"
+    run idxbuild -W -b 1,1 -o "$T/bw.idx" -l take "$T/bw.vec"
+    expect_status 0
+    run idxbuild --info "$T/bw.idx"
+    [[ "$output" == *$'\nblocks\t1x2:1,1x3:1\n'* && "$output" == *$'\nwindows\t3\ntakes\t1' ]]
+    run idxbuild --list "$T/bw.idx"
+    [ "$output" = $'bw@0-4\ttake\t-\nbw@2-6\ttake\t-\nbw@4-8\ttake\t-' ]
+    # The same entries from whole-motion vector files of the same blocks.
+    for i in 1 2 3; do
+        { mat2txt "$T/bw.vec" | awk -v i=$i 'NF == 0 { n++; next } n == i - 1 { print }' | txt2mat
+          mat2txt "$T/bw.vec" | awk -v i=$i 'NF == 0 { n++; next } n == i + 2 { print }' | txt2mat
+        } > "$T/w$i.vec"
+    done
+    idxbuild -b 1,1 -o "$T/bm.idx" "$T/w1.vec" "$T/w2.vec" "$T/w3.vec"
+    { printf '0 1\n' | txt2mat; printf '0 1 0\n' | txt2mat; } > "$T/q.vec"
+    a=$(idxquery -k 3 "$T/bw.idx" "$T/q.vec" | cut -f3,5)
+    b=$(idxquery -k 3 "$T/bm.idx" "$T/q.vec" | cut -f3,5 | sed 's/^w1/bw@0-4/; s/^w2/bw@2-6/; s/^w3/bw@4-8/')
+    [ "$a" = "$b" ] && [ "${a%%$'\t'*}" = "bw@2-6" ]
+}
+
+@test "idxbuild -W --blocks: files of the wrong count or shapes are errors naming the file" {
+    printf '0 4\n' | txt2mat > "$T/span.npy"
+    printf '1 0\n' | txt2mat > "$T/a.npy"
+    printf '1 0 0\n' | txt2mat > "$T/b.npy"
+    printf '1 0 0 0\n' | txt2mat > "$T/c.npy"
+    cat "$T/a.npy" "$T/span.npy" > "$T/short.vec"
+    run idxbuild -W -b 1,1 -o "$T/w.idx" "$T/short.vec"
+    expect_error 1 "idxbuild: $T/short.vec: The file holds 2 arrays; a window file of 2 blocks is N window vectors of each block, then their N x 2 spans."
+    cat "$T/a.npy" "$T/a.npy" "$T/b.npy" "$T/span.npy" > "$T/odd.vec"
+    run idxbuild -W -b 1,1 -o "$T/w.idx" "$T/odd.vec"
+    expect_error 1 "idxbuild: $T/odd.vec: The file holds 3 window arrays before its spans, not a multiple of 2: with 2 blocks every window has one array in each block."
+    printf '0 4\n2 6\n' | txt2mat > "$T/spans2.npy"
+    cat "$T/a.npy" "$T/a.npy" "$T/b.npy" "$T/c.npy" "$T/spans2.npy" > "$T/shape.vec"
+    run idxbuild -W -b 1,1 -o "$T/w.idx" "$T/shape.vec"
+    expect_error 1 "idxbuild: $T/shape.vec: Window vector 2 of block 2 (array 4) is 1 x 4, the block's first is 1 x 3; the windows of a block have one shape."
+    cat "$T/a.npy" "$T/b.npy" "$T/span.npy" > "$T/one.vec"
+    cat "$T/a.npy" "$T/c.npy" "$T/span.npy" > "$T/other.vec"
+    run idxbuild -W -b 1,1 -o "$T/w.idx" "$T/one.vec" "$T/other.vec"
+    expect_error 1 "idxbuild: $T/other.vec: Window 1: Block 2 is 1 x 4, but the entries' blocks are 1x2,1x3; an index holds one layout: its vectors must come from the same pipeline."
+    cat "$T/a.npy" "$T/b.npy" "$T/spans2.npy" > "$T/count.vec"
+    run idxbuild -W -b 1,1 -o "$T/w.idx" "$T/count.vec"
+    expect_error 1 "idxbuild: $T/count.vec: The last array is 2 x 2; after 1 window vectors it must be their 1 x 2 spans."
+    [ ! -e "$T/w.idx" ]
+}
+
 @test "idxquery --suppress keeps the best window of each run of overlapping windows of a take" {
     idxbuild -W -o "$T/w.idx" "$T/a.vec" "$T/b.vec"
     idxbuild -o "$T/all.idx" "$T/w.idx" "$T/p.vec"
@@ -125,6 +173,44 @@ setup() {
     [ $(( 2 * ((end < 493 ? end : 493) - (start > 344 ? start : 344)) )) -ge "$len" ]
     # Same input, byte-identical vectors.
     "$w" "$T/take.bvh" | cmp - "$T/take.vec"
+}
+
+@test "scripts/windows -b: each block's windows, cut as the rotations' are, and a clip found by them" {
+    not_under_valgrind
+    w="$MOCAPIDX_SRCDIR/scripts/windows" m="$MOCAPIDX_SRCDIR/examples/motions"
+    run "$w" -b -I
+    [ "$status" -eq 0 ] && [ "$output" = "-b 1,0.5,0.5,0.5 --windows" ]
+    # A take of two clips end to end: 02_01 (walk, 344 frames) then 09_01 (run, 149 frames).
+    { zcat "$m/02_01.bvh.gz"; zcat "$m/09_01.bvh.gz" | sed '1,/^Frame Time/d'; } |
+        awk '/^Frames:/ { print "Frames: 493"; next } { print }' > "$T/take.bvh"
+    "$w" "$T/take.bvh" > "$T/plain.vec"
+    "$w" -b "$T/take.bvh" > "$T/take.vec"
+    # The arrays as text, one file each: a1 ... aK.
+    mat2txt "$T/take.vec" | awk -v d="$T" 'BEGIN { f = d "/a1" } NF == 0 { close(f); f = d "/a" ++n + 1; next } { print > f }'
+    n=$(mat2txt "$T/plain.vec" | awk 'NF == 0 { n++ } END { print n }')     # N windows
+    [ -f "$T/a$((4 * n + 1))" ] && [ ! -f "$T/a$((4 * n + 2))" ]
+    # Block 1 and the spans are the plain windows' own.
+    { for i in $(seq 1 "$n"); do txt2mat "$T/a$i"; done; txt2mat "$T/a$((4 * n + 1))"; } | cmp - "$T/plain.vec"
+    # Window 2's blocks: the root's and the limbs' rows of its span, at the
+    # rows' rate (1 / (4 x .0083333) frames a second).
+    fps=$(awk 'BEGIN { printf "%.17g", 1 / (4 * .0083333) }')
+    span=$(sed -n 2p "$T/a$((4 * n + 1))")
+    start=${span% *} end=${span#* }
+    bvh2root --fps "$fps" "$T/take.bvh" | mat2txt | sed -n "$((start / 4 + 1)),$(((end + 3) / 4))p" | txt2mat > "$T/root2"
+    bvh2pos --fps "$fps" "$T/take.bvh" | mat2txt | sed -n "$((start / 4 + 1)),$(((end + 3) / 4))p" | txt2mat > "$T/pos2"
+    matstat --rows=mean,std --anchor=0.5 "$T/root2" | mat2txt | cmp - "$T/a$((n + 2))"
+    pos2limb --fps "$fps" "$T/pos2" | mat2txt | cmp - "$T/a$((2 * n + 2))"
+    pos2limb --fps "$fps" --ends "$T/pos2" | mat2txt | cmp - "$T/a$((3 * n + 2))"
+    # A clip's query: one array per block, which the take's index ranks.
+    "$w" -b -q "$m/09_01.bvh.gz" > "$T/run.vec"
+    [ "$(mat2txt "$T/run.vec" | awk 'NF == 0 { n++ } END { print n + 1 }')" -eq 4 ]
+    idxbuild $("$w" -b -I) -o "$T/take.idx" "$T/take.vec"
+    run sh -c "idxquery --suppress -k 1 '$T/take.idx' '$T/run.vec' | cut -f3"
+    expect_status 0
+    start=${output#take@}; start=${start%-*}; end=${output##*-}
+    len=$(( end - start < 149 ? end - start : 149 ))
+    [ $(( 2 * ((end < 493 ? end : 493) - (start > 344 ? start : 344)) )) -ge "$len" ]
+    "$w" -b "$T/take.bvh" | cmp - "$T/take.vec"
 }
 
 @test "score-windows: right hits overlap by half the shorter, repeats are skipped, AP and hit@1" {

@@ -153,14 +153,16 @@ static int check_spans(const struct matrix *s, size_t n, struct diag *d)
 }
 
 /* Read a window vector file for idxbuild --windows. */
-int window_read_file(struct input *in, struct matrix **vecs, size_t *n, struct matrix *spans,
-                     struct diag *d)
+int window_read_file(struct input *in, uint32_t nblocks, struct matrix **vecs, size_t *n,
+                     struct matrix *spans, struct diag *d)
 {
     size_t cap = 0, count = 0;
     struct matrix *v = NULL, m;
     int rc;
     *vecs = NULL;
     *n = 0;
+    if (nblocks < 1)
+        nblocks = 1;
     while ((rc = npy_read(in, &m, d)) == 1) {
         if (count == cap) {
             size_t ncap = cap ? cap * 2 : 64;
@@ -175,24 +177,46 @@ int window_read_file(struct input *in, struct matrix **vecs, size_t *n, struct m
         }
         v[count++] = m;
     }
-    if (rc < 0 || count < 2) {
+    if (rc < 0 || count < (size_t)nblocks + 1) {
         window_vectors_free(v, count);
-        return rc < 0 ? -1 : diag_set(d, 0, "The file holds %zu array%s; a window file is "
-                                      "N window vectors followed by their N x 2 spans.",
-                                      count, count == 1 ? "" : "s");
+        if (rc < 0)
+            return -1;
+        if (nblocks == 1)
+            return diag_set(d, 0, "The file holds %zu array%s; a window file is N window "
+                            "vectors followed by their N x 2 spans.", count,
+                            count == 1 ? "" : "s");
+        return diag_set(d, 0, "The file holds %zu array%s; a window file of %u blocks is "
+                        "N window vectors of each block, then their N x 2 spans.", count,
+                        count == 1 ? "" : "s", nblocks);
     }
     *spans = v[--count];
-    for (size_t i = 1; i < count; i++)
-        if (v[i].rows != v[0].rows || v[i].cols != v[0].cols) {
-            diag_set(d, 0, "Window vector %zu is %zu x %zu, the first is %zu x %zu; the "
-                     "windows of a file have one shape.", i + 1, v[i].rows, v[i].cols,
-                     v[0].rows, v[0].cols);
+    if (count % nblocks) {
+        diag_set(d, 0, "The file holds %zu window arrays before its spans, not a multiple of "
+                 "%u: with %u blocks every window has one array in each block.", count,
+                 nblocks, nblocks);
+        goto fail;
+    }
+    size_t per = count / nblocks;
+    for (size_t b = 0; b < nblocks; b++)
+        for (size_t i = 1; i < per; i++) {
+            const struct matrix *first = &v[b * per], *w = &v[b * per + i];
+            if (w->rows == first->rows && w->cols == first->cols)
+                continue;
+            if (nblocks == 1)
+                diag_set(d, 0, "Window vector %zu is %zu x %zu, the first is %zu x %zu; the "
+                         "windows of a file have one shape.", i + 1, w->rows, w->cols,
+                         first->rows, first->cols);
+            else
+                diag_set(d, 0, "Window vector %zu of block %zu (array %zu) is %zu x %zu, the "
+                         "block's first is %zu x %zu; the windows of a block have one "
+                         "shape.", i + 1, b + 1, b * per + i + 1, w->rows, w->cols,
+                         first->rows, first->cols);
             goto fail;
         }
-    if (check_spans(spans, count, d) < 0)
+    if (check_spans(spans, per, d) < 0)
         goto fail;
     *vecs = v;
-    *n = count;
+    *n = per;
     return 0;
 fail:
     matrix_free(spans);

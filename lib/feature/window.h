@@ -70,13 +70,18 @@ char *window_entry_name(const char *base, uint64_t start, uint64_t end);
 
 /* Read a window vector file (what scripts/windows writes): N arrays of
  * one shape, the window vectors in order, then one N x 2 array of their
- * [start, end) frames.  *vecs (N matrices, allocated here; free with
- * window_vectors_free) and spans receive them.  Errors name the array:
- * fewer than two arrays, vectors of different shapes, a last array that is
- * not N x 2, a span that is not whole numbers with 0 <= START < END <=
- * 2^53. */
-int window_read_file(struct input *in, struct matrix **vecs, size_t *n, struct matrix *spans,
-                     struct diag *d);
+ * [start, end) frames.  With nblocks > 1 (idxbuild --blocks) every window
+ * is nblocks arrays, one per block, and the file holds each block's N
+ * arrays in turn (block 1 of every window, then block 2 ...: the blocks'
+ * window streams joined as cat(1) joins them), each block's arrays of one
+ * shape.  *vecs (nblocks x N matrices, block-major, allocated here; free
+ * with window_vectors_free(*vecs, nblocks * N)) and spans receive them,
+ * *n = N.  Errors name the array: fewer than nblocks + 1 arrays, a count
+ * that is not nblocks windows' worth, vectors of different shapes, a last
+ * array that is not N x 2, a span that is not whole numbers with
+ * 0 <= START < END <= 2^53. */
+int window_read_file(struct input *in, uint32_t nblocks, struct matrix **vecs, size_t *n,
+                     struct matrix *spans, struct diag *d);
 void window_vectors_free(struct matrix *vecs, size_t n);
 
 /* Which entries of an index are windows of which take: take[i] is the

@@ -331,22 +331,12 @@ static int read_blocks_layout(struct index_build *bd, struct diag *d)
     return 0;
 }
 
-/* --blocks: the rest of a vector file after its first array (bd->blk[0]):
- * one array per block, the first file fixing their sizes; then the blocks
- * packed into bd->packed, one entry's values. */
-static int read_blocks(struct index_build *bd, struct diag *d)
+/* --blocks: one entry's blocks (bd->blk), the first entry fixing their
+ * sizes, checked and packed into bd->packed, block after block. */
+static int pack_blocks(struct index_build *bd, struct diag *d)
 {
     struct index_layout *l = &bd->layout;
     char lay[256];
-    for (uint32_t b = 1; b <= l->nblocks; b++) {
-        int got = npy_read(&bd->in, b < l->nblocks ? &bd->blk[b] : &bd->extra, d);
-        if (got < 0)
-            return -1;
-        if (b == l->nblocks ? got : !got)
-            return diag_set(d, 0, "The file holds %s arrays; with --blocks every vector file "
-                            "holds %u, one per block.", got ? "more than these" : "fewer",
-                            l->nblocks);
-    }
     int first = l->rows[0] == 0;
     for (uint32_t b = 0; b < l->nblocks; b++) {
         const struct matrix *m = &bd->blk[b];
@@ -368,6 +358,36 @@ static int read_blocks(struct index_build *bd, struct diag *d)
         memcpy(p, bd->blk[b].data, len * sizeof *p);
         p += len;
     }
+    return 0;
+}
+
+/* --blocks: the rest of a vector file after its first array (bd->blk[0]):
+ * one array per block; then the blocks packed (pack_blocks). */
+static int read_blocks(struct index_build *bd, struct diag *d)
+{
+    const struct index_layout *l = &bd->layout;
+    for (uint32_t b = 1; b <= l->nblocks; b++) {
+        int got = npy_read(&bd->in, b < l->nblocks ? &bd->blk[b] : &bd->extra, d);
+        if (got < 0)
+            return -1;
+        if (b == l->nblocks ? got : !got)
+            return diag_set(d, 0, "The file holds %s arrays; with --blocks every vector file "
+                            "holds %u, one per block.", got ? "more than these" : "fewer",
+                            l->nblocks);
+    }
+    return pack_blocks(bd, d);
+}
+
+/* --blocks: check the summary kind of every block of bd->blk; the message
+ * names the block. */
+static int check_blocks_kind(struct index_build *bd, struct diag *d)
+{
+    for (uint32_t b = 0; b < bd->layout.nblocks; b++)
+        if (check_kind(bd, bd->blk[b].data, bd->blk[b].rows, bd->blk[b].cols, d) < 0) {
+            char msg[sizeof d->msg];
+            snprintf(msg, sizeof msg, "%s", d->msg);
+            return diag_set(d, 0, "Block %u: %s", b + 1, msg);
+        }
     return 0;
 }
 
@@ -398,16 +418,10 @@ static int add_blocks_file(struct index_build *bd, const struct index_input *src
     int got = npy_read(&bd->in, &bd->blk[0], d);
     if (got <= 0)
         return got < 0 ? -1 : diag_set(d, 0, "The file holds no array.");
-    if (read_blocks(bd, d) < 0)
+    if (read_blocks(bd, d) < 0 || check_blocks_kind(bd, d) < 0)
         return -1;
-    for (uint32_t b = 0; b < bd->layout.nblocks; b++) {
-        if (check_kind(bd, bd->blk[b].data, bd->blk[b].rows, bd->blk[b].cols, d) < 0) {
-            char msg[sizeof d->msg];
-            snprintf(msg, sizeof msg, "%s", d->msg);
-            return diag_set(d, 0, "Block %u: %s", b + 1, msg);
-        }
+    for (uint32_t b = 0; b < bd->layout.nblocks; b++)
         matrix_free(&bd->blk[b]);
-    }
     struct index_rows r;
     index_layout_rows(&bd->layout, &r, d);      /* checked by read_blocks */
     return add_file_entry(bd, src, bd->packed, NULL, 1, r.values, d);
@@ -456,12 +470,15 @@ static int add_window_file(struct index_build *bd, const struct index_input *src
     if (input_open(&bd->in, src->path, d) < 0)
         return -1;
     bd->in_open = 1;
-    if (window_read_file(&bd->in, &bd->wvecs, &bd->nwvecs, &bd->extra, d) < 0)
+    uint32_t nblocks = bd->layout.nblocks > 1 ? bd->layout.nblocks : 1;
+    size_t nwin;
+    if (window_read_file(&bd->in, nblocks, &bd->wvecs, &nwin, &bd->extra, d) < 0)
         return -1;
+    bd->nwvecs = nwin * nblocks;        /* the arrays to free */
     input_close(&bd->in);
     bd->in_open = 0;
     const struct matrix *v = bd->wvecs;
-    if (v[0].rows > INDEX_MAX_AXES || v[0].cols > INDEX_MAX_DIM)
+    if (nblocks == 1 && (v[0].rows > INDEX_MAX_AXES || v[0].cols > INDEX_MAX_DIM))
         return diag_set(d, 0, "The window vectors are %zu x %zu; an index allows at most %u "
                         "axes of %u values.", v[0].rows, v[0].cols, INDEX_MAX_AXES, INDEX_MAX_DIM);
     char *base = src->name ? strdup(src->name) : index_stem(src->path);
@@ -470,13 +487,33 @@ static int add_window_file(struct index_build *bd, const struct index_input *src
         return diag_set(d, 0, "Out of memory.");
     }
     int rc = 0;
-    for (size_t i = 0; i < bd->nwvecs && rc == 0; i++) {
-        if ((rc = check_kind(bd, v[i].data, v[i].rows, v[i].cols, d)) < 0)
+    for (size_t i = 0; i < nwin && rc == 0; i++) {
+        const double *values = v[i].data;
+        uint32_t k = (uint32_t)v[i].rows, n = (uint32_t)v[i].cols;
+        if (nblocks > 1) {
+            /* Window i's blocks, borrowed from bd->wvecs (not freed here). */
+            for (uint32_t b = 0; b < nblocks; b++)
+                bd->blk[b] = v[(size_t)b * nwin + i];
+            struct index_rows r;
+            rc = pack_blocks(bd, d) < 0 || check_blocks_kind(bd, d) < 0 ? -1 : 0;
+            memset(bd->blk, 0, sizeof bd->blk);
+            if (rc < 0) {
+                char msg[sizeof d->msg];
+                snprintf(msg, sizeof msg, "%s", d->msg);
+                rc = diag_set(d, 0, "Window %zu: %s", i + 1, msg);
+                break;
+            }
+            index_layout_rows(&bd->layout, &r, d);      /* checked by pack_blocks */
+            values = bd->packed;
+            k = 1;
+            n = r.values;
+        } else if ((rc = check_kind(bd, v[i].data, v[i].rows, v[i].cols, d)) < 0) {
             break;
+        }
         char *name = window_entry_name(base, (uint64_t)MATRIX_AT(&bd->extra, i, 0),
                                        (uint64_t)MATRIX_AT(&bd->extra, i, 1));
-        rc = name ? index_builder_add(bd->b, name, src->label, v[i].data, NULL,
-                                      (uint32_t)v[i].rows, (uint32_t)v[i].cols, bd->replace, d)
+        rc = name ? index_builder_add(bd->b, name, src->label, values, NULL, k, n,
+                                      bd->replace, d)
                   : diag_set(d, 0, "Out of memory.");
         free(name);
     }
