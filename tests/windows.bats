@@ -149,6 +149,20 @@ setup() {
     printf 'HIERARCHY\n' > "$T/bad.bvh"
     run "$MOCAPIDX_SRCDIR/scripts/windows" "$T/bad.bvh"
     expect_status 1 "no 'Frame Time:' line with a number."
+    # Five frames make 2 rows at stride 4 (a window: frames 0 and 4), four
+    # make 1 (none); at stride 2 four make frames 0 and 2, the span [0, 3).
+    for n in 4 5; do
+        zcat "$MOCAPIDX_SRCDIR/examples/motions/02_01.bvh.gz" |
+            awk -v n=$n '/^Frames:/ { print "Frames: " n; f = 1; next } f && /^Frame Time/ { print; m = 0; g = 1; next }
+                         g { if (m++ < n) print; next } { print }' > "$T/short$n.bvh"
+    done
+    run "$MOCAPIDX_SRCDIR/scripts/windows" -b "$T/short4.bvh"
+    expect_status 1 "$T/short4.bvh: its 4 frames make 1 row at stride 4; a window needs 2 or more (a smaller -s keeps more)."
+    [ "$(echo "$output" | wc -l)" -eq 1 ]
+    run sh -c "'$MOCAPIDX_SRCDIR/scripts/windows' -s 2 '$T/short4.bvh' | mat2txt | tail -n 1"
+    [ "$output" = "0 3" ]
+    run sh -c "'$MOCAPIDX_SRCDIR/scripts/windows' '$T/short5.bvh' | mat2txt | tail -n 1"
+    [ "$output" = "0 5" ]
 }
 
 @test "scripts/windows: a take's windows index as TAKE@START-END and a clip of it is found there" {
