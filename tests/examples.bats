@@ -227,6 +227,24 @@ few_motions() {
     [ ! -e "$T/paper/vec/broken.vec" ]
 }
 
+@test "examples: a take of one frame at 30 a second: one line naming the take, nothing on stdout" {
+    # 02_01 cut to 3 frames at 120 fps: one row at 30 fps, no drms.
+    zcat "$EX/motions/02_01.bvh.gz" |
+        awk '/^Frames:/ { print "Frames: 3"; f = 1; next } f && /^Frame Time/ { print; g = 1; next }
+             g { if (m++ < 3) print; next } { print }' > "$T/short.bvh"
+    for o in "" -b; do
+        run --separate-stderr "$SCRIPTS/pipeline" $o "$T/short.bvh"
+        [ "$status" -eq 1 ] && [ -z "$output" ]
+        [ "$stderr" = "pipeline: $T/short.bvh: The input has a single row; drms, the size of the differences between successive rows, needs two or more." ]
+    done
+    # Five frames make two rows (frames 0 and 4): a vector, and no message.
+    zcat "$EX/motions/02_01.bvh.gz" |
+        awk '/^Frames:/ { print "Frames: 5"; f = 1; next } f && /^Frame Time/ { print; g = 1; next }
+             g { if (m++ < 5) print; next } { print }' > "$T/five.bvh"
+    run --separate-stderr "$SCRIPTS/pipeline" "$T/five.bvh"
+    [ "$status" -eq 0 ] && [ -z "$stderr" ]
+}
+
 @test "examples: parallel.sh over local job slots gives the same entries as the Makefile" {
     need_path_without_space 'examples/Makefile (and scripts/parallel.sh)'
     not_under_valgrind
