@@ -245,3 +245,38 @@ EOF
     run sh -c "'$SCRIPTS/pipeline-any' -b -x 2>&1"
     [ "$status" -eq 2 ]
 }
+
+@test "blocks: -R leaves the root's block out of -b, in scripts/pipeline, pipeline-any and windows" {
+    EX="$MOCAPIDX_SRCDIR/examples" f="$MOCAPIDX_SRCDIR/examples/motions/05_08.bvh.gz"   # 722 frames: 4 windows
+    # blocks FILE: the shapes of FILE's arrays
+    blocks() { mat2txt "$1" | awk 'NF { n++; w = NF; next } n { printf "%dx%d ", n, w; n = 0 } END { printf "%dx%d", n, w }'; }
+    # array FILE I: the I-th array of FILE as text
+    array() { mat2txt "$1" | awk -v i="$2" 'NF == 0 { n++; next } n == i - 1 { print }'; }
+    for s in pipeline pipeline-any windows; do
+        x=; [ $s = windows ] && x=" --windows"
+        [ "$("$SCRIPTS/$s" -b -R -I)" = "-b 1,0.5,0.5$x" ]
+        [ "$("$SCRIPTS/$s" -R -b -I)" = "-b 1,0.5,0.5$x" ]
+        run "$SCRIPTS/$s" -R -I
+        expect_status 2 "$s: -R leaves out the root's block of -b; give -b too."
+        run "$SCRIPTS/$s" -R "$f"
+        expect_status 2 "$s: -R leaves out the root's block of -b; give -b too."
+        "$SCRIPTS/$s" -B "$MOCAPIDX_BUILDDIR" -b "$f" > b.vec
+        "$SCRIPTS/$s" -B "$MOCAPIDX_BUILDDIR" -b -R "$f" > r.vec
+        # the -b arrays but the root's (the second, or with windows the
+        # second block of windows), the same values
+        nb=$(blocks b.vec | wc -w) nr=$(blocks r.vec | wc -w)
+        [ $s = windows ] && [ $(( (nb - 1) / 4 * 3 + 1 )) -eq "$nr" ]
+        [ $s = windows ] || [ "$nb" -eq 4 -a "$nr" -eq 3 ]
+        w=$(( (nb - 1) / 4 )); [ $s = windows ] || w=1
+        j=1
+        for i in $(seq 1 "$nb"); do
+            [ "$i" -gt "$w" ] && [ "$i" -le $((2 * w)) ] && continue
+            [ "$(array b.vec "$i")" = "$(array r.vec "$j")" ] || { echo "$s: array $i"; return 1; }
+            j=$((j + 1))
+        done
+        [ "$j" -eq $((nr + 1)) ]
+        # shellcheck disable=SC2046
+        idxbuild $("$SCRIPTS/$s" -b -R -I) -o r.idx r.vec
+        [ "$(idxbuild --info r.idx | sed -n 's/^blocks\t//p' | sed 's/^[^,]*,//')" = "1x20:0.5,1x12:0.5" ]
+    done
+}

@@ -11,7 +11,7 @@ teardown() { rm -rf "$T"; }
 
 @test "pipeline-any: -h prints the header comment, -I the idxbuild options" {
     run sh "$PA" -h
-    expect_status 0 "Usage: pipeline-any [-B BINDIR] [-m MAPFILE] [-b] FILE.bvh[.gz] > NAME.vec"
+    expect_status 0 "Usage: pipeline-any [-B BINDIR] [-m MAPFILE] [-b [-R]] FILE.bvh[.gz] > NAME.vec"
     [[ "$output" == *"bvh2pos --bones --local --fps 30 FILE"* && "$output" == *"| matstat --rows=dirhist"* && "$output" != *"set -eu"* ]]
     run sh "$PA" -I
     expect_status 0
@@ -20,7 +20,7 @@ teardown() { rm -rf "$T"; }
 
 @test "pipeline-any: usage errors exit 2 with the usage line" {
     run sh "$PA"
-    expect_status 2 "Usage: pipeline-any [-B BINDIR] [-m MAPFILE] [-b] FILE.bvh[.gz], or pipeline-any [-b] -I"
+    expect_status 2 "Usage: pipeline-any [-B BINDIR] [-m MAPFILE] [-b [-R]] FILE.bvh[.gz], or pipeline-any [-b [-R]] -I"
     [[ "$output" == *"Try 'pipeline-any --help' for more information."* ]]
     run sh "$PA" a.bvh b.bvh
     expect_status 2 "Usage: "
