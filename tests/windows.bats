@@ -149,6 +149,10 @@ setup() {
     printf 'HIERARCHY\n' > "$T/bad.bvh"
     run "$MOCAPIDX_SRCDIR/scripts/windows" "$T/bad.bvh"
     expect_status 1 "no 'Frame Time:' line with a number."
+    # A Frames: line is not taken for the missing Frame Time:.
+    printf 'HIERARCHY\nMOTION\nFrames: 10\n' > "$T/noft.bvh"
+    run "$MOCAPIDX_SRCDIR/scripts/windows" "$T/noft.bvh"
+    expect_status 1 "$T/noft.bvh: no 'Frame Time:' line with a number."
     # Five frames make 2 rows at stride 4 (a window: frames 0 and 4), four
     # make 1 (none); at stride 2 four make frames 0 and 2, the span [0, 3).
     for n in 4 5; do
