@@ -242,9 +242,9 @@ bench: tests/bench/genwindows$(EXEEXT)
 # its files: the folder's name is also the phony target eval, which
 # `make dist` would otherwise run as a prerequisite.
 EXTRA_DIST += examples scripts HACKING.md
-EXTRA_DIST += eval/eval-configs.tsv eval/eval-windows.sh eval/evaluate-cross.sh \
-	eval/evaluate-studio.sh eval/evaluate.sh eval/score-windows eval/splice-takes \
-	eval/split.awk
+EXTRA_DIST += eval/block-frontier.sh eval/eval-configs.tsv eval/eval-windows.sh \
+	eval/evaluate-cross.sh eval/evaluate-studio.sh eval/evaluate.sh eval/make-vectors.sh \
+	eval/score-windows eval/splice-takes eval/split.awk
 
 DEMO_OUT = $(abs_top_builddir)/examples-out
 demo: all
@@ -254,7 +254,7 @@ demo: all
 
 clean-local: clean-fuzz
 	rm -rf '$(DEMO_OUT)' '$(abs_top_builddir)/eval-out' '$(abs_top_builddir)/eval-windows-out' \
-	  '$(abs_top_builddir)/eval-studio'
+	  '$(abs_top_builddir)/eval-studio' '$(abs_top_builddir)/eval-frontier'
 
 # make eval: the retrieval-quality table of README.md, every configuration
 # of eval/eval-configs.tsv over the shared CMU set (MOCAPIDX_SHARED
@@ -306,6 +306,19 @@ eval-studio: all
 	    -w '$(abs_top_builddir)/eval-studio/windows-b' -d "$$d" -m 0; \
 	else echo "eval-studio: skipped: no $$d/labels.tsv"; fi
 .PHONY: eval-studio
+
+# make eval-frontier (part of make eval): scripts/pipeline -b with the
+# rotation rows weighed 0.1 to 16 against the other blocks' 0.5, on CMU and
+# on the studio library (skipped without it): what one weight gains on one
+# library and costs on the other.
+eval: eval-frontier
+eval-frontier: all
+	@s="$${MOCAPIDX_SHARED:-$(abs_top_srcdir)/../shared}/data"; \
+	if [ -f "$$s/bandai2-dev/labels.tsv" ] && [ -f "$$s/cmu/labels.tsv" ]; then \
+	  bash '$(srcdir)/eval/block-frontier.sh' -B '$(abs_top_builddir)' \
+	    -w '$(abs_top_builddir)/eval-frontier' -c "$$s/cmu" -d "$$s/bandai2-dev"; \
+	else echo "eval-frontier: skipped: no $$s/bandai2-dev/labels.tsv or $$s/cmu/labels.tsv"; fi
+.PHONY: eval-frontier
 
 # ---------------------------------------------------------------- scripts
 # make install also installs the scripts of scripts/, as

@@ -66,18 +66,8 @@ for p in "$@"; do
     read -r script opts <<< "$p"
     name=$(printf '%s' "$p" | tr -c 'A-Za-z0-9\n-' '_')
     out=$work/$name
-    mkdir -p "$out/vec"
     # The vectors, JOBS at a time; a vector already made is kept.
-    awk -F'\t' '!/^#/ && NF >= 2 { print $1 }' "$motions/labels.tsv" |
-        while read -r f; do
-            n=${f%.gz}; n=${n%.bvh}
-            [ -s "$out/vec/$n.vec" ] || printf '%s\n' "$f"
-        done |
-        xargs -r -P "$jobs" -I{} sh -c 'n=${1%.gz}; n=${n%.bvh}
-            "$2/$3" ${4:+$4} ${5:+-B "$5"} "$6/$1" > "$7/$n.vec.tmp" && mv "$7/$n.vec.tmp" "$7/$n.vec"' \
-            sh {} "$here/../scripts" "$script" "${opts:-}" "${bin%/}" "$motions" "$out/vec"
-    awk -F'\t' -v dir="$out/vec" '!/^#/ && NF >= 2 { n = $1; sub(/\.gz$/, "", n); sub(/\.bvh$/, "", n)
-        print dir "/" n ".vec\t" $2 }' "$motions/labels.tsv" > "$out/list.tsv"
+    "$here/make-vectors.sh" ${bin:+-B "$bin"} -j "$jobs" "$motions" "$out" "$script" "${opts:-}"
     # shellcheck disable=SC2086
     ib=$("$here/../scripts/$script" $opts -I)
     awk -F'\t' -v s="$index_styles" '{ n = $1; sub(/.*\//, "", n); split(n, f, "_"); st = f[length(f) - 1]
