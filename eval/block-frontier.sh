@@ -17,7 +17,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 cmu=$here/../../shared/data/cmu studio=$here/../../shared/data/bandai2-dev
-work=eval-frontier bin= jobs=2
+work=eval-frontier bin='' jobs=2
 while getopts 'c:d:w:B:j:h' opt; do
     case $opt in
     c) cmu=$OPTARG ;;

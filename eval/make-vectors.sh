@@ -12,7 +12,7 @@
 # labels.tsv's order.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-bin= jobs=2
+bin='' jobs=2
 while getopts 'B:j:' opt; do
     case $opt in
     B) bin=${OPTARG%/} ;;

@@ -36,7 +36,7 @@ mk() {
 }
 echo "motions	build_s	ms_per_motion	list_s	index_s	rerun_s"
 for n in $sizes; do
-    rm -rf "$tmp/lib" "$tmp/out" && mkdir -p "$tmp/lib"
+    rm -rf "${tmp:?}/lib" "${tmp:?}/out" && mkdir -p "$tmp/lib"
     awk -v n="$n" -v d="$tmp/lib" 'BEGIN { for (i = 1; i <= n; i++) {
         print "ln -s ../takes/" substr("abc", i % 3 + 1, 1) ".bvh " d "/take_" i ".bvh"
         print "take_" i ".bvh\tc" i % 7 > (d "/labels.tsv") } }' | sh
