@@ -42,6 +42,19 @@ mk() {
     [ "$(idxeval z.idx)" = "$(idxeval b.idx)" ]
 }
 
+@test "blocks: a later -b replaces an earlier one, as examples/Makefile's IDXBUILD_FLAGS follow a pipeline's" {
+    idxbuild -b 2,1 -o b.idx -f list.tsv
+    idxbuild -b 1,1 -b 2,1 -o c.idx -f list.tsv
+    cmp b.idx c.idx
+    idxbuild -b 1,1,1 --blocks=2,1 -o d.idx -f list.tsv
+    cmp b.idx d.idx
+    # and the earlier one does count alone
+    idxbuild -b 1,1 -o e.idx -f list.tsv
+    run cmp -s b.idx e.idx
+    [ "$status" -eq 1 ]
+    [[ "$(idxbuild --info e.idx)" == *$'blocks\t2x3:1,1x2:1'* ]]
+}
+
 @test "blocks: one block is the index without blocks, byte for byte (no layout record)" {
     for f in walk1 walk2 run1; do printf '1 2 3\n3 1 %s\n' "${#f}" | txt2mat > "$f.one"; done
     idxbuild -b 3 -o a.idx walk1.one walk2.one run1.one
