@@ -244,7 +244,7 @@ bench: tests/bench/genwindows$(EXEEXT)
 EXTRA_DIST += examples scripts HACKING.md
 EXTRA_DIST += eval/block-frontier.sh eval/eval-configs.tsv eval/eval-windows.sh \
 	eval/evaluate-cross.sh eval/evaluate-studio.sh eval/evaluate.sh eval/make-vectors.sh \
-	eval/score-windows eval/splice-takes eval/split.awk
+	eval/score-windows eval/splice-takes eval/split.awk eval/style-split.awk
 
 DEMO_OUT = $(abs_top_builddir)/examples-out
 demo: all

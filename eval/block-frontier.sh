@@ -38,13 +38,11 @@ done
 "$here/make-vectors.sh" ${bin:+-B "$bin"} -j "$jobs" "$studio" "$work/studio" pipeline -b
 awk -F'\t' -v want=index -f "$here/split.awk" "$work/cmu/list.tsv" > "$work/cmu/index.tsv"
 awk -F'\t' -v want=queries -f "$here/split.awk" "$work/cmu/list.tsv" > "$work/cmu/queries.tsv"
-awk -F'\t' '{ n = $1; sub(/.*\//, "", n); k = split(n, f, "_")
-    if (f[k - 1] ~ /^(active|elderly|exhausted|feminine)$/) print > "/dev/stdout"
-    else print > "/dev/stderr" }' "$work/studio/list.tsv" > "$work/studio/index.tsv" \
+awk -F'\t' -f "$here/style-split.awk" "$work/studio/list.tsv" > "$work/studio/index.tsv" \
     2> "$work/studio/queries.tsv"
 
-# column LIB KIND FIELD [QUERIES]: idxeval's FIELD of the KIND line
-# (macro, all) on LIB's index, or on QUERIES against it.
+# column FILE KIND FIELD: field FIELD of the KIND line (macro, all) of
+# idxeval's output FILE, to 3 decimals.
 column() {
     awk -F'\t' -v kind="$2" -v f="$3" '$1 == kind { printf "%.3f", $f }' "$1"
 }

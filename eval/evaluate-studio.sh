@@ -36,7 +36,6 @@ shift $((OPTIND - 1))
 [ $# -gt 0 ] || set -- pipeline "pipeline -b" pipeline-any "pipeline-any -b"
 [ -f "$motions/labels.tsv" ] || { echo "$0: $motions/labels.tsv: no labelled motions there." >&2; exit 1; }
 mkdir -p "$work"
-index_styles='active|elderly|exhausted|feminine'
 
 # measure NAME IDXBUILD_OPTS SUFFIX: the indexes of $out with those options
 # (SUFFIX tells their files apart), idxeval's figures, one table row.
@@ -70,9 +69,7 @@ for p in "$@"; do
     "$here/make-vectors.sh" ${bin:+-B "$bin"} -j "$jobs" "$motions" "$out" "$script" "${opts:-}"
     # shellcheck disable=SC2086
     ib=$("$here/../scripts/$script" $opts -I)
-    awk -F'\t' -v s="$index_styles" '{ n = $1; sub(/.*\//, "", n); split(n, f, "_"); st = f[length(f) - 1]
-        if (st ~ "^(" s ")$") print > "/dev/stdout"; else print > "/dev/stderr" }' \
-        "$out/list.tsv" > "$out/index.tsv" 2> "$out/queries.tsv"
+    awk -F'\t' -f "$here/style-split.awk" "$out/list.tsv" > "$out/index.tsv" 2> "$out/queries.tsv"
     measure "$p" "$ib" ""
     measure "$p --learn" "$ib --learn" -learn
 done

@@ -13,15 +13,16 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin='' jobs=2
+usage() { echo "Usage: $0 [-B BINDIR] [-j JOBS] MOTIONS OUT SCRIPT [OPTIONS]" >&2; exit 2; }
 while getopts 'B:j:' opt; do
     case $opt in
     B) bin=${OPTARG%/} ;;
     j) jobs=$OPTARG ;;
-    *) echo "Usage: $0 [-B BINDIR] [-j JOBS] MOTIONS OUT SCRIPT [OPTIONS]" >&2; exit 2 ;;
+    *) usage ;;
     esac
 done
 shift $((OPTIND - 1))
-[ $# -ge 3 ] || { echo "Usage: $0 [-B BINDIR] [-j JOBS] MOTIONS OUT SCRIPT [OPTIONS]" >&2; exit 2; }
+[ $# -ge 3 ] || usage
 motions=$1 out=$2 script=$3 opts=${4:-}
 mkdir -p "$out/vec"
 awk -F'\t' '!/^#/ && NF >= 2 { print $1 }' "$motions/labels.tsv" |
