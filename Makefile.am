@@ -164,7 +164,7 @@ TESTS += tests/makefile-scale.bats
 TESTS += tests/readme.bats
 EXTRA_DIST += doc NEWS
 
-EXTRA_DIST += $(TESTS) tests/common.bash tests/data tests/bench tests/bvhvariant.py tests/extpatch.py tests/pngstat.py \
+EXTRA_DIST += $(TESTS) tests/common.bash tests/tiny-takes.sh tests/data tests/bench tests/bvhvariant.py tests/extpatch.py tests/pngstat.py \
 	tests/fuzz/regress tests/faults/failread.c tests/unit/check.h \
 	README.md .ci/run
 

@@ -14,15 +14,8 @@ load common
 N=20000
 REAL=60
 
-# A tiny BVH take on stdout: a root and one joint of three rotations, two
-# frames (the fewest that scripts/pipeline's drms row accepts), the second
-# frame's numbers from $1.
-tiny_bvh() {
-    printf 'HIERARCHY\nROOT hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Zrotation Xrotation Yrotation\n'
-    printf '\tJOINT chest\n\t{\n\t\tOFFSET 0 1 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n'
-    printf '\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 1 0\n\t\t}\n\t}\n}\n'
-    printf 'MOTION\nFrames: 2\nFrame Time: 0.033333\n0 0 0 0 0 0\n%s\n' "$1"
-}
+# tiny_takes: three tiny BVH takes.
+. "$BATS_TEST_DIRNAME/tiny-takes.sh"
 
 # examples/Makefile on the library $1 into OUT=$W/out; more arguments are
 # make's.
@@ -45,9 +38,7 @@ setup_file() {
     [ -z "${MOCAPIDX_VALGRIND:-}" ] && PY=$(find_python) || return 0
     local w=$BATS_FILE_TMPDIR
     mkdir -p "$w/takes" "$w/lib"
-    tiny_bvh '0 0 0 10 20 30' > "$w/takes/a.bvh"
-    tiny_bvh '0 0 0 -40 5 0' > "$w/takes/b.bvh"
-    tiny_bvh '0 0 0 0 0 90' > "$w/takes/c.bvh"
+    tiny_takes "$w/takes"
     printf 'a.bvh\ta\nb.bvh\tb\nc.bvh\tc\n' > "$w/takes/labels.tsv"
     scale_make "$w/takes" -s all
     # take_I links to take a, b or c by I % 3; labels.tsv has comments, a

@@ -18,17 +18,10 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
 
-# A tiny BVH take: a root and one joint of three rotations, two frames.
-tiny() {
-    printf 'HIERARCHY\nROOT hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Zrotation Xrotation Yrotation\n'
-    printf '\tJOINT chest\n\t{\n\t\tOFFSET 0 1 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n'
-    printf '\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 1 0\n\t\t}\n\t}\n}\n'
-    printf 'MOTION\nFrames: 2\nFrame Time: 0.033333\n0 0 0 0 0 0\n%s\n' "$1"
-}
+# The three tiny takes every link points to.
+. "$src/tests/tiny-takes.sh"
 mkdir -p "$tmp/takes"
-tiny '0 0 0 10 20 30' > "$tmp/takes/a.bvh"
-tiny '0 0 0 -40 5 0' > "$tmp/takes/b.bvh"
-tiny '0 0 0 0 0 90' > "$tmp/takes/c.bvh"
+tiny_takes "$tmp/takes"
 
 mk() {
     env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s -j2 -f "$src/examples/Makefile" BIN="$bin" \
